@@ -1,0 +1,63 @@
+/* swing_task.h - a task: model, boundary states, limits, spline size, LQR weights, tick rate.
+ * Read from a line-oriented "key = value" text file with '#' comments (README "Task files").
+ * Conventions as swing_model.h: theta1 from +x, theta2 relative to link 1, gravity along -y. */
+#ifndef SWING_TASK_H
+#define SWING_TASK_H
+
+#include <stddef.h>
+#include "swing_model.h"
+
+typedef enum swing_tau_mode {
+    SWING_TAU_NONE = 0,      /* no torque bound in the optimisation */
+    SWING_TAU_HARD = 1,      /* |tau_i(t)| <= tau_max_i on a time grid, verified densely */
+    SWING_TAU_SOFT = 2       /* report eq. 2.17-2.18 penalty with weight tau_weight */
+} swing_tau_mode;
+
+typedef enum swing_vel_mode {
+    SWING_VEL_NONE = 0,
+    SWING_VEL_HULL = 1,      /* convex hull of derivative control points, eq. 2.13-2.15 */
+    SWING_VEL_POINTWISE = 2  /* |qd_i(t)| <= qd_max_i on the torque grid */
+} swing_vel_mode;
+
+typedef struct swing_task {
+    char name[64];            /* file stem, e.g. "shoulder" */
+    swing_model model;
+    double q0[4];             /* theta1, theta2 [rad], theta1_dot, theta2_dot [rad/s] at t = 0 */
+    double qf[4];             /* the same at t = t_f */
+    int n_ctrl;               /* control points per joint, SWING_SPLINE_MIN_CTRL..MAX */
+    double tf_guess_s, tf_min_s, tf_max_s;
+    swing_tau_mode tau_mode;
+    double tau_max_Nm[2];     /* optimisation bound (tau_mode != NONE) */
+    double tau_weight;        /* soft-penalty weight W (eq. 2.18 / constrained problem of 2.5) */
+    int tau_points;           /* torque-constraint points per segment */
+    swing_vel_mode vel_mode;
+    double qd_max_rad_s[2];
+    double lqr_q[4];          /* diagonal of Q on e = [e1 e2 e1_dot e2_dot] */
+    double lqr_r[2];          /* diagonal of R */
+    int tick_hz;              /* control tick rate [Hz] */
+    double tau_sat_Nm[2];     /* runtime actuator clip (default: tau_max if bounded, else 100) */
+    double watchdog_rad;      /* runtime tracking-error bound */
+    int starts;               /* multi-start count */
+    unsigned long seed;       /* multi-start seed */
+} swing_task;
+
+/* Where a parse error happened, for a message the user can act on. */
+typedef struct swing_task_error {
+    char file[256];
+    int line;                 /* 1-based; 0 = whole file (e.g. missing key, cannot open) */
+    char key[64];             /* "" if not key-specific */
+    char msg[256];            /* what was expected */
+} swing_task_error;
+
+/* Defaults for every optional key (required keys are left NaN / 0 and must be set). */
+void swing_task_defaults(swing_task *task);
+
+/* Parse task text (len bytes, need not be NUL-terminated). fname is used in errors and for
+ * task->name (its stem). Returns SWING_STATUS_OK or SWING_STATUS_EPARSE with *err filled. */
+int swing_task_parse(const char *text, size_t len, const char *fname, swing_task *task,
+                     swing_task_error *err);
+
+/* Read and parse a file. Returns OK, EPARSE or EIO (err filled). */
+int swing_task_load(const char *path, swing_task *task, swing_task_error *err);
+
+#endif

@@ -1,0 +1,185 @@
+/* swing_spline.c - uniform cubic B-spline evaluation, boundary elimination and fits
+ * (report section 1.3.3 eq. 1.19-1.22, section 2.1 eq. 2.5-2.8). */
+#include <math.h>
+#include <string.h>
+#include "swing_spline.h"
+#include "swing_linalg.h"
+#include "swing_status.h"
+
+void swing_spline_basis(double u, double b[4], double db[4], double ddb[4])
+{
+    const double v = 1.0 - u, u2 = u * u, u3 = u2 * u;
+    /* rows of (1/6)[u^3 u^2 u 1] M_B, eq. 1.20, and their u-derivatives (eq. 1.21) */
+    if (b) {
+        b[0] = v * v * v / 6.0;
+        b[1] = (3.0 * u3 - 6.0 * u2 + 4.0) / 6.0;
+        b[2] = (-3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0) / 6.0;
+        b[3] = u3 / 6.0;
+    }
+    if (db) {
+        db[0] = -0.5 * v * v;
+        db[1] = 1.5 * u2 - 2.0 * u;
+        db[2] = -1.5 * u2 + u + 0.5;
+        db[3] = 0.5 * u2;
+    }
+    if (ddb) {
+        ddb[0] = v;
+        ddb[1] = 3.0 * u - 2.0;
+        ddb[2] = 1.0 - 3.0 * u;
+        ddb[3] = u;
+    }
+}
+
+void swing_spline_locate(int n_ctrl, double tf_s, double t_s, int *seg, double *u)
+{
+    const int nseg = n_ctrl - 3;
+    const double h = tf_s / nseg;
+    double x = t_s / h;
+    int s;
+    if (!(x > 0.0))
+        x = 0.0;
+    if (x > nseg)
+        x = nseg;
+    s = (int)floor(x);
+    if (s > nseg - 1)
+        s = nseg - 1;
+    *seg = s;
+    *u = x - s;
+}
+
+void swing_spline_eval(int n_ctrl, const double *p, double tf_s, double t_s, double *q,
+                       double *qd, double *qdd)
+{
+    double b[4], db[4], ddb[4], u, h = tf_s / (n_ctrl - 3);
+    int s, a;
+    swing_spline_locate(n_ctrl, tf_s, t_s, &s, &u);
+    swing_spline_basis(u, b, db, ddb);
+    if (q)
+        *q = 0.0;
+    if (qd)
+        *qd = 0.0;
+    if (qdd)
+        *qdd = 0.0;
+    for (a = 0; a < 4; a++) {
+        if (q)
+            *q += b[a] * p[s + a];
+        if (qd)
+            *qd += db[a] * p[s + a] / h;
+        if (qdd)
+            *qdd += ddb[a] * p[s + a] / (h * h);
+    }
+}
+
+void swing_spline_expand(int n_ctrl, double tf_s, const double bc[4], const double *free_pts,
+                         double *p)
+{
+    const int m = n_ctrl - 1;
+    const double h = tf_s / (n_ctrl - 3);
+    int j;
+    for (j = 2; j <= m - 2; j++)
+        p[j] = free_pts[j - 2];
+    /* eq. 2.5/2.6 at u = 0 of segment 0, eq. 2.7/2.8 at u = 1 of the last segment */
+    p[0] = p[2] - 2.0 * h * bc[1];
+    p[1] = 1.5 * bc[0] - 0.5 * p[2] + 0.5 * h * bc[1];
+    p[m] = p[m - 2] + 2.0 * h * bc[3];
+    p[m - 1] = 1.5 * bc[2] - 0.5 * p[m - 2] - 0.5 * h * bc[3];
+}
+
+void swing_spline_expand_dh(int n_ctrl, const double bc[4], double *dp_dh)
+{
+    const int m = n_ctrl - 1;
+    int j;
+    for (j = 0; j <= m; j++)
+        dp_dh[j] = 0.0;
+    dp_dh[0] = -2.0 * bc[1];
+    dp_dh[1] = 0.5 * bc[1];
+    dp_dh[m] = 2.0 * bc[3];
+    dp_dh[m - 1] = -0.5 * bc[3];
+}
+
+void swing_cubic_eval(double tf_s, const double bc[4], double t_s, double *q, double *qd,
+                      double *qdd)
+{
+    const double T = tf_s, d = bc[2] - bc[0];
+    const double a2 = (3.0 * d - (2.0 * bc[1] + bc[3]) * T) / (T * T);
+    const double a3 = (-2.0 * d + (bc[1] + bc[3]) * T) / (T * T * T);
+    const double t = t_s;
+    if (q)
+        *q = bc[0] + bc[1] * t + a2 * t * t + a3 * t * t * t;
+    if (qd)
+        *qd = bc[1] + 2.0 * a2 * t + 3.0 * a3 * t * t;
+    if (qdd)
+        *qdd = 2.0 * a2 + 6.0 * a3 * t;
+}
+
+void swing_spline_fit_cubic(int n_ctrl, double tf_s, const double bc[4], double *p)
+{
+    const double h = tf_s / (n_ctrl - 3);
+    int j;
+    /* For a cubic c, (p_{j-1} + 4 p_j + p_{j+1})/6 = c(t_j) holds exactly when
+     * p_j = c(t_j) - h^2/6 c''(t_j): polynomial reproduction of the uniform cubic B-spline. */
+    for (j = 0; j < n_ctrl; j++) {
+        double c, cdd, t = (j - 1) * h;
+        swing_cubic_eval(tf_s, bc, t, &c, 0, &cdd);
+        p[j] = c - h * h / 6.0 * cdd;
+    }
+}
+
+int swing_spline_refit(int n_old, const double *p_old, int n_new, double tf_s, const double bc[4],
+                       double *p_new)
+{
+    /* Least squares on the new free points: q_new(t) is affine in them (eliminated points
+     * included); sample positions on 16 points per new segment plus the knots. */
+    enum { NF_MAX = SWING_SPLINE_MAX_CTRL - 4 };
+    double A[NF_MAX * NF_MAX];
+    double g[NF_MAX], basep[SWING_SPLINE_MAX_CTRL];
+    double freev[NF_MAX];
+    const int nf = n_new - 4, nseg = n_new - 3, per = 16;
+    int i, j, k, s;
+    if (n_old < SWING_SPLINE_MIN_CTRL || n_new < SWING_SPLINE_MIN_CTRL
+        || n_old > SWING_SPLINE_MAX_CTRL || n_new > SWING_SPLINE_MAX_CTRL)
+        return SWING_STATUS_EINVAL;
+    memset(A, 0, sizeof(A));
+    memset(g, 0, sizeof(g));
+    memset(freev, 0, sizeof(freev));
+    swing_spline_expand(n_new, tf_s, bc, freev, basep);
+    for (s = 0; s < nseg; s++)
+        for (k = 0; k <= per; k++) {
+            double t = (s + (double)k / per) * tf_s / nseg, target, q0 = 0.0, b[4];
+            double row[NF_MAX];
+            swing_spline_eval(n_old, p_old, tf_s, t, &target, 0, 0);
+            swing_spline_basis((double)k / per, b, 0, 0);
+            for (j = 0; j < nf; j++)
+                row[j] = 0.0;
+            for (i = 0; i < 4; i++) {
+                /* d p_idx / d free_j: identity for free points, -1/2 for the eliminated
+                 * neighbours p_1 and p_{m-1}, 1 for p_0 and p_m (see swing_spline_expand) */
+                int idx = s + i;
+                for (j = 0; j < nf; j++) {
+                    double d = 0.0;
+                    if (idx == j + 2)
+                        d = 1.0;
+                    if (j == 0 && idx == 0)
+                        d = 1.0;
+                    if (j == 0 && idx == 1)
+                        d = -0.5;
+                    if (j == nf - 1 && idx == n_new - 1)
+                        d += 1.0;
+                    if (j == nf - 1 && idx == n_new - 2)
+                        d += -0.5;
+                    row[j] += b[i] * d;
+                }
+                q0 += b[i] * basep[idx];
+            }
+            for (i = 0; i < nf; i++) {
+                g[i] += row[i] * (target - q0);
+                for (j = 0; j < nf; j++)
+                    A[i * nf + j] += row[i] * row[j];
+            }
+        }
+    if (swing_chol_factor(A, nf) != 0)
+        return SWING_STATUS_ENUMERIC;
+    swing_chol_solve(A, nf, g);
+    swing_spline_expand(n_new, tf_s, bc, g, p_new);
+    return SWING_STATUS_OK;
+}
