@@ -1,0 +1,89 @@
+/* swing_problem.h - the optimisation problem of report section 2.5 in the decision vector
+ * x = [free points of joint 1 (p_2..p_{m-2}), free points of joint 2, t_f (if free)]:
+ * boundary conditions (eq. 2.5-2.8) are eliminated exactly (swing_spline_expand).
+ * Objective: effort J = 1/2 int |tau|^2 dt (eq. 2.1), tau from inverse dynamics along the
+ * spline (exact model, q = q_d: computed torque tracks perfectly), Gauss-Legendre quadrature
+ * per segment; plus the soft torque penalty of eq. 2.17-2.18 when selected.
+ * Inequalities c(x) <= 0: hard torque bounds on a grid, velocity bounds (convex hull of the
+ * derivative control points, eq. 2.13-2.15 multiplied through by h, or pointwise). */
+#ifndef SWING_PROBLEM_H
+#define SWING_PROBLEM_H
+
+#include "swing_model.h"
+#include "swing_spline.h"
+#include "swing_task.h"
+
+#define SWING_PROBLEM_MAX_QUAD 24
+#define SWING_PROBLEM_MAX_PTS 4096      /* torque-grid points (segment, u) */
+#define SWING_PROBLEM_MAX_NX (2 * (SWING_SPLINE_MAX_CTRL - 4) + 1)
+#define SWING_PROBLEM_DEFAULT_QUAD 10   /* J converged to < 1e-9 relative (tests/test_problem.c) */
+
+typedef struct swing_problem {
+    swing_model model;
+    int n_ctrl, nseg, nf, nx;    /* nf = n_ctrl - 4 free points per joint */
+    int tf_free;                 /* 1: x[2 nf] is t_f; 0: t_f fixed at tf_fixed_s */
+    double tf_fixed_s;
+    double bc[2][4];             /* per joint: theta0, omega0, thetaf, omegaf */
+    double tf_min_s, tf_max_s;
+    double pt_bound_rad;         /* |free point| <= this (keeps search bounded) */
+    int nquad;
+    double quad_u[SWING_PROBLEM_MAX_QUAD], quad_w[SWING_PROBLEM_MAX_QUAD]; /* on [0,1] */
+    swing_tau_mode tau_mode;
+    double tau_max_Nm[2], tau_weight;
+    swing_vel_mode vel_mode;
+    double qd_max_rad_s[2];
+    int npts;                    /* constraint grid: point k at segment pt_seg[k], u = pt_u[k] */
+    int pt_seg[SWING_PROBLEM_MAX_PTS];
+    double pt_u[SWING_PROBLEM_MAX_PTS];
+    double tau_shrink_Nm;        /* hard bound imposed as tau_max - tau_shrink (>= 0) */
+} swing_problem;
+
+/* Set up from a task with its n_ctrl (n_ctrl may be overridden: pass 0 to use the task's).
+ * Torque grid: task->tau_points per segment. Returns OK or EINVAL. */
+int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl);
+
+/* Fix t_f (removes it from x) or free it again. */
+void swing_problem_fix_tf(swing_problem *pb, double tf_s);
+void swing_problem_free_tf(swing_problem *pb);
+
+/* Control points P (2 x n_ctrl, row-major, stride SWING_SPLINE_MAX_CTRL) and t_f from x. */
+double swing_problem_expand(const swing_problem *pb, const double *x,
+                            double P[2][SWING_SPLINE_MAX_CTRL]);
+/* x from control points (free entries) and t_f. */
+void swing_problem_pack(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL],
+                        double tf_s, double *x);
+
+/* Objective J(x) (effort, plus soft penalty if selected). grad[nx] and the Gauss-Newton
+ * Hessian H[nx*nx] (row-major; J is a sum of squares of quadrature residuals) may be NULL.
+ * effort_out (may be NULL) receives the effort part alone. */
+double swing_problem_objective(const swing_problem *pb, const double *x, double *grad, double *H,
+                               double *effort_out);
+
+/* Number of inequality rows c(x) <= 0 (torque grid rows, velocity rows). */
+int swing_problem_ncon(const swing_problem *pb);
+/* c[ncon] and its Jacobian Jc[ncon*nx] (row-major, may be NULL). Rows are scaled by the bound
+ * (c = tau/tau_max - 1 etc.), so c is a relative violation. */
+void swing_problem_constraints(const swing_problem *pb, const double *x, double *c, double *Jc);
+/* Box bounds on x: t_f in [tf_min, tf_max], free points in +-pt_bound_rad. */
+void swing_problem_bounds(const swing_problem *pb, double *lb, double *ub);
+
+/* Desired state along the spline at t: z = {q1, q2, qd1, qd2, qdd1, qdd2}, and tau. */
+void swing_problem_state(const swing_problem *pb, const double *x, double t_s, double z[6],
+                         double tau_Nm[2]);
+
+/* Dense verification of the limits: every tick at tick_hz (0 = none) and per_seg points per
+ * segment. Margins are bound - |value| (negative = violated), worst over joints and points;
+ * worst_* receive the worst (segment, u) for torque. Unbounded quantities give +inf. */
+typedef struct swing_verify {
+    double tau_margin_Nm, qd_margin_rad_s;
+    double tau_peak_Nm[2], qd_peak_rad_s[2];
+    int worst_seg;
+    double worst_u;
+} swing_verify;
+void swing_problem_verify(const swing_problem *pb, const double *x, int tick_hz, int per_seg,
+                          swing_verify *v);
+
+/* Gauss-Legendre nodes and weights on [0, 1]. */
+void swing_gauss_legendre(int n, double *u, double *w);
+
+#endif
