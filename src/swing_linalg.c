@@ -109,3 +109,51 @@ int swing_mat_inverse(const double *A, int n, double *Ainv)
     }
     return 0;
 }
+
+int swing_sym_eig(double *A, int n, double *evals, double *V)
+{
+    int i, j, p, q, sweep;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < n; j++)
+            V[i * n + j] = (i == j) ? 1.0 : 0.0;
+    for (sweep = 0; sweep < 100; sweep++) {
+        double off = 0.0, tot = 0.0;
+        for (p = 0; p < n; p++)
+            for (q = 0; q < n; q++) {
+                tot += A[p * n + q] * A[p * n + q];
+                if (p != q)
+                    off += A[p * n + q] * A[p * n + q];
+            }
+        if (off <= 1e-30 * tot || off == 0.0)
+            break;
+        for (p = 0; p < n - 1; p++)
+            for (q = p + 1; q < n; q++) {
+                double apq = A[p * n + q], theta, t, c, s;
+                int k;
+                if (fabs(apq) < 1e-300)
+                    continue;
+                theta = (A[q * n + q] - A[p * n + p]) / (2.0 * apq);
+                t = (theta >= 0 ? 1.0 : -1.0) / (fabs(theta) + sqrt(theta * theta + 1.0));
+                c = 1.0 / sqrt(t * t + 1.0);
+                s = t * c;
+                for (k = 0; k < n; k++) { /* A <- A J */
+                    double akp = A[k * n + p], akq = A[k * n + q];
+                    A[k * n + p] = c * akp - s * akq;
+                    A[k * n + q] = s * akp + c * akq;
+                }
+                for (k = 0; k < n; k++) { /* A <- J' A */
+                    double apk = A[p * n + k], aqk = A[q * n + k];
+                    A[p * n + k] = c * apk - s * aqk;
+                    A[q * n + k] = s * apk + c * aqk;
+                }
+                for (k = 0; k < n; k++) {
+                    double vkp = V[k * n + p], vkq = V[k * n + q];
+                    V[k * n + p] = c * vkp - s * vkq;
+                    V[k * n + q] = s * vkp + c * vkq;
+                }
+            }
+    }
+    for (i = 0; i < n; i++)
+        evals[i] = A[i * n + i];
+    return sweep < 100 ? 0 : -1;
+}

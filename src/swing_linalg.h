@@ -15,4 +15,8 @@ void swing_lu_solve(const double *LU, int n, const int *piv, double *b);
 /* Inverse of A (n <= 16) into Ainv using LU; returns 0 or -1 if singular. */
 int swing_mat_inverse(const double *A, int n, double *Ainv);
 
+/* Symmetric eigen-decomposition by cyclic Jacobi: A (destroyed) = V diag(evals) V^T,
+ * V column j is eigenvector j. Returns 0, or -1 if it did not converge in 100 sweeps. */
+int swing_sym_eig(double *A, int n, double *evals, double *V);
+
 #endif

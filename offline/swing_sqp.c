@@ -1,0 +1,341 @@
+/* swing_sqp.c - SQP for the trajectory problem (report section 2.6 names SQP; this one has exact
+ * first derivatives, a Gauss-Newton Hessian and an elastic QP so a locally inconsistent
+ * linearisation still gives a step that reduces the violation). */
+#include <math.h>
+#include <string.h>
+#include "swing_sqp.h"
+#include "swing_qp.h"
+#include "swing_linalg.h"
+
+void swing_sqp_defaults(swing_sqp_opts *opts)
+{
+    opts->max_iter = 200;
+    opts->tol = 1e-8;
+    opts->viol_tol = 1e-8;
+    opts->hessian = SWING_SQP_HESS_EXACT;
+    opts->kkt_tol = 1e-6;
+}
+
+const char *swing_sqp_status_str(int status)
+{
+    switch (status) {
+    case SWING_SQP_CONVERGED: return "converged";
+    case SWING_SQP_ITERLIMIT: return "iteration limit";
+    case SWING_SQP_INFEASIBLE: return "infeasible";
+    case SWING_SQP_NUMERIC: return "numerical failure";
+    default: return "unknown";
+    }
+}
+
+typedef struct sqp_mem {
+    double *grad, *H, *c, *Jc, *xt, *ct, *Hq, *gq, *Gq, *hq, *dq, *lam;
+    double *lamc, *g2, *Jc2, *V, *ev;   /* Lagrangian-Hessian workspace */
+    void *qpw;
+} sqp_mem;
+
+static size_t layout(const swing_problem *pb, void *work, sqp_mem *mm)
+{
+    const size_t nx = (size_t)pb->nx, nc = (size_t)swing_problem_ncon(pb);
+    const size_t nq = nx + 1, mq = nc + 2 * nx + 1;
+    const size_t nd = nx + nx * nx + nc + nc * nx + nx + nc + nq * nq + nq + mq * nq + mq + nq + mq
+                      + nc + nx + nc * nx + nx * nx + nx;
+    const size_t bytes = nd * sizeof(double) + swing_qp_memsize((int)nq, (int)mq);
+    if (work && mm) {
+        double *p = (double *)work;
+        mm->grad = p; p += nx;
+        mm->H = p; p += nx * nx;
+        mm->c = p; p += nc;
+        mm->Jc = p; p += nc * nx;
+        mm->xt = p; p += nx;
+        mm->ct = p; p += nc;
+        mm->Hq = p; p += nq * nq;
+        mm->gq = p; p += nq;
+        mm->Gq = p; p += mq * nq;
+        mm->hq = p; p += mq;
+        mm->dq = p; p += nq;
+        mm->lam = p; p += mq;
+        mm->lamc = p; p += nc;
+        mm->g2 = p; p += nx;
+        mm->Jc2 = p; p += nc * nx;
+        mm->V = p; p += nx * nx;
+        mm->ev = p; p += nx;
+        mm->qpw = p;
+    }
+    return bytes;
+}
+
+size_t swing_sqp_memsize(const swing_problem *pb)
+{
+    return layout(pb, 0, 0);
+}
+
+static double max_viol(int n, const double *c)
+{
+    double v = 0.0;
+    int i;
+    for (i = 0; i < n; i++)
+        if (c[i] > v)
+            v = c[i];
+    return v;
+}
+
+/* Lagrangian Hessian by forward differences of the exact gradient of L = f + lam'c, with its
+ * eigenvalues clipped from below (modified Newton) so the QP stays strictly convex. H holds the
+ * Gauss-Newton matrix on entry (used where differencing fails) and the result on exit. */
+static void lagrangian_hessian(const swing_problem *pb, const double *x, sqp_mem *mm, int nc,
+                               int *fev)
+{
+    const int nx = pb->nx;
+    double xt[SWING_PROBLEM_MAX_NX], gl[SWING_PROBLEM_MAX_NX], emax = 0.0, floor_;
+    int i, j, k;
+    for (j = 0; j < nx; j++) {
+        gl[j] = mm->grad[j];
+        for (i = 0; i < nc; i++)
+            gl[j] += mm->Jc[i * nx + j] * mm->lamc[i];
+    }
+    memcpy(xt, x, sizeof(double) * (size_t)nx);
+    for (k = 0; k < nx; k++) {
+        const double e = 1e-7 * (1.0 + fabs(x[k]));
+        xt[k] = x[k] + e;
+        swing_problem_objective(pb, xt, mm->g2, 0, 0);
+        if (nc)
+            swing_problem_constraints(pb, xt, mm->ct, mm->Jc2);
+        (*fev)++;
+        for (j = 0; j < nx; j++) {
+            double v = mm->g2[j];
+            for (i = 0; i < nc; i++)
+                v += mm->Jc2[i * nx + j] * mm->lamc[i];
+            mm->xt[j] = (v - gl[j]) / e; /* column k */
+        }
+        for (j = 0; j < nx; j++)
+            mm->Hq[j * nx + k] = mm->xt[j];
+        xt[k] = x[k];
+    }
+    for (j = 0; j < nx; j++)
+        for (k = 0; k < j; k++) {
+            const double v = 0.5 * (mm->Hq[j * nx + k] + mm->Hq[k * nx + j]);
+            mm->Hq[j * nx + k] = mm->Hq[k * nx + j] = v;
+        }
+    if (swing_sym_eig(mm->Hq, nx, mm->ev, mm->V) != 0)
+        return; /* keep Gauss-Newton */
+    for (j = 0; j < nx; j++)
+        if (fabs(mm->ev[j]) > emax)
+            emax = fabs(mm->ev[j]);
+    floor_ = 1e-6 * emax + 1e-12;
+    for (j = 0; j < nx; j++)
+        if (mm->ev[j] < floor_)
+            mm->ev[j] = floor_;
+    for (j = 0; j < nx; j++)
+        for (k = 0; k < nx; k++) {
+            double v = 0.0;
+            for (i = 0; i < nx; i++)
+                v += mm->V[j * nx + i] * mm->ev[i] * mm->V[k * nx + i];
+            mm->H[j * nx + k] = v;
+        }
+}
+
+int swing_sqp_solve(const swing_problem *pb, double *x, const swing_sqp_opts *opts,
+                    swing_sqp_result *res, void *work)
+{
+    const int nx = pb->nx, nc = swing_problem_ncon(pb), nq = nx + 1, mq = nc + 2 * nx + 1;
+    double lb[SWING_PROBLEM_MAX_NX], ub[SWING_PROBLEM_MAX_NX], delta = 1.0;
+    double nu = 100.0, f, phi, kkt = HUGE_VAL;
+    sqp_mem mm;
+    int it, i, j, status = SWING_SQP_ITERLIMIT;
+
+    layout(pb, work, &mm);
+    for (i = 0; i < nc; i++)
+        mm.lamc[i] = 0.0;
+    memset(res, 0, sizeof(*res));
+    swing_problem_bounds(pb, lb, ub);
+    for (j = 0; j < nx; j++)
+        x[j] = x[j] < lb[j] ? lb[j] : (x[j] > ub[j] ? ub[j] : x[j]);
+
+    f = swing_problem_objective(pb, x, mm.grad, mm.H, &res->effort);
+    if (nc)
+        swing_problem_constraints(pb, x, mm.c, mm.Jc);
+    res->f_evals = 1;
+    for (it = 0; it < opts->max_iter; it++) {
+        double D, dn = 0.0, xn = 0.0, a, lin_viol, hmax = 0.0, lmax = 0.0;
+        int qit, qs, accepted = 0;
+        if (!isfinite(f)) {
+            status = SWING_SQP_NUMERIC;
+            break;
+        }
+        if (opts->hessian == SWING_SQP_HESS_EXACT)
+            lagrangian_hessian(pb, x, &mm, nc, &res->f_evals);
+        /* QP in (d, t): min 1/2 d'Hd + grad'd + rho t + 1e-8 t^2/2
+         *  s.t. c + Jc d <= t, lb - x <= d <= ub - x, |d| <= delta, t >= 0 */
+        for (j = 0; j < nx; j++)
+            if (mm.H[j * nx + j] > hmax)
+                hmax = mm.H[j * nx + j];
+        memset(mm.Hq, 0, sizeof(double) * (size_t)(nq * nq));
+        for (j = 0; j < nx; j++) {
+            for (i = 0; i < nx; i++)
+                mm.Hq[j * nq + i] = mm.H[j * nx + i];
+            mm.Hq[j * nq + j] += 1e-10 * (1.0 + hmax);
+            mm.gq[j] = mm.grad[j];
+        }
+        mm.Hq[nx * nq + nx] = 1e-8;
+        mm.gq[nx] = nc ? nu : 0.0; /* S-l-inf-QP: the QP's penalty is the merit's */
+        memset(mm.Gq, 0, sizeof(double) * (size_t)(mq * nq));
+        for (i = 0; i < nc; i++) {
+            for (j = 0; j < nx; j++)
+                mm.Gq[i * nq + j] = mm.Jc[i * nx + j];
+            mm.Gq[i * nq + nx] = -1.0;
+            mm.hq[i] = -mm.c[i];
+        }
+        for (j = 0; j < nx; j++) {
+            const double dub = ub[j] - x[j], dlb = x[j] - lb[j];
+            const double sc = (pb->tf_free && j == nx - 1) ? x[j] : 1.0; /* t_f steps relative */
+            mm.Gq[(nc + 2 * j) * nq + j] = 1.0;
+            mm.hq[nc + 2 * j] = dub < delta * sc ? dub : delta * sc;
+            mm.Gq[(nc + 2 * j + 1) * nq + j] = -1.0;
+            mm.hq[nc + 2 * j + 1] = dlb < delta * sc ? dlb : delta * sc;
+        }
+        mm.Gq[(mq - 1) * nq + nx] = -1.0;
+        mm.hq[mq - 1] = 0.0;
+        qs = swing_qp_solve(nq, mq, mm.Hq, mm.gq, mm.Gq, mm.hq, mm.dq, mm.lam, mm.qpw, &qit);
+        res->qp_iters += qit;
+        for (i = 0; i < nc; i++)
+            mm.lamc[i] = mm.lam[i];
+        if (qs == SWING_QP_NUMERIC) {
+            status = SWING_SQP_NUMERIC;
+            break;
+        }
+        /* Lagrangian gradient at x with the QP's multipliers (trust-region rows excluded) */
+        kkt = 0.0;
+        for (j = 0; j < nx; j++) {
+            double gl = mm.grad[j];
+            for (i = 0; i < nc; i++)
+                gl += mm.Jc[i * nx + j] * mm.lam[i];
+            if (mm.hq[nc + 2 * j] >= ub[j] - x[j])
+                gl += mm.lam[nc + 2 * j];
+            if (mm.hq[nc + 2 * j + 1] >= x[j] - lb[j])
+                gl -= mm.lam[nc + 2 * j + 1];
+            if (fabs(gl) > kkt)
+                kkt = fabs(gl);
+        }
+        if (nc && mm.dq[nx] <= 1e-7) {
+            /* consistent linearisation: the merit needs nu > sum of multipliers; let nu come
+             * back down (by at most 10x per iteration) so feasibility does not freeze the steps */
+            for (i = 0; i < nc; i++)
+                lmax += mm.lam[i];
+            lmax = 2.0 * lmax > 10.0 ? 2.0 * lmax : 10.0;
+            nu = lmax > nu ? lmax : (lmax > 0.1 * nu ? lmax : 0.1 * nu);
+        }
+        for (j = 0; j < nx; j++) {
+            if (fabs(mm.dq[j]) > dn)
+                dn = fabs(mm.dq[j]);
+            if (fabs(x[j]) > xn)
+                xn = fabs(x[j]);
+        }
+        res->viol = max_viol(nc, mm.c);
+        if (res->viol <= opts->viol_tol
+            && (kkt <= opts->kkt_tol * (1.0 + fabs(f)) || dn <= opts->tol * (1.0 + xn))) {
+            status = SWING_SQP_CONVERGED;
+            break;
+        }
+        /* l-inf merit phi = f + nu max(0, max c) (matches the single elastic slack);
+         * its directional derivative along the QP step */
+        lin_viol = 0.0;
+        for (i = 0; i < nc; i++) {
+            double v = mm.c[i];
+            for (j = 0; j < nx; j++)
+                v += mm.Jc[i * nx + j] * mm.dq[j];
+            if (v > lin_viol)
+                lin_viol = v;
+        }
+        D = -nu * (max_viol(nc, mm.c) - lin_viol);
+        for (j = 0; j < nx; j++)
+            D += mm.grad[j] * mm.dq[j];
+        phi = f + nu * max_viol(nc, mm.c);
+        if (nc && mm.dq[nx] > 1e-7 && mm.dq[nx] > 0.9 * res->viol && nu < 1e9) {
+            /* the linearisation cannot be met inside the trust region: weigh feasibility more
+             * (Fletcher's S-l1-QP rule) and re-solve the QP from the same point */
+            nu *= 10.0;
+            if (delta < 1e-3)
+                delta = 1e-3;
+            continue;
+        }
+        if (D >= 0.0) {
+            status = SWING_SQP_NUMERIC; /* no descent left: classified below by KKT / viol */
+            break;
+        }
+        for (a = 1.0; a > 1e-10; a *= 0.5) {
+            double ft, eff;
+            for (j = 0; j < nx; j++) {
+                mm.xt[j] = x[j] + a * mm.dq[j];
+                mm.xt[j] = mm.xt[j] < lb[j] ? lb[j] : (mm.xt[j] > ub[j] ? ub[j] : mm.xt[j]);
+            }
+            ft = swing_problem_objective(pb, mm.xt, 0, 0, &eff);
+            res->f_evals++;
+            if (nc)
+                swing_problem_constraints(pb, mm.xt, mm.ct, 0);
+            if (isfinite(ft) && ft + nu * max_viol(nc, mm.ct) <= phi + 1e-4 * a * D) {
+                accepted = 1;
+                break;
+            }
+        }
+        if (!accepted && nc) {
+            /* second-order correction (Nocedal & Wright 18.3) against the Maratos effect:
+             * re-solve the QP with c(x+d) - Jc d in place of c(x), try x + d_soc */
+            double ft, eff, csoc_viol;
+            for (j = 0; j < nx; j++) {
+                mm.xt[j] = x[j] + mm.dq[j];
+                mm.xt[j] = mm.xt[j] < lb[j] ? lb[j] : (mm.xt[j] > ub[j] ? ub[j] : mm.xt[j]);
+            }
+            swing_problem_constraints(pb, mm.xt, mm.ct, 0);
+            for (i = 0; i < nc; i++) {
+                double v = mm.ct[i];
+                for (j = 0; j < nx; j++)
+                    v -= mm.Jc[i * nx + j] * mm.dq[j];
+                mm.hq[i] = -v;
+            }
+            qs = swing_qp_solve(nq, mq, mm.Hq, mm.gq, mm.Gq, mm.hq, mm.dq, mm.lam, mm.qpw, &qit);
+            res->qp_iters += qit;
+            if (qs != SWING_QP_NUMERIC) {
+                for (j = 0; j < nx; j++) {
+                    mm.xt[j] = x[j] + mm.dq[j];
+                    mm.xt[j] = mm.xt[j] < lb[j] ? lb[j] : (mm.xt[j] > ub[j] ? ub[j] : mm.xt[j]);
+                }
+                ft = swing_problem_objective(pb, mm.xt, 0, 0, &eff);
+                swing_problem_constraints(pb, mm.xt, mm.ct, 0);
+                res->f_evals++;
+                csoc_viol = max_viol(nc, mm.ct);
+                if (isfinite(ft) && ft + nu * csoc_viol <= phi + 1e-4 * D) {
+                    accepted = 1;
+                    a = 1.0;
+                }
+            }
+        }
+        if (!accepted) {
+            if (delta < 1e-12) {
+                status = SWING_SQP_NUMERIC;
+                break;
+            }
+            delta = 0.1 * dn < delta ? 0.1 * dn : 0.1 * delta;
+            continue;
+        }
+        if (a == 1.0 && dn >= 0.5 * delta)
+            delta *= 2.0;
+        else if (a < 1.0)
+            delta = a * dn > 1e-3 ? a * dn : 1e-3;
+        memcpy(x, mm.xt, sizeof(double) * (size_t)nx);
+        f = swing_problem_objective(pb, x, mm.grad, mm.H, &res->effort);
+        if (nc)
+            swing_problem_constraints(pb, x, mm.c, mm.Jc);
+        res->f_evals++;
+    }
+    res->iters = it;
+    res->f = f;
+    res->kkt = kkt;
+    res->viol = max_viol(nc, mm.c);
+    /* outcome: infeasible beats everything; a stalled run that meets KKT counts as converged */
+    if (res->viol > opts->viol_tol)
+        status = SWING_SQP_INFEASIBLE;
+    else if (status == SWING_SQP_NUMERIC && isfinite(f) && kkt <= opts->kkt_tol * (1.0 + fabs(f)))
+        status = SWING_SQP_CONVERGED;
+    res->status = status;
+    return status;
+}
