@@ -1,0 +1,63 @@
+/* swing_header.h - writes the generated C parameter header (one swing_params, swing_params.h)
+ * that links the offline tool to the runtime: deterministic text, reals round-trip exact
+ * ("%.17g"), checksums for double, float and Q16.16 storage, written atomically.
+ * Format description: docs/taskfile.md, "Generated header". */
+#ifndef SWING_HEADER_H
+#define SWING_HEADER_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "swing_params.h"
+#include "swing_task.h"
+
+#define SWING_HEADER_MAX_SUMMARY 2048  /* bytes of summary comment text */
+
+/* Everything a header holds, in double. Shapes and order as swing_params.h. */
+typedef struct swing_header_input {
+    char name[64];              /* C identifier stem: the header defines swing_gen_<name>;
+                                   letters, digits and '_' (others are rejected) */
+    char tool_version[32];      /* e.g. "swingopt 0.1" (banner only) */
+    uint64_t input_hash;        /* FNV-1a 64 of the task-file bytes (swing_header_hash64) */
+    int n_ctrl;                 /* control points per joint, SWING_PARAMS_MIN_CTRL..MAX_CTRL */
+    double ctrl[2][SWING_PARAMS_MAX_CTRL]; /* ctrl[joint][i] [rad], first n_ctrl used */
+    double tf_s;                /* must equal ticks_per_seg * (n_ctrl - 3) / tick_hz */
+    uint32_t tick_hz;           /* control tick rate [Hz], >= 1 */
+    uint32_t ticks_per_seg;     /* spline segment length in ticks, >= 1 */
+    double model[7];            /* alpha, beta, delta [kg m^2], g1, g2 [N m], b1, b2 [N m s/rad] */
+    double K[2][4];             /* LQR gain, nu x nx, row-major */
+    double tau_max_Nm[2];       /* runtime actuator clip (task tau_sat) */
+    double err_max_rad;         /* tracking-error watchdog (task watchdog) */
+    double meas_q_max_rad;      /* sensor-fault bound on |q| */
+    double meas_qd_max_rad_s;   /* sensor-fault bound on |qd| */
+    char summary[SWING_HEADER_MAX_SUMMARY]; /* optional comment text, lines split at '\n'
+                                   (J, baseline, solver...); "" for none */
+} swing_header_input;
+
+/* FNV-1a 64-bit over len bytes (offset basis 0xcbf29ce484222325, prime 0x100000001b3). */
+uint64_t swing_header_hash64(const void *data, size_t len);
+
+/* Fill the fields that come from the task: name (task->name), tick_hz, model constants
+ * (swing_model_consts_get + b_Nms), tau_max_Nm = tau_sat, err_max_rad = watchdog,
+ * meas_q_max_rad = meas_qd_max_rad_s = 100. Zeroes the rest; the caller sets ctrl, tf_s,
+ * ticks_per_seg, K, input_hash, tool_version and summary. */
+void swing_header_input_from_task(const swing_task *task, swing_header_input *in);
+
+/* The three checksums of swing_params.h: sums[0] double, sums[1] float, sums[2] q16 storage.
+ * Returns OK, or ERANGE / ENONFINITE / EINVAL (msg filled) when a value cannot be stored. */
+int swing_header_checksums(const swing_header_input *in, uint32_t sums[3], char *msg,
+                           size_t msg_cap);
+
+/* Render the header text into buf (cap bytes, NUL-terminated when it fits). *len_out gets the
+ * length the text needs (excluding the NUL) even when cap is too small, so buf = NULL, cap = 0
+ * measures. Returns OK, ENOMEM (buf too small), or EINVAL / ERANGE / ENONFINITE with msg
+ * saying which value is wrong (e.g. a value outside the Q16.16 range +-32767.99998). */
+int swing_header_render(const swing_header_input *in, char *buf, size_t cap, size_t *len_out,
+                        char *msg, size_t msg_cap);
+
+/* Write the header to path atomically: render, write a temp file in the same directory
+ * (mkstemp), fflush + fsync, rename over path. On any failure the temp file is removed, path is
+ * left as it was, and EIO (or the render error) is returned with msg saying what failed. */
+int swing_header_write(const char *path, const swing_header_input *in, char *msg,
+                       size_t msg_cap);
+
+#endif

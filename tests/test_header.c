@@ -1,0 +1,394 @@
+/* test_header.c - the generated-header writer: deterministic text, exact round trip of every
+ * real, range checks, and an atomic write that leaves an old header intact when writing fails.
+ * "test_header --emit <path>" writes the sample header that tests/header_check.c compiles
+ * under every scalar type (make header-compile-test, mk/input.mk). */
+#include <dirent.h>
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "swing_header.h"
+#include "swing_status.h"
+#include "swing_test.h"
+
+#define PI 3.14159265358979323846
+#define N_VALS(n) (2 * (n) + 1 + 7 + 8 + 2 + 3)
+
+/* Awkward but legal values: non-terminating binary fractions, -0, the Q16.16 extremes,
+ * values at a Q16 rounding tie, tiny and large magnitudes. */
+static void sample_input(swing_header_input *in)
+{
+    static const double j1[8] = {0.1, 1.0 / 3.0, PI, -PI / 8, 1e-7, -0.0, 32767.99998,
+                                 -32768.0};
+    static const double j2[8] = {2.5 / 65536.0, -2.5 / 65536.0, 0.30000000000000004, 123.456,
+                                 -1e-300, 7.0, 2.0 / 3.0, -1.0 / 7.0};
+    static const double K[2][4] = {{400.0, 0.0, 28.600699292150182, 0.0},
+                                   {0.0, 400.0, 0.0, 28.600699292150182}};
+    int i;
+    memset(in, 0, sizeof *in);
+    strcpy(in->name, "sample");
+    strcpy(in->tool_version, "swingopt test */ /* ?\?/");
+    in->input_hash = swing_header_hash64("q0 = 0 0 0 0\n", 13);
+    in->n_ctrl = 8;
+    for (i = 0; i < 8; i++) {
+        in->ctrl[0][i] = j1[i];
+        in->ctrl[1][i] = j2[i];
+    }
+    in->tick_hz = 1000;
+    in->ticks_per_seg = 401;
+    in->tf_s = 401.0 * 5.0 / 1000.0;
+    in->model[0] = 0.1825;
+    in->model[1] = 0.0625;
+    in->model[2] = 0.04125;
+    in->model[3] = 3.67875;
+    in->model[4] = 1.22625;
+    in->model[5] = 0.05;
+    in->model[6] = 0.0;
+    memcpy(in->K, K, sizeof K);
+    in->tau_max_Nm[0] = 2.0;
+    in->tau_max_Nm[1] = 3.5;
+    in->err_max_rad = 0.5;
+    in->meas_q_max_rad = 100.0;
+    in->meas_qd_max_rad_s = 100.0;
+    strcpy(in->summary, "J = 3.25 (baseline 11.468, saving 71.7 %)\n\nsolver: builtin, */ end");
+}
+
+/* Values in swing_params field order, as the header must hold them. */
+static int sample_values(const swing_header_input *in, double *v)
+{
+    int n = 0, i, j;
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < in->n_ctrl; i++)
+            v[n++] = in->ctrl[j][i];
+    v[n++] = in->tf_s;
+    for (i = 0; i < 7; i++)
+        v[n++] = in->model[i];
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < 4; i++)
+            v[n++] = in->K[j][i];
+    v[n++] = in->tau_max_Nm[0];
+    v[n++] = in->tau_max_Nm[1];
+    v[n++] = in->err_max_rad;
+    v[n++] = in->meas_q_max_rad;
+    v[n++] = in->meas_qd_max_rad_s;
+    return n;
+}
+
+static char *read_all(const char *path, size_t *len)
+{
+    FILE *fp = fopen(path, "rb");
+    char *buf;
+    long n;
+    if (!fp)
+        return NULL;
+    fseek(fp, 0, SEEK_END);
+    n = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    buf = malloc((size_t)n + 1);
+    if (buf && fread(buf, 1, (size_t)n, fp) != (size_t)n) {
+        free(buf);
+        buf = NULL;
+    }
+    fclose(fp);
+    if (buf) {
+        buf[n] = '\0';
+        *len = (size_t)n;
+    }
+    return buf;
+}
+
+static int write_all(const char *path, const char *text)
+{
+    FILE *fp = fopen(path, "wb");
+    int ok;
+    if (!fp)
+        return -1;
+    ok = fputs(text, fp) >= 0;
+    return fclose(fp) == 0 && ok ? 0 : -1;
+}
+
+static int count_entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *de;
+    int n = 0;
+    if (!d)
+        return -1;
+    while ((de = readdir(d)) != NULL)
+        if (strcmp(de->d_name, ".") && strcmp(de->d_name, ".."))
+            n++;
+    closedir(d);
+    return n;
+}
+
+static char tmpdir[256];
+static char render_buf[65536];
+
+static void fnv_hashes_should_match_reference_vectors(void)
+{
+    /* published FNV-1a 64 test vectors */
+    CHECK(swing_header_hash64("", 0) == 0xcbf29ce484222325u);
+    CHECK(swing_header_hash64("a", 1) == 0xaf63dc4c8601ec8cu);
+    CHECK(swing_header_hash64("foobar", 6) == 0x85944171f73967e8u);
+}
+
+static void render_should_be_deterministic_and_measurable(void)
+{
+    swing_header_input in;
+    static char b2[65536];
+    char msg[256], small[100];
+    size_t len = 0, len2 = 0, need = 0;
+    sample_input(&in);
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_OK);
+    CHECK_INT(swing_header_render(&in, b2, sizeof b2, &len2, msg, sizeof msg), SWING_STATUS_OK);
+    CHECK(len > 1000 && len == len2 && memcmp(render_buf, b2, len) == 0);
+    CHECK_INT(strlen(render_buf), len);
+    CHECK_INT(swing_header_render(&in, NULL, 0, &need, msg, sizeof msg), SWING_STATUS_ENOMEM);
+    CHECK_INT(need, len);
+    CHECK_INT(swing_header_render(&in, small, sizeof small, &need, msg, sizeof msg),
+              SWING_STATUS_ENOMEM);
+    CHECK(small[0] == '\0' && strstr(msg, "too small") != NULL);
+    CHECK_INT(swing_header_render(&in, b2, len, &need, msg, sizeof msg), SWING_STATUS_ENOMEM);
+    CHECK_INT(swing_header_render(&in, b2, len + 1, &need, msg, sizeof msg), SWING_STATUS_OK);
+}
+
+static void header_should_be_self_describing(void)
+{
+    const char *t = render_buf;
+    CHECK(strstr(t, "/* swing_gen_sample.h - swingopt parameter header for task \"sample\"") == t);
+    CHECK(strstr(t, "DO NOT EDIT") != NULL);
+    CHECK(strstr(t, "FNV-1a 64 = 0x") != NULL);
+    CHECK(strstr(t, "#ifndef SWING_GEN_SAMPLE_H\n#define SWING_GEN_SAMPLE_H\n") != NULL);
+    CHECK(strstr(t, "#include \"swing_params.h\"") != NULL);
+    CHECK(strstr(t, "#define SWING_GEN_SAMPLE_N_CTRL 8\n") != NULL);
+    CHECK(strstr(t, "static const swing_pval swing_gen_sample_traj[2 * SWING_GEN_SAMPLE_N_CTRL "
+                    "+ 1] = {") != NULL);
+    CHECK(strstr(t, "/* joint 1 control points") != NULL);
+    CHECK(strstr(t, "/* joint 2 control points") != NULL);
+    CHECK(strstr(t, "/* t_f [s]") != NULL);
+    CHECK(strstr(t, "static const swing_params swing_gen_sample = {") != NULL);
+    CHECK(strstr(t, "SWING_PVAL_CHECKSUM(0x") != NULL);
+    CHECK(strstr(t, "J = 3.25 (baseline 11.468, saving 71.7 %)") != NULL);
+    /* comment text cannot close or nest the comment, nor form a trigraph */
+    CHECK(strstr(t, "swingopt test * / / * ? ?/") != NULL);
+    CHECK(strstr(t, "solver: builtin, * / end") != NULL);
+}
+
+static void every_real_should_round_trip_exactly(void)
+{
+    swing_header_input in;
+    double want[N_VALS(SWING_PARAMS_MAX_CTRL)];
+    const char *p = render_buf;
+    int n, k = 0, bad = 0;
+    sample_input(&in);
+    n = sample_values(&in, want);
+    while ((p = strstr(p, "SWING_PVAL(")) != NULL) {
+        char *end;
+        double x;
+        p += 11;
+        if (*p == ')')
+            continue;   /* the banner's "SWING_PVAL()" */
+        x = strtod(p, &end);
+        if (*end != ')' || k >= n || memcmp(&x, &want[k], sizeof x) != 0) {
+            printf("  value %d: '%.30s' does not read back as %.17g\n", k, p, k < n ? want[k] : 0);
+            bad++;
+        }
+        k++;
+    }
+    CHECK_INT(k, n);
+    CHECK_INT(bad, 0);
+    CHECK(strstr(render_buf, "SWING_PVAL(-0.0)") != NULL);   /* sign of zero kept */
+    CHECK(strstr(render_buf, "SWING_PVAL(7.0)") != NULL);    /* integers stay double literals */
+}
+
+static void unstorable_values_should_be_refused_with_their_name(void)
+{
+    swing_header_input in;
+    char msg[256];
+    size_t len;
+    sample_input(&in);
+    in.K[0][1] = 40000.0;
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_ERANGE);
+    CHECK(strstr(msg, "K[0][1] = 40000 does not fit Q16.16") != NULL);
+    sample_input(&in);
+    in.ctrl[1][3] = 32767.999995;   /* rounds to 2^31: one step past the Q16.16 range */
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_ERANGE);
+    CHECK(strstr(msg, "ctrl[1][3]") != NULL);
+    sample_input(&in);
+    in.model[2] = (double)NAN;
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_ENONFINITE);
+    CHECK(strstr(msg, "model delta is not finite") != NULL);
+    sample_input(&in);
+    strcpy(in.name, "my-task");
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_EINVAL);
+    CHECK(strstr(msg, "not a C identifier") != NULL);
+    sample_input(&in);
+    in.n_ctrl = 33;
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_ERANGE);
+    sample_input(&in);
+    in.tf_s = 2.0;   /* not 401 * 5 / 1000 */
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_EINVAL);
+    CHECK(strstr(msg, "tf_s = 2 is not ticks_per_seg") != NULL);
+    /* leave render_buf holding the good sample for later tests */
+    sample_input(&in);
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_OK);
+}
+
+static void input_from_task_should_take_runtime_fields(void)
+{
+    swing_task t;
+    swing_header_input in;
+    swing_task_defaults(&t);
+    strcpy(t.name, "shoulder");
+    t.n_ctrl = 8;
+    t.tau_sat_Nm[0] = 2.0;
+    t.tau_sat_Nm[1] = 2.5;
+    t.model.b_Nms[1] = 0.05;
+    swing_header_input_from_task(&t, &in);
+    CHECK(strcmp(in.name, "shoulder") == 0);
+    CHECK_INT(in.tick_hz, 1000);
+    CHECK_INT(in.n_ctrl, 8);
+    /* Table 3.1: alpha = 0.01 + 0.01 + 0.5 * 0.0625 + 0.5 * (0.25 + 0.0625) */
+    CHECK_NEAR(in.model[0], 0.2075, 1e-15);
+    CHECK_NEAR(in.model[1], 0.0625, 1e-15);
+    CHECK_NEAR(in.model[2], 0.04125, 1e-15);
+    CHECK_NEAR(in.model[3], (0.125 + 0.25) * 9.81, 1e-14);
+    CHECK_NEAR(in.model[4], 0.125 * 9.81, 1e-14);
+    CHECK_NEAR(in.model[6], 0.05, 0.0);
+    CHECK_NEAR(in.tau_max_Nm[1], 2.5, 0.0);
+    CHECK_NEAR(in.err_max_rad, 0.5, 0.0);
+    CHECK_NEAR(in.meas_q_max_rad, 100.0, 0.0);
+    CHECK_NEAR(in.meas_qd_max_rad_s, 100.0, 0.0);
+}
+
+static void write_should_match_render_and_replace_atomically(void)
+{
+    swing_header_input in;
+    char path[512], msg[256], *text;
+    size_t len = 0;
+    sample_input(&in);
+    snprintf(path, sizeof path, "%s/swing_gen_sample.h", tmpdir);
+    CHECK_INT(write_all(path, "/* old header */\n"), 0);
+    CHECK_INT(swing_header_write(path, &in, msg, sizeof msg), SWING_STATUS_OK);
+    text = read_all(path, &len);
+    CHECK(text != NULL && strcmp(text, render_buf) == 0);
+    free(text);
+    CHECK_INT(swing_header_write(path, &in, msg, sizeof msg), SWING_STATUS_OK);
+    text = read_all(path, &len);
+    CHECK(text != NULL && strcmp(text, render_buf) == 0);   /* byte-identical on rerun */
+    free(text);
+    CHECK_INT(count_entries(tmpdir), 1);                     /* no temp file left behind */
+}
+
+static void failed_write_should_leave_old_header_intact(void)
+{
+    static const char *old = "/* old header: must survive */\n";
+    swing_header_input in;
+    struct rlimit saved, lim;
+    char path[512], bad[600], msg[256], *text;
+    size_t len = 0;
+    int rc;
+
+    sample_input(&in);
+    snprintf(path, sizeof path, "%s/swing_gen_sample.h", tmpdir);
+    CHECK_INT(write_all(path, old), 0);
+
+    /* the file system refuses the bytes: RLIMIT_FSIZE makes write() fail with EFBIG */
+    signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &saved);
+    lim = saved;
+    lim.rlim_cur = 512;
+    CHECK_INT(setrlimit(RLIMIT_FSIZE, &lim), 0);
+    rc = swing_header_write(path, &in, msg, sizeof msg);
+    setrlimit(RLIMIT_FSIZE, &saved);
+    CHECK_INT(rc, SWING_STATUS_EIO);
+    CHECK(strstr(msg, "left unchanged") != NULL && strstr(msg, "too large") != NULL);
+    text = read_all(path, &len);
+    CHECK(text != NULL && strcmp(text, old) == 0);
+    free(text);
+    CHECK_INT(count_entries(tmpdir), 1);
+
+    /* no temporary file can be created (root ignores permissions; EMFILE stands in) */
+    getrlimit(RLIMIT_NOFILE, &saved);
+    lim = saved;
+    lim.rlim_cur = 3;
+    CHECK_INT(setrlimit(RLIMIT_NOFILE, &lim), 0);
+    rc = swing_header_write(path, &in, msg, sizeof msg);
+    setrlimit(RLIMIT_NOFILE, &saved);
+    CHECK_INT(rc, SWING_STATUS_EIO);
+    CHECK(strstr(msg, "cannot create a temporary file") != NULL);
+    text = read_all(path, &len);
+    CHECK(text != NULL && strcmp(text, old) == 0);
+    free(text);
+
+    /* the target's folder is not a folder, or does not exist */
+    snprintf(bad, sizeof bad, "%s/x.h", path);
+    CHECK_INT(swing_header_write(bad, &in, msg, sizeof msg), SWING_STATUS_EIO);
+    CHECK(strstr(msg, "Not a directory") != NULL);
+    CHECK_INT(swing_header_write("/nonexistent-dir/x.h", &in, msg, sizeof msg), SWING_STATUS_EIO);
+    CHECK(strstr(msg, "No such file or directory") != NULL);
+
+    /* rename fails after a complete write: the target is a directory */
+    snprintf(bad, sizeof bad, "%s/adir", tmpdir);
+    CHECK_INT(mkdir(bad, 0755), 0);
+    CHECK_INT(swing_header_write(bad, &in, msg, sizeof msg), SWING_STATUS_EIO);
+    CHECK(strstr(msg, "cannot replace") != NULL);
+    CHECK_INT(count_entries(tmpdir), 2);   /* old header + adir, no temp */
+    rmdir(bad);
+
+    /* a value that cannot be stored: nothing is touched */
+    in.K[1][1] = 1e6;
+    CHECK_INT(swing_header_write(path, &in, msg, sizeof msg), SWING_STATUS_ERANGE);
+    text = read_all(path, &len);
+    CHECK(text != NULL && strcmp(text, old) == 0);
+    free(text);
+    CHECK_INT(count_entries(tmpdir), 1);
+}
+
+static int emit(const char *path)
+{
+    swing_header_input in;
+    char msg[256];
+    int rc;
+    sample_input(&in);
+    rc = swing_header_write(path, &in, msg, sizeof msg);
+    printf("%s\n", msg);
+    return rc == SWING_STATUS_OK ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    char path[512];
+    if (argc == 3 && strcmp(argv[1], "--emit") == 0)
+        return emit(argv[2]);
+    strcpy(tmpdir, "/tmp/swing_test_header.XXXXXX");
+    if (!mkdtemp(tmpdir)) {
+        printf("cannot create a temporary directory: %s\n", strerror(errno));
+        return 1;
+    }
+    RUN(fnv_hashes_should_match_reference_vectors);
+    RUN(render_should_be_deterministic_and_measurable);
+    RUN(header_should_be_self_describing);
+    RUN(every_real_should_round_trip_exactly);
+    RUN(unstorable_values_should_be_refused_with_their_name);
+    RUN(input_from_task_should_take_runtime_fields);
+    RUN(write_should_match_render_and_replace_atomically);
+    RUN(failed_write_should_leave_old_header_intact);
+    snprintf(path, sizeof path, "%s/swing_gen_sample.h", tmpdir);
+    remove(path);
+    rmdir(tmpdir);
+    return TEST_SUMMARY();
+}
