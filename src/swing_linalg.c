@@ -73,15 +73,16 @@ int swing_lu_factor(double *A, int n, int *piv)
 void swing_lu_solve(const double *LU, int n, const int *piv, double *b)
 {
     int i, k;
-    for (k = 0; k < n; k++) {
+    /* the factorisation swapped whole rows (L included): permute b first, then L y = P b */
+    for (k = 0; k < n; k++)
         if (piv[k] != k) {
             double t = b[k];
             b[k] = b[piv[k]];
             b[piv[k]] = t;
         }
+    for (k = 0; k < n; k++)
         for (i = k + 1; i < n; i++)
             b[i] -= LU[i * n + k] * b[k];
-    }
     for (i = n - 1; i >= 0; i--) {
         double s = b[i];
         for (k = i + 1; k < n; k++)
