@@ -1,0 +1,142 @@
+/* swing_ctrl.h - the runtime controller: uniform cubic B-spline reference + computed torque + LQR,
+ * one call per control tick (report eq. 1.8 / 2.10 with u = -K e, model eq. A.6).
+ * Conventions: theta1 from the horizontal x axis, theta2 relative to link 1, gravity along -y,
+ * SI units. No malloc, no stdio, no recursion; all memory is the caller's swing_ctrl. */
+#ifndef SWING_CTRL_H
+#define SWING_CTRL_H
+
+#include <stdint.h>
+#include "swing_params.h"
+#include "swing_scalar.h"
+#include "swing_status.h"
+
+/* Largest n_ctrl this build accepts (default: all the parameter format allows). Define it
+ * smaller, identically for every file, to shrink swing_ctrl: each segment costs 18 swing_real. */
+#ifndef SWING_CTRL_MAX_CTRL
+#define SWING_CTRL_MAX_CTRL SWING_PARAMS_MAX_CTRL
+#endif
+#define SWING_CTRL_MAX_SEG (SWING_CTRL_MAX_CTRL - 3)
+#define SWING_CTRL_MAX_TICK_HZ 100000u   /* tick_hz accepted by init: 1..this */
+#define SWING_CTRL_MAX_SEG_TICKS 65535u  /* ticks_per_seg accepted by init: 1..this */
+
+/* Measurement in, one per tick. */
+typedef struct swing_meas {
+    swing_real q_rad[2];    /* joint angles */
+    swing_real qd_rad_s[2]; /* joint velocities */
+} swing_meas;
+
+/* cmd.flags bits (several may be set) */
+#define SWING_CTRL_FLAG_SATURATED 0x1u /* a torque was clipped to +-tau_max_Nm this tick */
+#define SWING_CTRL_FLAG_DONE 0x2u      /* t >= t_f: braking tail or final hold */
+#define SWING_CTRL_FLAG_SAFE 0x4u      /* a latched fault: the safe command was issued */
+#define SWING_CTRL_FLAG_FIXOV 0x8u     /* q16: a fixed-point value saturated this tick */
+
+/* Command out, one per tick. */
+typedef struct swing_cmd {
+    swing_real tau_Nm[2]; /* joint torques, always within +-tau_max_Nm */
+    int32_t status;       /* same as swing_ctrl_step's return value */
+    uint32_t flags;       /* SWING_CTRL_FLAG_* */
+} swing_cmd;
+
+/* diag.faults bits (latched until reset / init) */
+#define SWING_CTRL_FAULT_MEAS_Q 0x1u   /* a q measurement was NaN/inf or |q| > meas_q_max_rad */
+#define SWING_CTRL_FAULT_MEAS_QD 0x2u  /* a qd measurement was NaN/inf or |qd| > meas_qd_max */
+#define SWING_CTRL_FAULT_TRACKING 0x4u /* |q_d - q| > err_max_rad on some joint */
+
+/* Diagnostics: counters and flags, read by the caller whenever it likes. */
+typedef struct swing_ctrl_diag {
+    uint32_t ticks;         /* steps since init/reset (saturates at UINT32_MAX) */
+    uint32_t sat_ticks;     /* steps on which a torque was clipped */
+    uint32_t fixov_count;   /* fixed-point saturation events (q16 only; 0 in float/double) */
+    uint32_t faults;        /* SWING_CTRL_FAULT_* bits */
+    uint32_t fault_tick;    /* diag.ticks value of the step that latched the first fault */
+    swing_real err_peak_rad; /* largest |q_d - q| seen on any joint while tracking */
+} swing_ctrl_diag;
+
+/* One segment's polynomials per joint, in the segment parameter u in [0, 1]:
+ * q = ((q3 u + q2) u + q1) u + q0, qd = (d2 u + d1) u + d0, qdd = e1 u + e0,
+ * with the 1/h and 1/h^2 of eq. 1.21 already folded in. */
+typedef struct swing_ctrl_seg {
+    swing_real q[2][4];  /* joint x [q0 q1 q2 q3], rad */
+    swing_real qd[2][3]; /* joint x [d0 d1 d2], rad/s */
+    swing_real qdd[2][2]; /* joint x [e0 e1], rad/s^2 */
+} swing_ctrl_seg;
+
+/* Derived at init, constant until the next init. */
+typedef struct swing_ctrl_const {
+    const swing_params *p;   /* the parameter set (kept, not copied: must outlive ctl) */
+    uint32_t n_seg;          /* spline segments = n_ctrl - 3; segment n_seg is the braking tail */
+    uint32_t seg_ticks;      /* N = ticks_per_seg */
+    uint32_t tail_ticks;     /* braking tail length T [ticks], 1..SWING_CTRL_MAX_SEG_TICKS */
+    swing_uinv seg_uinv;     /* u = r / N */
+    swing_uinv tail_uinv;    /* u = r / T */
+    swing_real beta2;        /* 2 beta */
+    swing_real hold_q_rad[2]; /* where the tail ends: q(t_f) + qd(t_f) T / 3 */
+    swing_ctrl_seg seg[SWING_CTRL_MAX_SEG + 1]; /* spline segments, then the tail */
+} swing_ctrl_const;
+
+/* Persists across ticks. */
+typedef struct swing_ctrl_state {
+    uint32_t seg;     /* current segment: < n_seg spline, n_seg tail, n_seg + 1 final hold */
+    uint32_t r;       /* tick within the segment, 0 <= r < its length */
+    int32_t latched;  /* 0, SWING_STATUS_EFAULT or SWING_STATUS_ETRACKING */
+    uint32_t magic;   /* set by a successful init */
+} swing_ctrl_state;
+
+typedef struct swing_ctrl {
+    swing_ctrl_const c;
+    swing_ctrl_state s;
+    swing_ctrl_diag d;
+} swing_ctrl;
+
+/* FNV-1a 32 checksum of a parameter set as defined in swing_params.h (for this build's
+ * swing_pval storage). p->traj must hold 2 n_ctrl + 1 values; n_ctrl is not range-checked
+ * here beyond SWING_PARAMS_MAX_CTRL (larger values hash only the first 2*MAX+1). */
+uint32_t swing_params_checksum(const swing_params *p);
+
+/* Validate p and derive everything the tick needs (segment polynomials, braking tail).
+ * Returns SWING_STATUS_OK, or (ctl is then unusable: step returns SWING_STATUS_EINVAL)
+ *   EINVAL    ctl, p or p->traj is NULL
+ *   EFORMAT   p->format != SWING_PARAMS_FORMAT
+ *   ERANGE    n_ctrl outside [SWING_PARAMS_MIN_CTRL, SWING_CTRL_MAX_CTRL], tick_hz outside
+ *             [1, SWING_CTRL_MAX_TICK_HZ], ticks_per_seg outside [1, SWING_CTRL_MAX_SEG_TICKS],
+ *             t_f <= 0 or not ticks_per_seg (n_ctrl-3) / tick_hz, a limit <= 0, a mass matrix
+ *             that is not positive definite, a derived coefficient beyond the q16 range
+ *   ECHECKSUM p->checksum != swing_params_checksum(p)
+ *   ENONFINITE a parameter is NaN or infinite (float/double builds) */
+int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p);
+
+/* Back to the state right after init: clock at tick 0, faults cleared, diagnostics zeroed.
+ * Returns OK, or EINVAL if ctl is NULL or not initialised. */
+int swing_ctrl_reset(swing_ctrl *ctl);
+
+/* One control tick at t = k / tick_hz (k = number of earlier steps), then k advances.
+ *   tau = M(q)(qdd_d + K e) + C(q, qd) qd + B qd + G(q),  e = [q_d - q; qd_d - qd]
+ * (report eq. 2.10, u = -K e; eq. A.6), clipped to +-tau_max_Nm.
+ * Returns (also in cmd->status):
+ *   OK         tracking, no clipping
+ *   SATURATED  tracking, a torque was clipped (diag.sat_ticks counts these ticks)
+ *   DONE       t >= t_f: following the braking tail, then holding (see below)
+ *   EFAULT     latched: a measurement was NaN/inf or beyond meas_q_max_rad / meas_qd_max_rad_s
+ *   ETRACKING  latched: |q_d - q| > err_max_rad on some joint
+ *   EINVAL     NULL argument or ctl not initialised (cmd, if given, gets zero torque)
+ * Errors take precedence over SATURATED, SATURATED over DONE; cmd->flags has every condition.
+ * Safe command while latched ("brake"): if this tick's q is sane, computed torque with
+ * q_d = q, qd_d = 0, qdd_d = 0 (gravity compensation plus LQR velocity damping; qd taken as 0 if
+ * it is not sane); if q is not sane, zero torque. Always clipped. Only reset/init unlatch.
+ * After t_f: a braking tail, qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for
+ * both joints, T = max_j 4 |v_j| M_jj,max / tau_max_j (the deceleration 2|v_j|/T then takes at
+ * most half the torque budget at the largest inertia), so q_d and qd_d are continuous at t_f and
+ * reach rest with zero acceleration; then hold q_d = the tail's end, q(t_f) + v T / 3.
+ * qdd_d steps at t_f from qdd(t_f) to -2 v / T. For a rest-to-rest task v = 0 and this is
+ * "hold the final posture" (qdd_d steps to 0). Whether the hold posture is reachable within
+ * tau_max is the task's business: the command is clipped, the watchdog guards the rest
+ * (docs/runtime.md has the throw task's figures). */
+int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd);
+
+/* The desired state at tick k (t = k / tick_hz) without stepping, for tests and SIL.
+ * Any output may be NULL. Returns OK (k before t_f), DONE (k at/after t_f), EINVAL. */
+int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
+                         swing_real qd_rad_s[2], swing_real qdd_rad_s2[2]);
+
+#endif

@@ -1,0 +1,333 @@
+/* swing_scalar.h - the one switch that picks the runtime's number type (Lua luaconf.h pattern).
+ * Build with -DSWING_SCALAR_DOUBLE (default), -DSWING_SCALAR_FLOAT or -DSWING_SCALAR_Q16.
+ * No other file tests the switch: arithmetic that differs between types lives here. */
+#ifndef SWING_SCALAR_H
+#define SWING_SCALAR_H
+
+#include <stdint.h>
+
+#if !defined(SWING_SCALAR_DOUBLE) && !defined(SWING_SCALAR_FLOAT) && !defined(SWING_SCALAR_Q16)
+#define SWING_SCALAR_DOUBLE 1
+#endif
+
+#if (defined(SWING_SCALAR_DOUBLE) + defined(SWING_SCALAR_FLOAT) + defined(SWING_SCALAR_Q16)) != 1
+#error "define exactly one of SWING_SCALAR_DOUBLE, SWING_SCALAR_FLOAT, SWING_SCALAR_Q16"
+#endif
+
+/* swing_pval: how a generated parameter is stored (const, may live in flash).
+ * SWING_PVAL(x) turns a real literal into that storage at compile time (a constant
+ * expression: no run-time float operation even in the q16 build).
+ * SWING_PVAL_CHECKSUM(d, f, q) picks the generated header's checksum for this storage. */
+#if defined(SWING_SCALAR_DOUBLE)
+typedef double swing_pval;
+#define SWING_PVAL(x) (x)
+#define SWING_PVAL_CHECKSUM(d, f, q) (d)
+#define SWING_SCALAR_NAME "double"
+#elif defined(SWING_SCALAR_FLOAT)
+typedef float swing_pval;
+#define SWING_PVAL(x) ((float)(x))
+#define SWING_PVAL_CHECKSUM(d, f, q) (f)
+#define SWING_SCALAR_NAME "float"
+#else
+/* Q16.16 in int32_t, rounded half away from zero; range +-32767.99998, step 1.5e-5. */
+typedef int32_t swing_pval;
+#define SWING_PVAL(x) ((int32_t)((x) * 65536.0 + ((x) >= 0 ? 0.5 : -0.5)))
+#define SWING_PVAL_CHECKSUM(d, f, q) (q)
+#define SWING_SCALAR_NAME "q16"
+#endif
+
+/* ---- Arithmetic for the runtime -------------------------------------------------------------
+ * swing_real is the runtime's working number: measurements, references, torques. It has the
+ * same representation as swing_pval, so parameters are used as they are stored.
+ * swing_uinv is the per-segment constant that turns a tick-within-segment r into the spline
+ * parameter u = r / N (N ticks per segment), a pure function of the integer r (no drift).
+ *
+ * Every helper takes `uint32_t *ov`: in the q16 build it is incremented once per saturation
+ * (a sum, product or conversion that left the Q16.16 range and was clipped); the float and
+ * double builds never touch it. Helpers marked "init" are not used on the per-tick path.
+ *
+ * Fixed-point formats (q16 build). All signals are Q16.16 in int32_t: angles [rad], angular
+ * velocities [rad/s], accelerations [rad/s^2], torques [N m], gains, model constants and the
+ * spline parameter u in [0, 1] (u = 1 is 65536). Range +-32767.99998 (saturated symmetric at
+ * +-INT32_MAX, so abs and negation never overflow), step 2^-16 = 1.53e-5. sin/cos results are
+ * Q16.16 in [-1, 1]; angles enter them as Q16.16 radians and are turned into a Q0.32 fraction
+ * of a turn (wraps exactly modulo 2 pi). Products go through int64_t: (a*b + 2^15) >> 16,
+ * i.e. rounded to nearest, ties towards +infinity, then saturated. Right shifts of negative
+ * values are arithmetic (gcc, clang and arm-none-eabi-gcc all guarantee it). */
+
+/* Sine and cosine of a Q16.16 angle [rad], results Q16.16. Quarter-wave table of 256 entries
+ * with linear interpolation (runtime/swing_scalar.c). Worst-case error against libm for the
+ * exact value of the Q16.16 input: <= 2.0e-5 (1.3 lsb), measured by tests/rt_scalar.c.
+ * Integer only, declared in every build (the q16 one uses it); any int32_t input is valid (the angle wraps exactly). */
+void swing_q16_sincos(int32_t x_rad, int32_t *s, int32_t *c);
+
+#if defined(SWING_SCALAR_DOUBLE) || defined(SWING_SCALAR_FLOAT)
+
+#if defined(SWING_SCALAR_DOUBLE)
+typedef double swing_real;
+typedef double swing_uinv;
+#define SWING_R_LIT(x) (x)
+#include <math.h>
+/* Host reference build: libm sin/cos (the double runtime is not meant for an MCU). */
+static inline void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
+{
+    *s = sin(x);
+    *c = cos(x);
+}
+#else
+typedef float swing_real;
+typedef float swing_uinv;
+#define SWING_R_LIT(x) ((float)(x))
+/* Single-precision sin and cos without libm (Cody-Waite reduction to [-pi/4, pi/4] by the
+ * quadrant n = round(2x/pi) with pi/2 split in three parts, Cephes sinf/cosf polynomials).
+ * Error <= 2e-7 + |x| * 1e-7 for |x| <= 1000 (tests/rt_scalar.c measures it); the runtime
+ * only passes angles bounded by meas_q_max_rad. */
+static inline void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
+{
+    float fn = x * 0.636619772f;
+    int32_t n = (int32_t)(fn + (fn >= 0.0f ? 0.5f : -0.5f));
+    float nf = (float)n;
+    float r = ((x - nf * 1.5703125f) - nf * 4.837512969970703125e-4f) - nf * 7.549789954891882e-8f;
+    float z = r * r;
+    float sr = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
+    float cr = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f)
+                   * z * z - 0.5f * z + 1.0f;
+    switch ((uint32_t)n & 3u) {
+    case 0: *s = sr; *c = cr; break;
+    case 1: *s = cr; *c = -sr; break;
+    case 2: *s = -sr; *c = -cr; break;
+    default: *s = -cr; *c = sr; break;
+    }
+}
+#endif
+
+#define SWING_R_ZERO SWING_R_LIT(0.0)
+#define SWING_R_ONE SWING_R_LIT(1.0)
+#define SWING_R_FIXED 0 /* 1 in the q16 build: no NaN/inf, saturating arithmetic */
+/* Host/test conversions (double arithmetic: never used by the runtime itself). */
+#define SWING_R_TO_DOUBLE(x) ((double)(x))
+#define SWING_R_FROM_DOUBLE(x) ((swing_real)(x))
+
+static inline swing_real swing_r_add(swing_real a, swing_real b, uint32_t *ov)
+{
+    (void)ov;
+    return a + b;
+}
+static inline swing_real swing_r_sub(swing_real a, swing_real b, uint32_t *ov)
+{
+    (void)ov;
+    return a - b;
+}
+static inline swing_real swing_r_mul(swing_real a, swing_real b, uint32_t *ov)
+{
+    (void)ov;
+    return a * b;
+}
+/* c * u with u in [0, 1] (the spline parameter). */
+static inline swing_real swing_r_mulu(swing_real c, swing_real u, uint32_t *ov)
+{
+    (void)ov;
+    return c * u;
+}
+/* init: a * num / den, den > 0. */
+static inline swing_real swing_r_muldiv(swing_real a, uint32_t num, uint32_t den, uint32_t *ov)
+{
+    (void)ov;
+    return a * (swing_real)num / (swing_real)den;
+}
+/* init: a / b, b > 0. */
+static inline swing_real swing_r_div(swing_real a, swing_real b, uint32_t *ov)
+{
+    (void)ov;
+    return a / b;
+}
+/* init: smallest integer >= a (a >= 0), clipped to [0, lim]. */
+static inline uint32_t swing_r_ceil_u32(swing_real a, uint32_t lim)
+{
+    uint32_t n;
+    if (!(a >= SWING_R_ZERO))
+        return 0;
+    if (a >= (swing_real)lim)
+        return lim;
+    n = (uint32_t)a;
+    return ((swing_real)n < a) ? n + 1u : n;
+}
+static inline swing_real swing_r_abs(swing_real a)
+{
+    return a < SWING_R_ZERO ? -a : a;
+}
+/* 0 for NaN and +-infinity (no libm: inf - inf and NaN - NaN are NaN). */
+static inline int swing_r_isfinite(swing_real a)
+{
+    swing_real z = a - a;
+    return z == z;
+}
+static inline swing_uinv swing_uinv_make(uint32_t n_ticks)
+{
+    return SWING_R_ONE / (swing_real)n_ticks;
+}
+/* u = r / N for 0 <= r <= N. */
+static inline swing_real swing_u_at(uint32_t r, swing_uinv inv)
+{
+    return (swing_real)r * inv;
+}
+
+#else /* SWING_SCALAR_Q16 */
+
+typedef int32_t swing_real;
+typedef uint32_t swing_uinv; /* ceil(2^32 / N), N <= 65535: r * inv < 2^32 for r < N */
+#define SWING_R_LIT(x) SWING_PVAL(x)
+#define SWING_R_ZERO ((int32_t)0)
+#define SWING_R_ONE ((int32_t)65536)
+#define SWING_Q16_MAX INT32_MAX
+#define SWING_R_FIXED 1
+/* Host/test conversions (double arithmetic: never used by the runtime itself). */
+#define SWING_R_TO_DOUBLE(x) ((double)(x) / 65536.0)
+#define SWING_R_FROM_DOUBLE(x) SWING_PVAL(x)
+
+
+static inline int32_t swing_q16_sat64(int64_t x, uint32_t *ov)
+{
+    if (x > (int64_t)SWING_Q16_MAX) {
+        ++*ov;
+        return SWING_Q16_MAX;
+    }
+    if (x < -(int64_t)SWING_Q16_MAX) {
+        ++*ov;
+        return -SWING_Q16_MAX;
+    }
+    return (int32_t)x;
+}
+static inline void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
+{
+    swing_q16_sincos(x, s, c);
+}
+/* Saturating sum: 32-bit add, overflow detected from the signs (cheap on a Cortex-M0). */
+static inline swing_real swing_r_add(swing_real a, swing_real b, uint32_t *ov)
+{
+    uint32_t s = (uint32_t)a + (uint32_t)b;
+    if ((int32_t)(((uint32_t)a ^ s) & ((uint32_t)b ^ s)) < 0) {
+        ++*ov;
+        return a < 0 ? -SWING_Q16_MAX : SWING_Q16_MAX;
+    }
+    if (s == 0x80000000u) { /* INT32_MIN: clip to the symmetric range */
+        ++*ov;
+        return -SWING_Q16_MAX;
+    }
+    return (int32_t)s;
+}
+static inline swing_real swing_r_sub(swing_real a, swing_real b, uint32_t *ov)
+{
+    uint32_t s = (uint32_t)a - (uint32_t)b;
+    if ((int32_t)(((uint32_t)a ^ (uint32_t)b) & ((uint32_t)a ^ s)) < 0) {
+        ++*ov;
+        return a < 0 ? -SWING_Q16_MAX : SWING_Q16_MAX;
+    }
+    if (s == 0x80000000u) {
+        ++*ov;
+        return -SWING_Q16_MAX;
+    }
+    return (int32_t)s;
+}
+/* Q16.16 x Q16.16 -> Q16.16: (a*b + 2^15) >> 16 in int64_t, saturated. */
+static inline swing_real swing_r_mul(swing_real a, swing_real b, uint32_t *ov)
+{
+    return swing_q16_sat64(((int64_t)a * b + 0x8000) >> 16, ov);
+}
+/* c * u for u in [0, 65536] (the spline parameter, Q16.16 in [0, 1]). |c*u| <= |c| so it never
+ * saturates; bit-identical to swing_r_mul but done as two 32-bit products, c = ch 2^16 + cl:
+ * (c u + 2^15) >> 16 = ch u + ((cl u + 2^15) >> 16), ch u fits int32, cl u + 2^15 fits uint32. */
+static inline swing_real swing_r_mulu(swing_real c, swing_real u, uint32_t *ov)
+{
+    int32_t ch = c >> 16;
+    uint32_t cl = (uint32_t)c & 0xFFFFu;
+    (void)ov;
+    return (int32_t)(ch * u + (int32_t)((cl * (uint32_t)u + 0x8000u) >> 16));
+}
+/* init: a * num / den rounded to nearest (ties away from zero), saturated; den > 0,
+ * num < 2^31. */
+static inline swing_real swing_r_muldiv(swing_real a, uint32_t num, uint32_t den, uint32_t *ov)
+{
+    int64_t p = (int64_t)a * (int64_t)num;
+    int64_t h = (int64_t)(den / 2u);
+    p = p >= 0 ? (p + h) / (int64_t)den : -((-p + h) / (int64_t)den);
+    return swing_q16_sat64(p, ov);
+}
+/* init: a / b rounded to nearest, b > 0, saturated. */
+static inline swing_real swing_r_div(swing_real a, swing_real b, uint32_t *ov)
+{
+    int64_t p = (int64_t)a * 65536;
+    int64_t h = (int64_t)b / 2;
+    p = p >= 0 ? (p + h) / b : -((-p + h) / b);
+    return swing_q16_sat64(p, ov);
+}
+/* init: smallest integer >= a (a >= 0), clipped to [0, lim]. */
+static inline uint32_t swing_r_ceil_u32(swing_real a, uint32_t lim)
+{
+    uint32_t n;
+    if (a <= 0)
+        return 0;
+    n = ((uint32_t)a + 0xFFFFu) >> 16;
+    return n > lim ? lim : n;
+}
+static inline swing_real swing_r_abs(swing_real a)
+{
+    if (a == INT32_MIN)
+        return SWING_Q16_MAX;
+    return a < 0 ? -a : a;
+}
+static inline int swing_r_isfinite(swing_real a)
+{
+    (void)a;
+    return 1;
+}
+static inline swing_uinv swing_uinv_make(uint32_t n_ticks)
+{
+    if (n_ticks <= 1u)
+        return 0xFFFFFFFFu; /* r is always 0 */
+    return (uint32_t)((0xFFFFFFFFu / n_ticks) + 1u);
+}
+/* u = r / N in Q16.16, within 1 lsb of exact, for 0 <= r <= N <= 65535 (r = N gives 65536). */
+static inline swing_real swing_u_at(uint32_t r, swing_uinv inv)
+{
+    uint32_t x = r * inv;
+    if (inv != 0xFFFFFFFFu && x < r) /* r == N: the product wrapped past 2^32 */
+        return SWING_R_ONE;
+    return (int32_t)((x >> 16) + ((x >> 15) & 1u));
+}
+
+#endif
+
+/* FNV-1a 32-bit over the little-endian storage bits of one parameter (swing_params.h). */
+static inline uint32_t swing_fnv1a_u32(uint32_t h, uint32_t v)
+{
+    int i;
+    for (i = 0; i < 4; ++i) {
+        h ^= (v >> (8 * i)) & 0xFFu;
+        h *= 16777619u;
+    }
+    return h;
+}
+static inline uint32_t swing_pval_fnv1a(uint32_t h, swing_pval v)
+{
+#if defined(SWING_SCALAR_DOUBLE)
+    union {
+        double d;
+        uint64_t u;
+    } b;
+    b.d = v;
+    h = swing_fnv1a_u32(h, (uint32_t)b.u);
+    return swing_fnv1a_u32(h, (uint32_t)(b.u >> 32));
+#elif defined(SWING_SCALAR_FLOAT)
+    union {
+        float f;
+        uint32_t u;
+    } b;
+    b.f = v;
+    return swing_fnv1a_u32(h, b.u);
+#else
+    return swing_fnv1a_u32(h, (uint32_t)v);
+#endif
+}
+
+#endif

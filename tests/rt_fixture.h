@@ -1,0 +1,116 @@
+/* rt_fixture.h - parameter sets for the runtime tests (tests/rt_*.c): built from double values
+ * for whatever scalar type the test is compiled with, checksum filled in. */
+#ifndef RT_FIXTURE_H
+#define RT_FIXTURE_H
+
+#include <math.h>
+#include <string.h>
+#include "swing_ctrl.h"
+#include "swing_model.h"
+#include "swing_spline.h"
+
+#define RT_PI 3.14159265358979323846
+
+typedef struct rt_fixture {
+    swing_params p;
+    swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
+    double traj_d[2 * SWING_PARAMS_MAX_CTRL + 1]; /* the stored values, read back as double */
+    swing_model mdl;                              /* the double model the params encode */
+} rt_fixture;
+
+static swing_pval rt_pval(double x)
+{
+    return SWING_R_FROM_DOUBLE(x);
+}
+
+/* Re-read the stored values as double and refresh the checksum. */
+static void rt_fixture_seal(rt_fixture *f)
+{
+    uint32_t i;
+    for (i = 0; i < 2u * f->p.n_ctrl + 1u && i < 2u * SWING_PARAMS_MAX_CTRL + 1u; ++i)
+        f->traj_d[i] = SWING_R_TO_DOUBLE(f->traj[i]);
+    f->p.checksum = swing_params_checksum(&f->p);
+}
+
+/* Joint trajectories: the cubic polynomial meeting bc1/bc2 ({theta0, omega0, thetaf, omegaf}),
+ * as control points (swing_spline_fit_cubic), plus a wiggle of `wig` rad on the free points so
+ * the spline is not a single polynomial. Table 3.1 model with damping b1 = b2 = 0.1.
+ * K: Kp = 400, Kd = 40 per joint (the task files' default LQR weights give these). */
+static void rt_fixture_make(rt_fixture *f, uint32_t n_ctrl, uint32_t tick_hz, uint32_t seg_ticks,
+                            const double bc1[4], const double bc2[4], double wig, double tau_max)
+{
+    double tf = (double)seg_ticks * (double)(n_ctrl - 3u) / (double)tick_hz;
+    double pts[SWING_PARAMS_MAX_CTRL];
+    swing_model_consts mc;
+    uint32_t i;
+    memset(f, 0, sizeof(*f));
+    swing_model_default(&f->mdl);
+    f->mdl.b_Nms[0] = 0.1;
+    f->mdl.b_Nms[1] = 0.1;
+    swing_model_consts_get(&f->mdl, &mc);
+    for (i = 0; i < 2u; ++i) {
+        /* free points p_2..p_{m-2} of the cubic fit plus a wiggle, then re-expanded so the
+         * boundary states stay exact (eq. 2.5-2.8) */
+        double fr[SWING_PARAMS_MAX_CTRL];
+        uint32_t k;
+        swing_spline_fit_cubic((int)n_ctrl, tf, i ? bc2 : bc1, pts);
+        for (k = 0; k + 4u < n_ctrl; ++k)
+            fr[k] = pts[k + 2u] + wig * (i ? cos(1.3 * k) : sin(1.7 * k + 0.4));
+        swing_spline_expand((int)n_ctrl, tf, i ? bc2 : bc1, fr, pts);
+        for (k = 0; k < n_ctrl; ++k)
+            f->traj[i * n_ctrl + k] = rt_pval(pts[k]);
+    }
+    f->traj[2 * n_ctrl] = rt_pval(tf);
+    f->p.format = SWING_PARAMS_FORMAT;
+    f->p.n_ctrl = n_ctrl;
+    f->p.tick_hz = tick_hz;
+    f->p.ticks_per_seg = seg_ticks;
+    f->p.traj = f->traj;
+    f->p.model[0] = rt_pval(mc.alpha);
+    f->p.model[1] = rt_pval(mc.beta);
+    f->p.model[2] = rt_pval(mc.delta);
+    f->p.model[3] = rt_pval(mc.g1);
+    f->p.model[4] = rt_pval(mc.g2);
+    f->p.model[5] = rt_pval(f->mdl.b_Nms[0]);
+    f->p.model[6] = rt_pval(f->mdl.b_Nms[1]);
+    f->p.K[0][0] = rt_pval(400.0);
+    f->p.K[0][2] = rt_pval(40.0);
+    f->p.K[1][1] = rt_pval(400.0);
+    f->p.K[1][3] = rt_pval(40.0);
+    f->p.tau_max_Nm[0] = rt_pval(tau_max);
+    f->p.tau_max_Nm[1] = rt_pval(tau_max);
+    f->p.err_max_rad = rt_pval(0.5);
+    f->p.meas_q_max_rad = rt_pval(4.0 * RT_PI);
+    f->p.meas_qd_max_rad_s = rt_pval(50.0);
+    rt_fixture_seal(f);
+}
+
+/* shoulder-like: joint 1 0 -> pi/2, joint 2 0 -> 0.3, rest to rest, 8 points, 1 kHz, t_f = 1 s. */
+static void rt_fixture_shoulder(rt_fixture *f, double tau_max)
+{
+    static const double bc1[4] = {0.0, 0.0, RT_PI / 2, 0.0};
+    static const double bc2[4] = {0.0, 0.0, 0.3, 0.0};
+    rt_fixture_make(f, 8, 1000, 200, bc1, bc2, 0.05, tau_max);
+}
+
+/* throw (report 3.3): q0 = [3pi/4, 0], qf = [3pi/8, -pi/8], qdf = [-3, -6], t_f = 0.625 s. */
+static void rt_fixture_throw(rt_fixture *f, double tau_max)
+{
+    static const double bc1[4] = {3 * RT_PI / 4, 0.0, 3 * RT_PI / 8, -3.0};
+    static const double bc2[4] = {0.0, 0.0, -RT_PI / 8, -6.0};
+    rt_fixture_make(f, 8, 1000, 125, bc1, bc2, 0.0, tau_max);
+}
+
+/* The double reference state at tick k from the stored control points. */
+static void rt_ref_double(const rt_fixture *f, uint32_t k, double q[2], double qd[2],
+                          double qdd[2])
+{
+    uint32_t n = f->p.n_ctrl;
+    double tf = (double)f->p.ticks_per_seg * (double)(n - 3u) / (double)f->p.tick_hz;
+    double t = (double)k / (double)f->p.tick_hz;
+    int j;
+    for (j = 0; j < 2; ++j)
+        swing_spline_eval((int)n, f->traj_d + (uint32_t)j * n, tf, t, &q[j], &qd[j], &qdd[j]);
+}
+
+#endif
