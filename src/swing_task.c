@@ -755,6 +755,10 @@ int swing_task_parse(const char *text, size_t len, const char *fname, swing_task
                     (unsigned long)len, TASK_MAX_FILE);
     if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
         pos = 3;   /* a UTF-8 byte-order mark some editors write */
+    if (len >= 2 && (memcmp(text, "\xFF\xFE", 2) == 0 || memcmp(text, "\xFE\xFF", 2) == 0))
+        return fail(err, 1, NULL, 0, "file is UTF-16 encoded (byte-order mark 0x%02X 0x%02X): "
+                    "save it as plain ASCII or UTF-8 text", (unsigned char)text[0],
+                    (unsigned char)text[1]);
     if (pos >= len)
         return fail(err, 0, NULL, 0, "file is empty: expected 'key = value' lines with at least "
                     "q0, qf and n_ctrl");

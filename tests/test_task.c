@@ -323,6 +323,7 @@ static void binary_and_oversized_input_should_be_rejected(void)
     expect_error(bin, sizeof bin - 1, 1, "", "control byte 0x7F at column 1", __LINE__);
     expect_error(ctl, sizeof ctl - 1, 2, "m1", "control byte 0x1B at column 7", __LINE__);
     expect_error(utf, sizeof utf - 1, 1, "m1", "non-ASCII byte 0xC2 at column 8", __LINE__);
+    expect_error("\xFF\xFEq\0", 4, 1, "", "file is UTF-16 encoded", __LINE__);
     expect_error("m1 = 1\rm2 = 1\n", 14, 1, "m1", "control byte 0x0D", __LINE__);
     big = malloc(2 * 1024 * 1024);
     if (!big) {

@@ -1,0 +1,50 @@
+# mk/input.mk - task-file parser, generated-header writer, bad-input suite and fuzzing.
+# header-compile-test and bad-input-test run in "make test" (TEST_EXTRA); "make fuzz" does not
+# (CI runs it: make fuzz FUZZ_SECONDS=60).
+
+.PHONY: header-compile-test bad-input-test fuzz
+
+# ---- generated header compiles under every scalar type and checks its own checksum ---------
+HDRCHK := $(B)/hdrcheck
+header-compile-test: $(B)/tests/test_header
+	@mkdir -p $(HDRCHK)
+	@./$(B)/tests/test_header --emit $(HDRCHK)/swing_gen_sample.h
+	@set -e; ccs="$(CC)"; \
+	if [ "$(CC)" != clang ] && command -v clang >/dev/null 2>&1; then ccs="$$ccs clang"; fi; \
+	for cc in $$ccs; do for s in double float q16; do \
+	    case $$s in double) d=-DSWING_SCALAR_DOUBLE;; float) d=-DSWING_SCALAR_FLOAT;; \
+	                q16) d=-DSWING_SCALAR_Q16;; esac; \
+	    exe=$(HDRCHK)/check_$$(basename $$cc)_$$s; \
+	    $$cc $(WARN) -O2 $$d -Iinclude -I$(HDRCHK) tests/header_check.c -o $$exe; \
+	    printf '%-6s ' $$(basename $$cc); ./$$exe $(HDRCHK)/swing_gen_sample.h; \
+	done; done
+
+# ---- bad task files through the CLI (or the stand-in driver until build/swingopt exists) -------
+BAD_DRIVER := $(B)/tests/bad_input_driver
+$(BAD_DRIVER): tests/bad_input_driver.c $(LIBSWING)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALLCFLAGS) -o $@ $< $(LIBSWING) $(LDLIBS)
+
+bad-input-test: $(BAD_DRIVER)
+	@SWINGOPT="$(if $(wildcard $(TOOL)),$(TOOL),$(BAD_DRIVER))" sh tests/test_bad_input.sh
+
+# ---- libFuzzer over swing_task_parse ------------------------------------------------------------
+FUZZ_SECONDS ?= 60
+FUZZ_CC ?= clang
+FUZZ_BIN := $(B)/fuzz/fuzz_task
+FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+              -Iinclude -D_POSIX_C_SOURCE=200809L
+fuzz:
+	@mkdir -p $(B)/fuzz $(B)/fuzz/corpus
+	@if ! $(FUZZ_CC) $(FUZZ_FLAGS) -o $(FUZZ_BIN) fuzz/fuzz_task.c src/swing_task.c \
+	        src/swing_model.c -lm 2>$(B)/fuzz/build.log; then \
+	    echo "skipped: clang with libFuzzer not available ($(FUZZ_CC) -fsanitize=fuzzer failed;" \
+	         "apt-get install clang libclang-rt-14-dev; see $(B)/fuzz/build.log)"; \
+	else \
+	    echo "fuzzing swing_task_parse for $(FUZZ_SECONDS) s (corpus fuzz/corpus, new inputs in $(B)/fuzz/corpus)"; \
+	    $(FUZZ_BIN) -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+	        -dict=fuzz/task.dict -artifact_prefix=$(B)/fuzz/ -print_final_stats=1 \
+	        $(B)/fuzz/corpus fuzz/corpus; \
+	fi
+
+TEST_EXTRA += header-compile-test bad-input-test
