@@ -1,0 +1,539 @@
+/* swing_opt.c - multi-start driver, continuation, t_f snapping, torque-limit verification and
+ * grid refinement, cubic baseline. Deterministic: start k depends only on (seed, k), results are
+ * reduced in start order, so the thread count never changes the answer. */
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "swing_opt.h"
+#include "swing_status.h"
+#ifdef SWING_HAVE_IPOPT
+#include "swing_ipopt.h"
+#endif
+
+#define MAX_THREADS 16
+#define MAX_STARTS 100000
+
+int swing_opt_have_ipopt(void)
+{
+#ifdef SWING_HAVE_IPOPT
+    return 1;
+#else
+    return 0;
+#endif
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void swing_opt_defaults(const swing_task *task, swing_opt_opts *opts)
+{
+    memset(opts, 0, sizeof(*opts));
+    opts->starts = task->starts > 0 ? task->starts : 64;
+    opts->seed = task->seed;
+    opts->threads = 2;
+    opts->continuation = 1;
+    opts->snap_tf = 1;
+    opts->solver = SWING_OPT_BUILTIN;
+    swing_sqp_defaults(&opts->sqp);
+}
+
+/* ---- baseline --------------------------------------------------------------------------- */
+
+double swing_opt_cubic_effort(const swing_task *task, double tf_s)
+{
+    /* The cubic is a one-segment spline: integrate its inverse dynamics with 24-point
+     * Gauss-Legendre on 8 sub-intervals (converged far below 1e-9 for these smooth curves). */
+    double u[24], w[24], J = 0.0, bc[2][4];
+    int j, k, sub;
+    const int nsub = 8;
+    swing_gauss_legendre(24, u, w);
+    for (j = 0; j < 2; j++) {
+        bc[j][0] = task->q0[j];
+        bc[j][1] = task->q0[2 + j];
+        bc[j][2] = task->qf[j];
+        bc[j][3] = task->qf[2 + j];
+    }
+    for (sub = 0; sub < nsub; sub++)
+        for (k = 0; k < 24; k++) {
+            double t = tf_s * (sub + u[k]) / nsub, q[2], qd[2], qdd[2], tau[2];
+            for (j = 0; j < 2; j++)
+                swing_cubic_eval(tf_s, bc[j], t, q + j, qd + j, qdd + j);
+            swing_model_inverse(&task->model, q, qd, qdd, tau);
+            J += 0.5 * w[k] * tf_s / nsub * (tau[0] * tau[0] + tau[1] * tau[1]);
+        }
+    return J;
+}
+
+void swing_opt_baseline(const swing_task *task, double *J_best, double *tf_best_s)
+{
+    const int nscan = 200;
+    double lo = log(task->tf_min_s), hi = log(task->tf_max_s), best = HUGE_VAL, tbest = 0.0;
+    double a, b, c, d, fc, fd;
+    int i, ib = 0;
+    for (i = 0; i <= nscan; i++) {
+        double t = exp(lo + (hi - lo) * i / nscan), J = swing_opt_cubic_effort(task, t);
+        if (J < best) {
+            best = J;
+            tbest = t;
+            ib = i;
+        }
+    }
+    /* golden section on log t_f around the best scan point */
+    a = lo + (hi - lo) * (ib > 0 ? ib - 1 : 0) / nscan;
+    b = lo + (hi - lo) * (ib < nscan ? ib + 1 : nscan) / nscan;
+    c = b - 0.6180339887498949 * (b - a);
+    d = a + 0.6180339887498949 * (b - a);
+    fc = swing_opt_cubic_effort(task, exp(c));
+    fd = swing_opt_cubic_effort(task, exp(d));
+    for (i = 0; i < 80 && b - a > 1e-12; i++) {
+        if (fc < fd) {
+            b = d; d = c; fd = fc;
+            c = b - 0.6180339887498949 * (b - a);
+            fc = swing_opt_cubic_effort(task, exp(c));
+        } else {
+            a = c; c = d; fc = fd;
+            d = a + 0.6180339887498949 * (b - a);
+            fd = swing_opt_cubic_effort(task, exp(d));
+        }
+    }
+    if (fc < best) {
+        best = fc;
+        tbest = exp(c);
+    }
+    *J_best = best;
+    *tf_best_s = tbest;
+}
+
+/* ---- starts ----------------------------------------------------------------------------- */
+
+static uint64_t splitmix64(uint64_t *s)
+{
+    uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+static double uniform01(uint64_t *s)
+{
+    return (double)(splitmix64(s) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+void swing_opt_start_point(const swing_problem *pb, const swing_task *task, unsigned long seed,
+                           int k, double *x)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf = task->tf_guess_s;
+    uint64_t s = (uint64_t)seed * 0x2545F4914F6CDD1Dull + (uint64_t)(unsigned)k;
+    int j, f;
+    if (!pb->tf_free)
+        tf = pb->tf_fixed_s;
+    else if (k > 0) {
+        /* log-uniform t_f over [tf_guess/3, 3 tf_guess] within the bounds */
+        double lo = task->tf_guess_s / 3.0, hi = task->tf_guess_s * 3.0;
+        if (lo < task->tf_min_s)
+            lo = task->tf_min_s;
+        if (hi > task->tf_max_s)
+            hi = task->tf_max_s;
+        tf = exp(log(lo) + (log(hi) - log(lo)) * uniform01(&s));
+    }
+    for (j = 0; j < 2; j++)
+        swing_spline_fit_cubic(pb->n_ctrl, tf, pb->bc[j], P[j]);
+    if (k > 0) {
+        /* perturb the free points: amplitude cycles through 0.5, 1, 2 rad so both gentle and
+         * wide swings are sampled */
+        const double amp = 0.5 * (double)(1 << (k % 3));
+        for (j = 0; j < 2; j++)
+            for (f = 2; f <= pb->n_ctrl - 3; f++)
+                P[j][f] += amp * (2.0 * uniform01(&s) - 1.0);
+    }
+    swing_problem_pack(pb, P, tf, x);
+}
+
+/* ---- workspace ------------------------------------------------------------------------------ */
+
+typedef struct start_rec {
+    double x[SWING_PROBLEM_MAX_NX];
+    swing_sqp_result r;
+    double t_s;
+} start_rec;
+
+typedef struct opt_mem {
+    swing_problem *pb;
+    start_rec *rec;           /* starts + extra seeds */
+    char *sqpw[MAX_THREADS];
+    size_t sqpw_bytes;
+} opt_mem;
+
+static int nthreads(const swing_opt_opts *o)
+{
+    int t = o->threads < 1 ? 1 : o->threads;
+    return t > MAX_THREADS ? MAX_THREADS : t;
+}
+
+static size_t sqp_bytes_max(const swing_task *task)
+{
+    static swing_problem pb; /* large; only its sizes are used */
+    static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+    size_t b;
+    pthread_mutex_lock(&lock);
+    if (swing_problem_init(&pb, task, 0) != SWING_STATUS_OK) {
+        pthread_mutex_unlock(&lock);
+        return 0;
+    }
+    pb.npts += SWING_OPT_EXTRA_PTS;
+    if (pb.npts > SWING_PROBLEM_MAX_PTS)
+        pb.npts = SWING_PROBLEM_MAX_PTS;
+    b = swing_sqp_memsize(&pb);
+    pthread_mutex_unlock(&lock);
+    return (b + 63) / 64 * 64;
+}
+
+#define NSEEDS 8 /* continuation seeds at most */
+
+size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts)
+{
+    const size_t pbb = (sizeof(swing_problem) + 63) / 64 * 64;
+    const size_t recb = (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS) + 63) / 64 * 64;
+    return pbb + recb + (size_t)nthreads(opts) * sqp_bytes_max(task);
+}
+
+static void carve(const swing_task *task, const swing_opt_opts *opts, void *work, opt_mem *m)
+{
+    char *p = (char *)work;
+    int t;
+    m->pb = (swing_problem *)p;
+    p += (sizeof(swing_problem) + 63) / 64 * 64;
+    m->rec = (start_rec *)p;
+    p += (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS) + 63) / 64 * 64;
+    m->sqpw_bytes = sqp_bytes_max(task);
+    for (t = 0; t < nthreads(opts); t++) {
+        m->sqpw[t] = p;
+        p += m->sqpw_bytes;
+    }
+}
+
+static int run_solver(const swing_problem *pb, double *x, const swing_opt_opts *o,
+                      swing_sqp_result *r, void *w)
+{
+#ifdef SWING_HAVE_IPOPT
+    if (o->solver == SWING_OPT_IPOPT)
+        return swing_ipopt_solve(pb, x, &o->sqp, r);
+#endif
+    return swing_sqp_solve(pb, x, &o->sqp, r, w);
+}
+
+/* ---- the multi-start ---------------------------------------------------------------------- */
+
+typedef struct ms_job {
+    const swing_problem *pb;
+    const swing_task *task;
+    const swing_opt_opts *opts;
+    opt_mem *mem;
+    int nrec, tid, nthr;
+    pthread_mutex_t *lock;
+    int *done;
+} ms_job;
+
+static void *ms_worker(void *arg)
+{
+    ms_job *jb = (ms_job *)arg;
+    int k;
+    for (k = jb->tid; k < jb->nrec; k += jb->nthr) {
+        start_rec *rc = &jb->mem->rec[k];
+        double t0 = now_s();
+        run_solver(jb->pb, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
+        rc->t_s = now_s() - t0;
+        if (jb->opts->progress) {
+            pthread_mutex_lock(jb->lock);
+            (*jb->done)++;
+            jb->opts->progress(jb->opts->progress_ctx, *jb->done, jb->nrec);
+            pthread_mutex_unlock(jb->lock);
+        }
+    }
+    return 0;
+}
+
+static int rec_ok(const start_rec *r)
+{
+    return r->r.status == SWING_SQP_CONVERGED && isfinite(r->r.f);
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Runs records [0, nrec) (x already holds the start), returns the index of the best. */
+static int multistart(const swing_problem *pb, const swing_task *task, const swing_opt_opts *o,
+                      opt_mem *m, int nrec, swing_opt_stats *st)
+{
+    pthread_t th[MAX_THREADS];
+    ms_job jobs[MAX_THREADS];
+    pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+    double Js[MAX_STARTS > 4096 ? 4096 : MAX_STARTS], ts[4096];
+    int T = nthreads(o), t, k, best = -1, done = 0, nJ = 0, nt = 0;
+    if (T > nrec)
+        T = nrec;
+    for (t = 0; t < T; t++) {
+        jobs[t].pb = pb;
+        jobs[t].task = task;
+        jobs[t].opts = o;
+        jobs[t].mem = m;
+        jobs[t].nrec = nrec;
+        jobs[t].tid = t;
+        jobs[t].nthr = T;
+        jobs[t].lock = &lock;
+        jobs[t].done = &done;
+    }
+    if (T == 1)
+        ms_worker(&jobs[0]);
+    else {
+        int started = 0;
+        for (t = 0; t < T; t++) {
+            if (pthread_create(&th[t], 0, ms_worker, &jobs[t]) != 0)
+                break;
+            started++;
+        }
+        for (t = 0; t < started; t++)
+            pthread_join(th[t], 0);
+        /* a thread that could not start: run its share here (same results) */
+        for (t = started; t < T; t++)
+            ms_worker(&jobs[t]);
+    }
+    /* reduce in index order: ties keep the lower index, so thread count never matters */
+    for (k = 0; k < nrec; k++) {
+        const start_rec *r = &m->rec[k];
+        if (nt < 4096)
+            ts[nt++] = r->t_s;
+        if (rec_ok(r)) {
+            if (nJ < 4096)
+                Js[nJ++] = r->r.effort;
+            if (best < 0 || r->r.f < m->rec[best].r.f)
+                best = k;
+        }
+    }
+    if (best < 0) /* nothing converged: least violation, then objective */
+        for (k = 0; k < nrec; k++) {
+            const start_rec *r = &m->rec[k];
+            if (best < 0 || r->r.viol < m->rec[best].r.viol
+                || (r->r.viol == m->rec[best].r.viol && r->r.f < m->rec[best].r.f))
+                best = k;
+        }
+    memset(st, 0, sizeof(*st));
+    st->starts = nrec;
+    st->n_converged = nJ;
+    if (nJ > 0) {
+        qsort(Js, (size_t)nJ, sizeof(double), cmp_double);
+        st->J_best = Js[0];
+        st->J_median = Js[nJ / 2];
+        st->J_worst = Js[nJ - 1];
+        for (k = 0; k < nJ; k++)
+            if (Js[k] <= 1.01 * Js[0])
+                st->n_within_1pct++;
+    }
+    if (nt > 0) {
+        qsort(ts, (size_t)nt, sizeof(double), cmp_double);
+        st->t_start_median_s = ts[nt / 2];
+    }
+    return best;
+}
+
+/* ---- verification and refinement ------------------------------------------------------------ */
+
+/* Add grid points where the torque bound is violated: per segment, the worst dense-grid or tick
+ * point. Returns the number added. */
+static int refine_grid(swing_problem *pb, const double *x, int tick_hz)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf, worst[SWING_SPLINE_MAX_CTRL], wu[SWING_SPLINE_MAX_CTRL];
+    int s, k, added = 0, i;
+    tf = swing_problem_expand(pb, x, P);
+    for (s = 0; s < pb->nseg; s++) {
+        worst[s] = 0.0;
+        wu[s] = -1.0;
+    }
+    for (s = 0; s < pb->nseg; s++)
+        for (k = 0; k <= SWING_OPT_VERIFY_PER_SEG; k++) {
+            double z[6], tau[2], u = (double)k / SWING_OPT_VERIFY_PER_SEG;
+            swing_problem_state(pb, x, (s + u) * tf / pb->nseg, z, tau);
+            for (i = 0; i < 2; i++) {
+                const double v = fabs(tau[i]) - (pb->tau_max_Nm[i] - pb->tau_shrink_Nm);
+                if (v > worst[s]) {
+                    worst[s] = v;
+                    wu[s] = u;
+                }
+            }
+        }
+    if (tick_hz > 0) {
+        const long nt = (long)floor(tf * tick_hz + 1e-9);
+        long t;
+        for (t = 0; t <= nt; t++) {
+            double z[6], tau[2], u;
+            swing_spline_locate(pb->n_ctrl, tf, (double)t / tick_hz, &s, &u);
+            swing_problem_state(pb, x, (double)t / tick_hz, z, tau);
+            for (i = 0; i < 2; i++) {
+                const double v = fabs(tau[i]) - (pb->tau_max_Nm[i] - pb->tau_shrink_Nm);
+                if (v > worst[s]) {
+                    worst[s] = v;
+                    wu[s] = u;
+                }
+            }
+        }
+    }
+    for (s = 0; s < pb->nseg && pb->npts < SWING_PROBLEM_MAX_PTS; s++)
+        if (wu[s] >= 0.0 && worst[s] > 1e-12) {
+            pb->pt_seg[pb->npts] = s;
+            pb->pt_u[pb->npts] = wu[s];
+            pb->npts++;
+            added++;
+        }
+    return added;
+}
+
+static void copy_out(const swing_problem *pb, const double *x, swing_opt_result *res)
+{
+    res->tf_s = swing_problem_expand(pb, x, res->P);
+}
+
+/* Solve one n_ctrl (problem already set up in m->pb, free t_f); extra seeds in seeds[0..ns). */
+static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
+                   double seeds[][SWING_PROBLEM_MAX_NX], int ns, swing_opt_result *res)
+{
+    swing_problem *pb = m->pb;
+    const int nrec = o->starts + ns;
+    int k, best, round;
+    double x[SWING_PROBLEM_MAX_NX];
+    swing_sqp_result last;
+    for (k = 0; k < o->starts; k++)
+        swing_opt_start_point(pb, task, o->seed, k, m->rec[k].x);
+    for (k = 0; k < ns; k++)
+        memcpy(m->rec[o->starts + k].x, seeds[k], sizeof(double) * (size_t)pb->nx);
+    best = multistart(pb, task, o, m, nrec, &res->stats);
+    memcpy(x, m->rec[best].x, sizeof(x));
+    last = m->rec[best].r;
+    res->status = m->rec[best].r.status;
+    res->iters = m->rec[best].r.iters;
+    res->tf_free_s = x[pb->nx - 1];
+    res->tf_at_bound = 0;
+    if (res->tf_free_s <= task->tf_min_s * (1.0 + 1e-6))
+        res->tf_at_bound = -1;
+    if (res->tf_free_s >= task->tf_max_s * (1.0 - 1e-6))
+        res->tf_at_bound = 1;
+    res->ticks_per_seg = 0;
+    if (o->snap_tf) {
+        /* a segment is a whole number of ticks: the runtime's spline clock is then exact */
+        const double per = (double)pb->nseg / task->tick_hz;
+        double N = floor(res->tf_free_s / per + 0.5), P[2][SWING_SPLINE_MAX_CTRL];
+        if (N * per > task->tf_max_s)
+            N = floor(task->tf_max_s / per);
+        if (N * per < task->tf_min_s)
+            N = ceil(task->tf_min_s / per);
+        if (N < 1.0 || N * per > task->tf_max_s || N > 4294967295.0)
+            return SWING_STATUS_EINVAL;
+        res->ticks_per_seg = (uint32_t)N;
+        swing_problem_expand(pb, x, P);
+        swing_problem_fix_tf(pb, N * per);
+        swing_problem_pack(pb, P, N * per, x);
+        run_solver(pb, x, o, &last, m->sqpw[0]);
+        res->status = last.status;
+    }
+    /* hard limits: verify at every tick and densely; refine the grid where violated */
+    res->refine_rounds = 0;
+    if (pb->tau_mode == SWING_TAU_HARD)
+        for (round = 0; round < 6; round++) {
+            swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
+            if (res->verify.tau_margin_Nm >= 0.0 || res->status != SWING_SQP_CONVERGED)
+                break;
+            if (round >= 3 || refine_grid(pb, x, task->tick_hz) == 0) {
+                /* the grid alone did not do it: tighten the bound by what is still missing */
+                pb->tau_shrink_Nm += 1.5 * -res->verify.tau_margin_Nm;
+            }
+            run_solver(pb, x, o, &last, m->sqpw[0]);
+            res->status = last.status;
+            res->refine_rounds++;
+        }
+    res->f = swing_problem_objective(pb, x, 0, 0, &res->J);
+    res->kkt = last.kkt;
+    res->viol = last.viol;
+    swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
+    res->grid_points = pb->npts;
+    res->tau_shrink_Nm = pb->tau_shrink_Nm;
+    copy_out(pb, x, res);
+    return SWING_STATUS_OK;
+}
+
+int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *work,
+                    swing_opt_result *res)
+{
+    opt_mem m;
+    double seeds[NSEEDS][SWING_PROBLEM_MAX_NX];
+    double bestP[NSEEDS][2][SWING_SPLINE_MAX_CTRL], besttf[NSEEDS];
+    int bestn[NSEEDS], nb = 0, ns = 0, k, st, i;
+    const int n = task->n_ctrl;
+    double t0 = now_s();
+    if (!work || opts->starts < 1 || opts->starts > MAX_STARTS || task->tick_hz < 1)
+        return SWING_STATUS_EINVAL;
+#ifndef SWING_HAVE_IPOPT
+    if (opts->solver == SWING_OPT_IPOPT)
+        return SWING_STATUS_EINVAL;
+#endif
+    carve(task, opts, work, &m);
+    memset(res, 0, sizeof(*res));
+    /* continuation: smaller nested splines first ((k-3) divides (n-3)); their optima, refitted
+     * exactly to n points, join the starts, so J(n) <= J(k) whenever they nest */
+    if (opts->continuation)
+        for (k = SWING_SPLINE_MIN_CTRL; k < n && nb < NSEEDS; k++) {
+            swing_opt_result sub;
+            swing_task tk = *task;
+            swing_opt_opts o2 = *opts;
+            if ((n - 3) % (k - 3) != 0)
+                continue;
+            tk.n_ctrl = k;
+            o2.snap_tf = 0;
+            o2.progress = 0;
+            if (swing_problem_init(m.pb, &tk, k) != SWING_STATUS_OK)
+                return SWING_STATUS_EINVAL;
+            ns = 0;
+            for (i = 0; i < nb; i++)
+                if ((k - 3) % (bestn[i] - 3) == 0 && ns < NSEEDS) {
+                    double P[2][SWING_SPLINE_MAX_CTRL];
+                    int j;
+                    for (j = 0; j < 2; j++)
+                        swing_spline_refit(bestn[i], bestP[i][j], k, besttf[i], m.pb->bc[j], P[j]);
+                    swing_problem_pack(m.pb, P, besttf[i], seeds[ns++]);
+                }
+            st = solve_n(&tk, &o2, &m, seeds, ns, &sub);
+            if (st != SWING_STATUS_OK)
+                return st;
+            if (sub.status == SWING_SQP_CONVERGED) {
+                memcpy(bestP[nb], sub.P, sizeof(sub.P));
+                besttf[nb] = sub.tf_s;
+                bestn[nb] = k;
+                nb++;
+            }
+        }
+    if (swing_problem_init(m.pb, task, n) != SWING_STATUS_OK)
+        return SWING_STATUS_EINVAL;
+    ns = 0;
+    for (i = 0; i < nb && ns < NSEEDS; i++) {
+        double P[2][SWING_SPLINE_MAX_CTRL];
+        int j;
+        for (j = 0; j < 2; j++)
+            swing_spline_refit(bestn[i], bestP[i][j], n, besttf[i], m.pb->bc[j], P[j]);
+        swing_problem_pack(m.pb, P, besttf[i], seeds[ns++]);
+    }
+    st = solve_n(task, opts, &m, seeds, ns, res);
+    if (st != SWING_STATUS_OK)
+        return st;
+    res->n_ctrl = n;
+    swing_opt_baseline(task, &res->baseline_J, &res->baseline_tf_s);
+    res->time_s = now_s() - t0;
+    strcpy(res->solver_name, opts->solver == SWING_OPT_IPOPT ? "ipopt" : "builtin");
+    return SWING_STATUS_OK;
+}
