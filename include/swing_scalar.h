@@ -57,7 +57,8 @@ typedef int32_t swing_pval;
 
 /* Sine and cosine of a Q16.16 angle [rad], results Q16.16. Quarter-wave table of 256 entries
  * with linear interpolation (runtime/swing_scalar.c). Worst-case error against libm for the
- * exact value of the Q16.16 input: <= 2.0e-5 (1.3 lsb), measured by tests/rt_scalar.c.
+ * exact value of the Q16.16 input: 1.2 lsb (1.8e-5) + 7e-10 |x|, i.e. 1.2 lsb for any angle the
+ * runtime sees (measured 1.12 lsb over [-4 pi, 4 pi] by tests/rt_scalar.c).
  * Integer only, declared in every build (the q16 one uses it); any int32_t input is valid (the angle wraps exactly). */
 void swing_q16_sincos(int32_t x_rad, int32_t *s, int32_t *c);
 
@@ -287,7 +288,7 @@ static inline swing_uinv swing_uinv_make(uint32_t n_ticks)
         return 0xFFFFFFFFu; /* r is always 0 */
     return (uint32_t)((0xFFFFFFFFu / n_ticks) + 1u);
 }
-/* u = r / N in Q16.16, within 1 lsb of exact, for 0 <= r <= N <= 65535 (r = N gives 65536). */
+/* u = r / N in Q16.16, within 1.5 lsb of exact, for 0 <= r <= N <= 65535 (r = N gives 65536). */
 static inline swing_real swing_u_at(uint32_t r, swing_uinv inv)
 {
     uint32_t x = r * inv;

@@ -1,0 +1,136 @@
+/* rt_scalar.c - tests of the scalar helpers (swing_scalar.h, runtime/swing_scalar.c), built once
+ * per scalar type: sin/cos error bounds against libm, fixed-point saturation, the u clock. */
+#include <stdio.h>
+#include "swing_ctrl.h"
+#include "swing_test.h"
+
+/* Worst-case sin/cos errors, stated in swing_scalar.h:
+ * q16 table: 1.2 lsb of Q16.16 (table rounding 0.5 + interpolation 0.16 + result rounding 0.5)
+ * for the exact value of the Q16.16 input, plus 7e-10 |x| from the rad-to-turn constant;
+ * float polynomial: 2e-7 + 1e-7 |x| (|x| <= 1000); double: libm itself. */
+#define TOL_Q16_TRIG (1.2 / 65536.0)
+
+static void scalar_q16_sincos_should_be_within_bound(void)
+{
+    double worst = 0, worst_x = 0;
+    int64_t x;
+    /* every Q16.16 angle in [-4 pi, 4 pi], then a coarse sweep of the whole int32 range */
+    for (x = -823550; x <= 823550; ++x) {
+        int32_t s, c;
+        double a = (double)x / 65536.0, es, ec;
+        swing_q16_sincos((int32_t)x, &s, &c);
+        es = fabs((double)s / 65536.0 - sin(a));
+        ec = fabs((double)c / 65536.0 - cos(a));
+        if (es > worst || ec > worst) {
+            worst = fmax(es, ec);
+            worst_x = a;
+        }
+    }
+    printf("  q16 sin/cos worst error %.3g (%.2f lsb) at x = %.6f rad for |x| <= 4 pi\n", worst,
+           worst * 65536.0, worst_x);
+    CHECK_NEAR(worst, 0.0, TOL_Q16_TRIG);
+    worst = 0;
+    for (x = INT32_MIN; x <= INT32_MAX; x += 65521) {
+        int32_t s, c;
+        double a = (double)x / 65536.0, bound = TOL_Q16_TRIG + 7e-10 * fabs(a);
+        swing_q16_sincos((int32_t)x, &s, &c);
+        worst = fmax(worst, fabs((double)s / 65536.0 - sin(a)) / bound);
+        worst = fmax(worst, fabs((double)c / 65536.0 - cos(a)) / bound);
+    }
+    printf("  q16 sin/cos over the whole int32 range: worst %.2f of the bound\n", worst);
+    CHECK(worst <= 1.0);
+}
+
+static void scalar_sincos_should_match_libm(void)
+{
+    double worst = 0, tol;
+    int i;
+    for (i = -200000; i <= 200000; ++i) {
+        double a = (double)i * 1e-4 * 3.14159; /* [-62.8, 62.8] rad */
+        swing_real x = SWING_R_FROM_DOUBLE(a), s, c;
+        double xa = SWING_R_TO_DOUBLE(x), e;
+        swing_r_sincos(x, &s, &c);
+        e = fmax(fabs(SWING_R_TO_DOUBLE(s) - sin(xa)), fabs(SWING_R_TO_DOUBLE(c) - cos(xa)));
+        if (!SWING_R_FIXED && sizeof(swing_real) == 4)
+            e /= 2e-7 + 1e-7 * fabs(xa); /* float: relative to its stated bound */
+        worst = fmax(worst, e);
+    }
+    tol = SWING_R_FIXED ? TOL_Q16_TRIG : (sizeof(swing_real) == 4 ? 1.0 : 1e-15);
+    printf("  [%s] swing_r_sincos worst error %.3g%s\n", SWING_SCALAR_NAME, worst,
+           (!SWING_R_FIXED && sizeof(swing_real) == 4) ? " of the bound 2e-7 + 1e-7 |x|" : "");
+    CHECK_NEAR(worst, 0.0, tol);
+}
+
+static void scalar_should_saturate_and_count(void)
+{
+    uint32_t ov = 0;
+    swing_real big = SWING_R_FROM_DOUBLE(30000.0), r;
+    if (!SWING_R_FIXED) {
+        r = swing_r_add(big, big, &ov); /* floating point: no saturation, nothing counted */
+        CHECK_NEAR(SWING_R_TO_DOUBLE(r), 60000.0, 0.0);
+        CHECK_INT(ov, 0);
+        return;
+    }
+    r = swing_r_add(big, big, &ov);
+    CHECK(r == INT32_MAX);
+    CHECK_INT(ov, 1);
+    r = swing_r_sub(-big, big, &ov);
+    CHECK(r == -INT32_MAX);
+    CHECK_INT(ov, 2);
+    r = swing_r_mul(big, SWING_R_FROM_DOUBLE(-2.0), &ov);
+    CHECK(r == -INT32_MAX);
+    CHECK_INT(ov, 3);
+    r = swing_r_mul(SWING_R_FROM_DOUBLE(1.5), SWING_R_FROM_DOUBLE(-2.25), &ov);
+    CHECK_NEAR(SWING_R_TO_DOUBLE(r), -3.375, 0.0);
+    r = swing_r_add((swing_real)(INT32_MIN + 1), (swing_real)-1, &ov); /* INT32_MIN is clipped to the symmetric range */
+    CHECK(r == -INT32_MAX);
+    CHECK_INT(ov, 4);
+    CHECK(swing_r_abs((swing_real)INT32_MIN) == (swing_real)INT32_MAX);
+}
+
+static void scalar_mulu_should_equal_int64_product(void)
+{
+    uint32_t s = 1u, ov = 0, bad = 0;
+    int i;
+    for (i = 0; i < 1000000; ++i) {
+        swing_real c, u;
+        s = s * 1664525u + 1013904223u;
+        c = (swing_real)(SWING_R_FIXED ? (int32_t)s : (int32_t)(s >> 12) - 524288);
+        u = (swing_real)(SWING_R_FIXED ? (int32_t)((s >> 7) % 65537u) : 0);
+        if (!SWING_R_FIXED)
+            u = (swing_real)((double)((s >> 7) % 65537u) / 65536.0);
+        bad += swing_r_mulu(c, u, &ov) != swing_r_mul(c, u, &ov);
+    }
+    CHECK_INT(bad, 0);
+    CHECK_INT(ov, 0);
+}
+
+/* u = r / N from the integer tick, within 1.5 lsb (q16: ceil(2^32/N) adds < 1, rounding 0.5) or rounding (float/double), r = N -> 1. */
+static void scalar_u_clock_should_be_exact_function_of_tick(void)
+{
+    static const uint32_t ns[] = {1u, 2u, 3u, 7u, 125u, 200u, 1000u, 4096u, 65521u, 65535u};
+    double worst = 0;
+    unsigned i;
+    for (i = 0; i < sizeof(ns) / sizeof(ns[0]); ++i) {
+        uint32_t n = ns[i], r;
+        swing_uinv inv = swing_uinv_make(n);
+        for (r = 0; r <= n; ++r) {
+            double u = SWING_R_TO_DOUBLE(swing_u_at(r, inv));
+            worst = fmax(worst, fabs(u - (double)r / (double)n));
+        }
+        CHECK_NEAR(SWING_R_TO_DOUBLE(swing_u_at(n, inv)), 1.0, SWING_R_FIXED ? 0.0 : 1e-6);
+        CHECK(swing_u_at(0, inv) == SWING_R_ZERO);
+    }
+    printf("  [%s] u = r/N worst error %.3g\n", SWING_SCALAR_NAME, worst);
+    CHECK_NEAR(worst, 0.0, SWING_R_FIXED ? 1.5 / 65536.0 : 1e-6);
+}
+
+int main(void)
+{
+    RUN(scalar_q16_sincos_should_be_within_bound);
+    RUN(scalar_sincos_should_match_libm);
+    RUN(scalar_should_saturate_and_count);
+    RUN(scalar_mulu_should_equal_int64_product);
+    RUN(scalar_u_clock_should_be_exact_function_of_tick);
+    return TEST_SUMMARY();
+}
