@@ -101,6 +101,13 @@ check good_task_control "$quick" 0 ""
 check output_under_a_file "$quick" 3 "$golden/x.h" "$golden/x.h"
 check output_dir_missing "$quick" 3 "$tmp/missing/x.h" "$tmp/missing/x.h"
 check output_under_dev_null "$quick" 3 "/dev/null/x.h" "/dev/null/x.h"
+# the write itself fails after the solve: the target is a folder, so the final rename fails
+mkdir "$tmp/adir"
+check output_is_a_folder "$quick" 3 "$tmp/adir" "$tmp/adir"
+if ls "$tmp" | grep -q '\.tmp'; then
+    echo "FAIL output_is_a_folder: a temporary file was left beside the target:" $(ls "$tmp")
+    fail=$((fail + 1))
+fi
 if ! cmp -s "$golden" "$tmp/golden.h"; then
     echo "FAIL: a header used as the output folder was changed"
     fail=$((fail + 1))
