@@ -230,10 +230,17 @@ static inline swing_real swing_r_sub(swing_real a, swing_real b, uint32_t *ov)
     }
     return (int32_t)s;
 }
-/* Q16.16 x Q16.16 -> Q16.16: (a*b + 2^15) >> 16 in int64_t, saturated. */
+/* Q16.16 x Q16.16 -> Q16.16: (a*b + 2^15) >> 16 in int64_t, saturated. Computed as four 32-bit
+ * partial products summed in int64_t (a = ah 2^16 + al, b = bh 2^16 + bl, al, bl unsigned):
+ * ah bh 2^16 + ah bl + al bh + ((al bl + 2^15) >> 16), bit-identical to the 64 x 64 product
+ * (tests/rt_scalar.c) but without libgcc's __aeabi_lmul on a Cortex-M0. */
 static inline swing_real swing_r_mul(swing_real a, swing_real b, uint32_t *ov)
 {
-    return swing_q16_sat64(((int64_t)a * b + 0x8000) >> 16, ov);
+    int32_t ah = a >> 16, bh = b >> 16;
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    int64_t r = (int64_t)(ah * bh) * 65536 + (int64_t)(ah * (int32_t)bl) +
+                (int64_t)((int32_t)al * bh) + (int64_t)((al * bl + 0x8000u) >> 16);
+    return swing_q16_sat64(r, ov);
 }
 /* c * u for u in [0, 65536] (the spline parameter, Q16.16 in [0, 1]). |c*u| <= |c| so it never
  * saturates; bit-identical to swing_r_mul but done as two 32-bit products, c = ch 2^16 + cl:

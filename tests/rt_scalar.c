@@ -100,6 +100,13 @@ static void scalar_mulu_should_equal_int64_product(void)
         if (!SWING_R_FIXED)
             u = (swing_real)((double)((s >> 7) % 65537u) / 65536.0);
         bad += swing_r_mulu(c, u, &ov) != swing_r_mul(c, u, &ov);
+        if (SWING_R_FIXED) { /* swing_r_mul against the plain int64 formula, full range */
+            uint32_t o2 = 0, t = s * 2654435761u;
+            int64_t w = ((int64_t)(int32_t)s * (int32_t)(t >> (s & 15u)) + 0x8000) >> 16;
+            int32_t e = w > INT32_MAX ? INT32_MAX : (w < -INT32_MAX ? -INT32_MAX : (int32_t)w);
+            bad += swing_r_mul((swing_real)(int32_t)s, (swing_real)(int32_t)(t >> (s & 15u)), &o2)
+                   != (swing_real)e;
+        }
     }
     CHECK_INT(bad, 0);
     CHECK_INT(ov, 0);
