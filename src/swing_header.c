@@ -279,9 +279,9 @@ static void putf(sink *s, const char *fmt, ...)
 /* "%.17g" always reads back as the same double; a '.0' keeps the literal a double. */
 static void fmt_real(double x, char out[40])
 {
-    snprintf(out, 40, "%.17g", x);
-    if (!strpbrk(out, ".e"))
-        strcat(out, ".0");
+    int n = snprintf(out, 40, "%.17g", x);
+    if (n > 0 && n < 37 && !strpbrk(out, ".e"))
+        memcpy(out + n, ".0", 3);
 }
 
 /* Comment text: printable ASCII only, and nothing that ends or nests the comment or forms a
@@ -322,7 +322,7 @@ static void render(const swing_header_input *in, const uint32_t sums[3], sink *s
     size_t i;
     int n = in->n_ctrl;
 
-    for (i = 0; name[i] && i < sizeof up - 1; i++)
+    for (i = 0; i < sizeof up - 1 && name[i]; i++)
         up[i] = (char)((name[i] >= 'a' && name[i] <= 'z') ? name[i] - 32 : name[i]);
     up[i] = '\0';
 
@@ -340,15 +340,16 @@ static void render(const swing_header_input *in, const uint32_t sums[3], sink *s
     if (p < e)
         PUTS(s, " *\n");
     while (p < e) {
-        const char *nl = memchr(p, '\n', (size_t)(e - p));
-        size_t len = nl ? (size_t)(nl - p) : (size_t)(e - p);
+        size_t len = 0;
+        while (p + len < e && p[len] != '\n')
+            len++;
         if (len)
             PUTS(s, " * ");
         else
             PUTS(s, " *");
         put_comment_text(s, p, len);
         PUTS(s, "\n");
-        p += len + (nl ? 1 : 0);
+        p += len + 1;
     }
     PUTS(s, " */\n");
     putf(s, "#ifndef SWING_GEN_%s_H\n#define SWING_GEN_%s_H\n\n", up, up);

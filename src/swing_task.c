@@ -453,7 +453,7 @@ static int parse_value(parse_state *ps, int line, int id, const char *val, size_
     const key_def *kd = &key_defs[id];
     const char *kname = kd->name;
     size_t klen = strlen(kname);
-    double v[TASK_MAX_NUMS];
+    double v[TASK_MAX_NUMS] = {0.0, 0.0, 0.0, 0.0};
     size_t i = 0;
     int n = 0;
     char ex[48];
@@ -629,11 +629,10 @@ static int finish(parse_state *ps)
     swing_task *t = &ps->t;
     static const int required[] = {KEY_Q0, KEY_QF, KEY_N_CTRL};
     size_t i;
-    int id;
     double seg_ticks;
 
     for (i = 0; i < sizeof required / sizeof required[0]; i++) {
-        id = required[i];
+        int id = required[i];
         if (!ps->line_of[id])
             return fail(ps->err, 0, key_defs[id].name, strlen(key_defs[id].name),
                         "missing required key (expected %s = %d number%s: %s)", key_defs[id].name,
@@ -762,13 +761,12 @@ int swing_task_parse(const char *text, size_t len, const char *fname, swing_task
     if (pos >= len)
         return fail(err, 0, NULL, 0, "file is empty: expected 'key = value' lines with at least "
                     "q0, qf and n_ctrl");
-    while (pos < len) {
+    while (pos < len) {   /* at most 1 MiB, so the line count fits an int */
         const char *s = text + pos;
-        const char *nl = memchr(s, '\n', len - pos);
-        size_t n = nl ? (size_t)(nl - s) : len - pos;
-        pos += n + (nl ? 1 : 0);
-        if (line == 2147483647)
-            return fail(err, line, NULL, 0, "too many lines");
+        size_t n = 0;
+        while (pos + n < len && s[n] != '\n')
+            n++;
+        pos += n + 1;
         line++;
         if (n > 0 && s[n - 1] == '\r')
             n--;   /* CRLF */

@@ -25,19 +25,20 @@ static uint32_t fnv_u32(uint32_t h, uint32_t v)
     return h;
 }
 
-/* A stored value as its storage bits, little-endian, whatever the host's byte order. */
+/* A stored value as its storage bits, little-endian: copied into an unsigned integer of the
+ * same size, whose shifts give the byte order swing_params.h defines on any host. */
 static uint32_t fnv_pval(uint32_t h, swing_pval v)
 {
-    unsigned char raw[sizeof(swing_pval)];
-    uint64_t bits = 0;
+    uint64_t bits;
     size_t k;
-    int one = 1;
-    memcpy(raw, &v, sizeof raw);
-    for (k = 0; k < sizeof raw; k++) {
-        size_t src = *(unsigned char *)&one ? k : sizeof raw - 1 - k;   /* to LE order */
-        bits |= (uint64_t)raw[src] << (8 * k);
+    if (sizeof v == 8) {
+        memcpy(&bits, &v, 8);
+    } else {
+        uint32_t b32;
+        memcpy(&b32, &v, 4);
+        bits = b32;
     }
-    for (k = 0; k < sizeof raw; k++)
+    for (k = 0; k < sizeof v; k++)
         h = fnv_byte(h, (unsigned)(bits >> (8 * k)));
     return h;
 }
