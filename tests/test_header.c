@@ -126,6 +126,12 @@ static int count_entries(const char *dir)
     return n;
 }
 
+static int under_valgrind(void)
+{
+    const char *p = getenv("LD_PRELOAD");
+    return p != NULL && strstr(p, "vgpreload") != NULL;
+}
+
 static char tmpdir[256];
 static char render_buf[65536];
 
@@ -321,7 +327,13 @@ static void failed_write_should_leave_old_header_intact(void)
     free(text);
     CHECK_INT(count_entries(tmpdir), 1);
 
-    /* no temporary file can be created (root ignores permissions; EMFILE stands in) */
+    /* no temporary file can be created (root ignores permissions; EMFILE stands in). Valgrind
+     * emulates the descriptor limit after the kernel has created the file, which would leave an
+     * empty temp behind that no real EMFILE leaves: skip this case there. */
+    if (under_valgrind()) {
+        printf("  skipped the EMFILE case under valgrind\n");
+        goto not_a_folder;
+    }
     getrlimit(RLIMIT_NOFILE, &saved);
     lim = saved;
     lim.rlim_cur = 3;
@@ -334,6 +346,7 @@ static void failed_write_should_leave_old_header_intact(void)
     CHECK(text != NULL && strcmp(text, old) == 0);
     free(text);
 
+not_a_folder:
     /* the target's folder is not a folder, or does not exist */
     snprintf(bad, sizeof bad, "%s/x.h", path);
     CHECK_INT(swing_header_write(bad, &in, msg, sizeof msg), SWING_STATUS_EIO);
