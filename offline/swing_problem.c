@@ -31,6 +31,19 @@ void swing_gauss_legendre(int n, double *u, double *w)
     }
 }
 
+/* Control point idx of a joint depends on exactly one free point: which one, with what factor
+ * (swing_spline_expand: p_0 = p_2 - 2 h w0, p_1 = 1.5 th0 - p_2/2 + h w0/2, mirrored at t_f). */
+static int point_dep(int n_ctrl, int idx, double *coef)
+{
+    const int m = n_ctrl - 1;
+    if (idx == 0) { *coef = 1.0; return 0; }
+    if (idx == 1) { *coef = -0.5; return 0; }
+    if (idx == m) { *coef = 1.0; return m - 4; }
+    if (idx == m - 1) { *coef = -0.5; return m - 4; }
+    *coef = 1.0;
+    return idx - 2;
+}
+
 static void grid_default(swing_problem *pb, int per_seg)
 {
     int s, k;
@@ -80,6 +93,10 @@ int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
     pb->tau_weight = task->tau_weight;
     pb->vel_mode = task->vel_mode;
     grid_default(pb, task->tau_points > 0 ? task->tau_points : 10);
+    for (j = 0; j < n_ctrl; j++)
+        pb->dep_f[j] = point_dep(n_ctrl, j, &pb->dep_c[j]);
+    for (j = 0; j < 2; j++)
+        swing_spline_expand_dh(n_ctrl, pb->bc[j], pb->dpdh[j]);
     return SWING_STATUS_OK;
 }
 
@@ -94,19 +111,6 @@ void swing_problem_free_tf(swing_problem *pb)
 {
     pb->tf_free = 1;
     pb->nx = 2 * pb->nf + 1;
-}
-
-/* Control point idx of a joint depends on exactly one free point: which one, with what factor
- * (swing_spline_expand: p_0 = p_2 - 2 h w0, p_1 = 1.5 th0 - p_2/2 + h w0/2, mirrored at t_f). */
-static int point_dep(int n_ctrl, int idx, double *coef)
-{
-    const int m = n_ctrl - 1;
-    if (idx == 0) { *coef = 1.0; return 0; }
-    if (idx == 1) { *coef = -0.5; return 0; }
-    if (idx == m) { *coef = 1.0; return m - 4; }
-    if (idx == m - 1) { *coef = -0.5; return m - 4; }
-    *coef = 1.0;
-    return idx - 2;
 }
 
 double swing_problem_expand(const swing_problem *pb, const double *x,
@@ -136,50 +140,44 @@ typedef struct local_map {
     int gi[MAXL];
 } local_map;
 
-static int local_index(local_map *lm, int g)
-{
-    int i;
-    for (i = 0; i < lm->L; i++)
-        if (lm->gi[i] == g)
-            return i;
-    lm->gi[lm->L] = g;
-    return lm->L++;
-}
-
-/* z = {q1,q2,qd1,qd2,qdd1,qdd2} at (segment s, u) and dz/dx in local coordinates dz[6][MAXL]. */
+/* z = {q1,q2,qd1,qd2,qdd1,qdd2} at (segment s, u) and dz/dx in local coordinates dz[6][MAXL].
+ * Local index 0 is t_f (if free); then each joint's distinct free points in order (the
+ * dependence of p_{s+a} on free points is non-decreasing in a, see point_dep). */
 static void point_eval(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
                        int s, double u, double z[6], double dz[6][MAXL], local_map *lm)
 {
     const double h = tf / pb->nseg, ih = 1.0 / h, dh_dtf = 1.0 / pb->nseg;
     double b[4], db[4], ddb[4];
-    int j, a, ltf = -1;
+    int j, a;
     swing_spline_basis(u, b, db, ddb);
     if (dz) {
         lm->L = 0;
         memset(dz, 0, sizeof(double) * 6 * MAXL);
         if (pb->tf_free)
-            ltf = local_index(lm, 2 * pb->nf);
+            lm->gi[lm->L++] = 2 * pb->nf;
     }
     for (j = 0; j < 2; j++) {
-        double q = 0, v = 0, acc = 0, qh = 0, vh = 0, ah = 0, dpdh[SWING_SPLINE_MAX_CTRL];
-        if (dz && pb->tf_free)
-            swing_spline_expand_dh(pb->n_ctrl, pb->bc[j], dpdh);
+        double q = 0, v = 0, acc = 0, qh = 0, vh = 0, ah = 0;
+        int last = -1, l = -1;
         for (a = 0; a < 4; a++) {
             const double p = P[j][s + a];
             q += b[a] * p;
             v += db[a] * p;
             acc += ddb[a] * p;
             if (dz) {
-                double coef;
-                int f = point_dep(pb->n_ctrl, s + a, &coef), l = local_index(lm, j * pb->nf + f);
+                const int f = pb->dep_f[s + a];
+                const double coef = pb->dep_c[s + a], dh = pb->dpdh[j][s + a];
+                if (f != last) {
+                    last = f;
+                    l = lm->L++;
+                    lm->gi[l] = j * pb->nf + f;
+                }
                 dz[j][l] += b[a] * coef;
                 dz[2 + j][l] += db[a] * coef * ih;
                 dz[4 + j][l] += ddb[a] * coef * ih * ih;
-                if (pb->tf_free) {
-                    qh += b[a] * dpdh[s + a];
-                    vh += db[a] * dpdh[s + a];
-                    ah += ddb[a] * dpdh[s + a];
-                }
+                qh += b[a] * dh;
+                vh += db[a] * dh;
+                ah += ddb[a] * dh;
             }
         }
         z[j] = q;
@@ -187,9 +185,9 @@ static void point_eval(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTR
         z[4 + j] = acc * ih * ih;
         if (dz && pb->tf_free) {
             /* chain rule through h = t_f / nseg, u held fixed (eq. 1.21: qd = q_u / h) */
-            dz[j][ltf] += qh * dh_dtf;
-            dz[2 + j][ltf] += (-z[2 + j] * ih + vh * ih) * dh_dtf;
-            dz[4 + j][ltf] += (-2.0 * z[4 + j] * ih + ah * ih * ih) * dh_dtf;
+            dz[j][0] += qh * dh_dtf;
+            dz[2 + j][0] += (-z[2 + j] * ih + vh * ih) * dh_dtf;
+            dz[4 + j][0] += (-2.0 * z[4 + j] * ih + ah * ih * ih) * dh_dtf;
         }
     }
 }
@@ -427,5 +425,45 @@ void swing_problem_verify(const swing_problem *pb, const double *x, int tick_hz,
             swing_spline_locate(pb->n_ctrl, tf, (double)t / tick_hz, &s, &u);
             verify_point(pb, P, tf, s, u, v);
         }
+    }
+}
+
+void swing_problem_constraint_lgrad(const swing_problem *pb, const double *x, const double *lam,
+                                    double thresh, double *g)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf;
+    int row = 0, k, i, l;
+    const int tau_rows = pb->tau_mode == SWING_TAU_HARD ? 4 : 0;
+    const int vel_rows = pb->vel_mode == SWING_VEL_POINTWISE ? 4 : 0;
+    memset(g, 0, sizeof(double) * (size_t)pb->nx);
+    if (tau_rows + vel_rows == 0)
+        return; /* hull rows are linear: no curvature */
+    tf = swing_problem_expand(pb, x, P);
+    for (k = 0; k < pb->npts; k++, row += tau_rows + vel_rows) {
+        double z[6], dz[6][MAXL], tau[2], dtau[2][MAXL];
+        local_map lm;
+        int any = 0;
+        for (i = 0; i < tau_rows + vel_rows; i++)
+            if (lam[row + i] > thresh)
+                any = 1;
+        if (!any)
+            continue;
+        point_eval(pb, P, tf, pb->pt_seg[k], pb->pt_u[k], z, dz, &lm);
+        if (tau_rows) {
+            point_tau(pb, z, dz, lm.L, tau, dtau);
+            for (i = 0; i < 2; i++) {
+                const double tm = pb->tau_max_Nm[i] - pb->tau_shrink_Nm;
+                const double w = (lam[row + 2 * i] - lam[row + 2 * i + 1]) / tm;
+                for (l = 0; l < lm.L; l++)
+                    g[lm.gi[l]] += w * dtau[i][l];
+            }
+        }
+        if (vel_rows)
+            for (i = 0; i < 2; i++) {
+                const double w = (lam[row + tau_rows + 2 * i] - lam[row + tau_rows + 2 * i + 1])
+                                 / pb->qd_max_rad_s[i];
+                for (l = 0; l < lm.L; l++)
+                    g[lm.gi[l]] += w * dz[2 + i][l];
+            }
     }
 }

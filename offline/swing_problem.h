@@ -36,6 +36,11 @@ typedef struct swing_problem {
     int pt_seg[SWING_PROBLEM_MAX_PTS];
     double pt_u[SWING_PROBLEM_MAX_PTS];
     double tau_shrink_Nm;        /* hard bound imposed as tau_max - tau_shrink (>= 0) */
+    /* derived at init: control point j depends on free point dep_f[j] with factor dep_c[j],
+     * and on h with slope dpdh[joint][j] (swing_spline_expand_dh) */
+    int dep_f[SWING_SPLINE_MAX_CTRL];
+    double dep_c[SWING_SPLINE_MAX_CTRL];
+    double dpdh[2][SWING_SPLINE_MAX_CTRL];
 } swing_problem;
 
 /* Set up from a task with its n_ctrl (n_ctrl may be overridden: pass 0 to use the task's).
@@ -64,6 +69,11 @@ int swing_problem_ncon(const swing_problem *pb);
 /* c[ncon] and its Jacobian Jc[ncon*nx] (row-major, may be NULL). Rows are scaled by the bound
  * (c = tau/tau_max - 1 etc.), so c is a relative violation. */
 void swing_problem_constraints(const swing_problem *pb, const double *x, double *c, double *Jc);
+/* g = sum_i lam_i grad c_i(x) over the nonlinear rows (torque grid, pointwise velocity) whose
+ * multiplier exceeds thresh: the constraint part of the Lagrangian gradient, cheap when few rows
+ * are active. Linear (hull) rows are left out: they add no curvature. */
+void swing_problem_constraint_lgrad(const swing_problem *pb, const double *x, const double *lam,
+                                    double thresh, double *g);
 /* Box bounds on x: t_f in [tf_min, tf_max], free points in +-pt_bound_rad. */
 void swing_problem_bounds(const swing_problem *pb, double *lb, double *ub);
 

@@ -7,11 +7,13 @@
 #include "swing_linalg.h"
 
 #define QP_MAXIT 80
-#define QP_TOL 1e-10
+#define QP_TOL 1e-9
 
 size_t swing_qp_memsize(int n, int m)
 {
-    return sizeof(double) * (size_t)(n * n + 5 * n + 8 * m);
+    const size_t ipm = (size_t)(n * n + 5 * n + 8 * m);
+    const size_t gi = (size_t)(2 * n * n + 6 * n + 2 + m) + (size_t)(n + 1); /* + int set */
+    return sizeof(double) * (ipm > gi ? ipm : gi);
 }
 
 static double max_step(int m, const double *v, const double *dv)
@@ -50,8 +52,8 @@ static int direction(int n, int m, const double *K, const double *G, const doubl
     return 0;
 }
 
-int swing_qp_solve(int n, int m, const double *H, const double *g, const double *G,
-                   const double *h, double *x, double *lam, void *work, int *iters)
+int swing_qp_solve_ipm(int n, int m, const double *H, const double *g, const double *G,
+                       const double *h, double *x, double *lam, void *work, int *iters)
 {
     double *K = (double *)work, *rd = K + n * n, *dx = rd + n, *dxa = dx + n, *gnorm_tmp = dxa + n;
     double *s = gnorm_tmp + 2 * n, *rp = s + m, *rc = rp + m, *ds = rc + m, *dl = ds + m;
@@ -197,6 +199,200 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
                 lam[i] = 1e-300;
         }
     }
+    if (iters)
+        *iters = it;
+    return status;
+}
+
+/* ---- Goldfarb-Idnani dual active-set method ------------------------------------------------
+ * Goldfarb & Idnani, Math. Programming 27 (1983): start at the unconstrained minimum, add the
+ * most violated constraint, move along the primal/dual directions, drop constraints whose
+ * multiplier would turn negative. J = L^-T Q and the upper-triangular R are kept by Givens
+ * rotations, so each step costs O(n^2) plus O(m n) to find the most violated row. Exact, and
+ * fast when few constraints are active - the SQP's case. Requires H positive definite. */
+
+static void givens(double a, double b, double *c, double *s)
+{
+    const double r = hypot(a, b);
+    if (r == 0.0) {
+        *c = 1.0;
+        *s = 0.0;
+    } else {
+        *c = a / r;
+        *s = b / r;
+    }
+}
+
+int swing_qp_solve(int n, int m, const double *H, const double *g, const double *G,
+                   const double *h, double *x, double *lam, void *work, int *iters)
+{
+    double *J = (double *)work, *R = J + n * n, *d = R + n * n, *z = d + n, *r = z + n;
+    double *u = r + n + 1, *sl = u + n + 1, *tmp = sl + m;
+    int *act = (int *)(tmp + n), q = 0, it, i, j, k, status = SWING_QP_MAXITER;
+    const int maxit = 10 * (n + m) + 50;
+    double gnorm = 0.0;
+
+    /* H = L L', J = L^-T (columns), x = -H^-1 g */
+    memcpy(J, H, sizeof(double) * (size_t)(n * n));
+    if (swing_chol_factor(J, n) != 0) {
+        if (iters)
+            *iters = 0;
+        return SWING_QP_NUMERIC;
+    }
+    for (j = 0; j < n; j++) {
+        x[j] = -g[j];
+        if (fabs(g[j]) > gnorm)
+            gnorm = fabs(g[j]);
+    }
+    swing_chol_solve(J, n, x);
+    /* invert L^T column by column into R (scratch), then J = L^-T */
+    for (j = 0; j < n; j++) {
+        for (i = 0; i < n; i++)
+            tmp[i] = (i == j) ? 1.0 : 0.0;
+        /* solve L^T y = e_j (back substitution with the lower factor) */
+        for (i = n - 1; i >= 0; i--) {
+            double s = tmp[i];
+            for (k = i + 1; k < n; k++)
+                s -= J[k * n + i] * tmp[k];
+            tmp[i] = s / J[i * n + i];
+        }
+        for (i = 0; i < n; i++)
+            R[i * n + j] = tmp[i];
+    }
+    memcpy(J, R, sizeof(double) * (size_t)(n * n));
+    memset(R, 0, sizeof(double) * (size_t)(n * n));
+    for (i = 0; i < m; i++)
+        lam[i] = 0.0;
+
+    for (it = 0; it < maxit; it++) {
+        /* most violated row: s_i = h_i - G_i x < 0, scaled by |G_i| */
+        int p = -1;
+        double worst = 0.0, sp;
+        for (i = 0; i < m; i++) {
+            const double *Gi = G + i * n;
+            double v = h[i], nn = 0.0;
+            for (j = 0; j < n; j++) {
+                v -= Gi[j] * x[j];
+                nn += Gi[j] * Gi[j];
+            }
+            sl[i] = v;
+            if (lam[i] != 0.0 || nn == 0.0) /* lam marks the active set while iterating */
+                continue;
+            v /= sqrt(nn);
+            if (v < worst) {
+                worst = v;
+                p = i;
+            }
+        }
+        if (p < 0 || worst > -1e-11 * (1.0 + gnorm)) {
+            status = SWING_QP_SOLVED;
+            break;
+        }
+        u[q] = 0.0;
+        sp = sl[p];
+        for (;;) {
+            /* d = J' n+ with n+ = -G_p (the row as a >= constraint) */
+            double t1 = HUGE_VAL, t2 = HUGE_VAL, zn = 0.0, t;
+            int kdrop = -1;
+            const double *Gp = G + p * n;
+            for (j = 0; j < n; j++) {
+                double s = 0.0;
+                for (i = 0; i < n; i++)
+                    s -= J[i * n + j] * Gp[i];
+                d[j] = s;
+            }
+            for (i = 0; i < n; i++) { /* z = J2 d2 */
+                double s = 0.0;
+                for (j = q; j < n; j++)
+                    s += J[i * n + j] * d[j];
+                z[i] = s;
+            }
+            for (j = q - 1; j >= 0; j--) { /* r = R^-1 d1 */
+                double s = d[j];
+                for (k = j + 1; k < q; k++)
+                    s -= R[j * n + k] * r[k];
+                r[j] = s / R[j * n + j];
+            }
+            for (j = 0; j < q; j++)
+                if (r[j] > 0.0 && u[j] / r[j] < t1) {
+                    t1 = u[j] / r[j];
+                    kdrop = j;
+                }
+            for (i = 0; i < n; i++)
+                zn -= z[i] * Gp[i];
+            if (fabs(zn) > 1e-14 * (1.0 + gnorm))
+                t2 = -sp / zn;
+            if (t1 == HUGE_VAL && t2 == HUGE_VAL) {
+                status = SWING_QP_INFEASIBLE;
+                goto done;
+            }
+            t = t1 < t2 ? t1 : t2;
+            if (t2 < HUGE_VAL) {
+                for (i = 0; i < n; i++)
+                    x[i] += t * z[i];
+                sp += t * zn;
+            }
+            for (j = 0; j < q; j++)
+                u[j] -= t * r[j];
+            u[q] += t;
+            if (t2 <= t1) {
+                /* full step: add p. Givens from the bottom zero d[q+1..n-1] into d[q] */
+                for (j = n - 1; j > q; j--) {
+                    double c, s;
+                    givens(d[j - 1], d[j], &c, &s);
+                    d[j - 1] = c * d[j - 1] + s * d[j];
+                    d[j] = 0.0;
+                    for (i = 0; i < n; i++) {
+                        const double a = J[i * n + j - 1], b = J[i * n + j];
+                        J[i * n + j - 1] = c * a + s * b;
+                        J[i * n + j] = -s * a + c * b;
+                    }
+                }
+                for (j = 0; j <= q; j++)
+                    R[j * n + q] = d[j];
+                act[q] = p;
+                q++;
+                break;
+            }
+            /* partial step: drop active constraint kdrop, re-triangularise R, rotate J */
+            {
+                const double uq = u[q];
+                for (j = kdrop; j < q - 1; j++) {
+                    act[j] = act[j + 1];
+                    u[j] = u[j + 1];
+                    for (i = 0; i < q; i++)
+                        R[i * n + j] = R[i * n + j + 1];
+                }
+                for (j = kdrop; j < q - 1; j++) {
+                    double c, s;
+                    givens(R[j * n + j], R[(j + 1) * n + j], &c, &s);
+                    for (k = j; k < q - 1; k++) {
+                        const double a = R[j * n + k], b = R[(j + 1) * n + k];
+                        R[j * n + k] = c * a + s * b;
+                        R[(j + 1) * n + k] = -s * a + c * b;
+                    }
+                    for (i = 0; i < n; i++) {
+                        const double a = J[i * n + j], b = J[i * n + j + 1];
+                        J[i * n + j] = c * a + s * b;
+                        J[i * n + j + 1] = -s * a + c * b;
+                    }
+                }
+                q--;
+                for (i = 0; i <= q; i++)
+                    R[i * n + q] = 0.0;
+                u[q] = uq;
+            }
+        }
+        for (i = 0; i < m; i++)
+            lam[i] = 0.0;
+        for (k = 0; k < q; k++)
+            lam[act[k]] = 1.0;
+    }
+done:
+    for (i = 0; i < m; i++)
+        lam[i] = 0.0;
+    for (k = 0; k < q; k++)
+        lam[act[k]] = u[k] > 0.0 ? u[k] : 0.0;
     if (iters)
         *iters = it;
     return status;

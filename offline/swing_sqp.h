@@ -25,7 +25,7 @@ typedef struct swing_sqp_opts {
     int max_iter;              /* default 200 */
     double tol;                /* step / KKT tolerance, default 1e-8 */
     double viol_tol;           /* max constraint violation (relative rows), default 1e-8 */
-    double kkt_tol;            /* Lagrangian gradient, relative to 1 + |f|, default 1e-6 */
+    double kkt_tol;            /* Lagrangian gradient, relative to 1 + |f|, default 1e-5 */
 } swing_sqp_opts;
 
 typedef struct swing_sqp_result {
