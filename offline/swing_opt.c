@@ -165,6 +165,7 @@ typedef struct start_rec {
 
 typedef struct opt_mem {
     swing_problem *pb;
+    swing_problem *soft[MAX_THREADS]; /* per-thread copy for the soft-penalty phase */
     start_rec *rec;           /* starts + extra seeds */
     char *sqpw[MAX_THREADS];
     size_t sqpw_bytes;
@@ -200,7 +201,7 @@ size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts)
 {
     const size_t pbb = (sizeof(swing_problem) + 63) / 64 * 64;
     const size_t recb = (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS) + 63) / 64 * 64;
-    return pbb + recb + (size_t)nthreads(opts) * sqp_bytes_max(task);
+    return pbb + recb + (size_t)nthreads(opts) * (pbb + sqp_bytes_max(task));
 }
 
 static void carve(const swing_task *task, const swing_opt_opts *opts, void *work, opt_mem *m)
@@ -215,6 +216,8 @@ static void carve(const swing_task *task, const swing_opt_opts *opts, void *work
     for (t = 0; t < nthreads(opts); t++) {
         m->sqpw[t] = p;
         p += m->sqpw_bytes;
+        m->soft[t] = (swing_problem *)p;
+        p += (sizeof(swing_problem) + 63) / 64 * 64;
     }
 }
 
@@ -240,6 +243,30 @@ typedef struct ms_job {
     int *done;
 } ms_job;
 
+/* One start. With hard torque bounds, first the soft-penalty problem (report eq. 2.17-2.18,
+ * W = SOFT_WEIGHT) from the start, then the hard one from there: the penalty phase is cheap and
+ * lands most starts near the feasible set, where the hard SQP converges instead of stalling
+ * at an infeasible stationary point. soft is caller memory for the problem copy. */
+#define SOFT_WEIGHT 1000.0
+static void solve_start(const swing_problem *pb, swing_problem *soft, double *x,
+                        const swing_opt_opts *o, swing_sqp_result *r, void *w)
+{
+    int it0 = 0, qit0 = 0, fev0 = 0;
+    if (pb->tau_mode == SWING_TAU_HARD) {
+        *soft = *pb;
+        soft->tau_mode = SWING_TAU_SOFT;
+        soft->tau_weight = SOFT_WEIGHT;
+        run_solver(soft, x, o, r, w);
+        it0 = r->iters;
+        qit0 = r->qp_iters;
+        fev0 = r->f_evals;
+    }
+    run_solver(pb, x, o, r, w);
+    r->iters += it0; /* both phases count */
+    r->qp_iters += qit0;
+    r->f_evals += fev0;
+}
+
 static void *ms_worker(void *arg)
 {
     ms_job *jb = (ms_job *)arg;
@@ -247,7 +274,8 @@ static void *ms_worker(void *arg)
     for (k = jb->tid; k < jb->nrec; k += jb->nthr) {
         start_rec *rc = &jb->mem->rec[k];
         double t0 = now_s();
-        run_solver(jb->pb, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
+        solve_start(jb->pb, jb->mem->soft[jb->tid], rc->x, jb->opts, &rc->r,
+                    jb->mem->sqpw[jb->tid]);
         rc->t_s = now_s() - t0;
         if (jb->opts->progress) {
             pthread_mutex_lock(jb->lock);
