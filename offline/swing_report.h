@@ -1,0 +1,123 @@
+/* swing_report.h - what a run leaves besides the header: a JSON summary, CSV time series (the
+ * optimised trajectory, a simulated closed loop) and SVG figures, in plain C without a plotting
+ * library. Every file is written atomically: temp file beside it, fsync, rename (as the header). */
+#ifndef SWING_REPORT_H
+#define SWING_REPORT_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "swing_header.h"
+#include "swing_opt.h"
+#include "swing_task.h"
+
+#define SWING_REPORT_SIL_HOLD_S 0.3   /* closed loop keeps running this long after the tail */
+#define SWING_REPORT_RK4_SUBSTEPS 4   /* plant RK4 steps per control tick */
+
+/* One sample of the optimised trajectory. tau is the inverse-dynamics torque along it (eq. A.6):
+ * what a perfect computed-torque controller commands. Angles: theta1 from the +x axis, theta2
+ * relative to link 1 (swing_model.h). */
+typedef struct swing_report_traj_pt {
+    double t_s;
+    double q_rad[2], qd_rad_s[2], qdd_rad_s2[2];  /* joint 1, joint 2 */
+    double tau_Nm[2];
+} swing_report_traj_pt;
+
+/* One control tick of the closed-loop simulation: runtime controller (double build) + RK4 plant
+ * of the task's model, torque held over the tick (zero-order hold). */
+typedef struct swing_report_sil_pt {
+    double t_s;                       /* k / tick_hz */
+    double qdes_rad[2], qddes_rad_s[2]; /* the controller's reference at tick k */
+    double q_rad[2], qd_rad_s[2];     /* plant state measured at tick k */
+    double tau_Nm[2];                 /* command issued at tick k */
+    double err_rad[2];                /* qdes - q */
+    int status;                       /* swing_ctrl_step's return value at tick k */
+} swing_report_sil_pt;
+
+/* What the closed-loop run amounts to. */
+typedef struct swing_report_sil_sum {
+    int ticks;                  /* ticks simulated */
+    int tf_ticks;               /* ticks up to t_f (the spline part) */
+    int sat_ticks;              /* ticks with a clipped torque (diag.sat_ticks) */
+    int final_status;           /* status of the last tick */
+    uint32_t faults;            /* SWING_CTRL_FAULT_* latched at the end (0 = none) */
+    int fault_tick;             /* first tick with an error status, -1 if none */
+    double err_peak_rad;        /* largest |qdes - q| over joints, whole run */
+    double err_peak_tf_rad;     /* the same up to t_f */
+    double tau_peak_Nm[2];      /* largest |tau command| per joint */
+    double final_err_rad[2];    /* hold posture - q at the last tick */
+} swing_report_sil_sum;
+
+/* Everything the JSON summary of one run says. task_path may be NULL; sil may be NULL (no
+ * closed-loop section). ok: the run met its limits and converged (the tool's exit status 0). */
+typedef struct swing_report_run {
+    const char *tool_version;
+    const char *task_path;
+    uint64_t input_hash;
+    const swing_task *task;
+    const swing_opt_opts *opts;
+    const swing_opt_result *res;
+    int ok;
+    const swing_report_sil_sum *sil;
+} swing_report_run;
+
+/* One row of a control-point sweep. */
+typedef struct swing_report_sweep_row {
+    int n_ctrl;
+    int status;                 /* swing_sqp_status of the final solve */
+    int ok;                     /* converged and within limits */
+    int iters, n_converged, starts;
+    int tf_at_bound;            /* -1 tf_min, 0 interior, +1 tf_max */
+    double J, tf_s, tf_free_s, time_s, kkt;
+    double tau_margin_Nm, qd_margin_rad_s;
+} swing_report_sweep_row;
+
+/* Sample the trajectory of res at n >= 2 equally spaced times on [0, tf_s] (both ends
+ * included) into pts[n]. Returns OK or EINVAL. */
+int swing_report_traj(const swing_task *task, const swing_opt_result *res, int n,
+                      swing_report_traj_pt *pts);
+
+/* Number of ticks the closed-loop run of hin takes: t_f, the braking tail, then
+ * SWING_REPORT_SIL_HOLD_S of hold. Returns OK, or the swing_ctrl_init status (the parameter
+ * set is not accepted by the runtime). */
+int swing_report_sil_len(const swing_header_input *hin, int *n_out);
+
+/* Run the runtime controller on parameter set hin (exactly what the header holds) against the
+ * task's model from task->q0 for n ticks (swing_report_sil_len) into pts[n]; sum may be NULL.
+ * Returns OK, or the swing_ctrl_init status. */
+int swing_report_sil(const swing_header_input *hin, const swing_task *task, int n,
+                     swing_report_sil_pt *pts, swing_report_sil_sum *sum);
+
+/* Writers: each returns OK, or EIO (msg says which file and why; the file is left as it was),
+ * or EINVAL for bad arguments. */
+int swing_report_write_json(const char *path, const swing_report_run *run, char *msg,
+                            size_t msg_cap);
+int swing_report_write_traj_csv(const char *path, const swing_report_traj_pt *pts, int n,
+                                char *msg, size_t msg_cap);
+int swing_report_write_sil_csv(const char *path, const swing_report_sil_pt *pts, int n,
+                               char *msg, size_t msg_cap);
+int swing_report_write_sweep_json(const char *path, const char *tool_version,
+                                  const swing_task *task, const swing_opt_opts *opts,
+                                  const swing_report_sweep_row *rows, int n, char *msg,
+                                  size_t msg_cap);
+int swing_report_write_sweep_csv(const char *path, const swing_report_sweep_row *rows, int n,
+                                 char *msg, size_t msg_cap);
+
+/* SVG figures. traj: joint angles, velocities (with +-qd_max) and torques (with +-tau_max)
+ * against time. baseline: the cubic polynomial's J(t_f) (report Fig. 3.3) with its minimum and
+ * the optimised (t_f, J*) marked. arm: stop-motion of the arm in the x-y plane (report Fig. B.2
+ * style), x1 = l1 cos th1, y1 = l1 sin th1, x2 = x1 + l2 cos(th1 + th2), y2 = y1 + l2 sin(...).
+ * sil: desired vs actual angles, tracking error, commanded torque with limits. sweep: J* and
+ * solve time against n_ctrl. */
+int swing_report_svg_traj(const char *path, const swing_task *task,
+                          const swing_report_traj_pt *pts, int n, char *msg, size_t msg_cap);
+int swing_report_svg_baseline(const char *path, const swing_task *task,
+                              const swing_opt_result *res, char *msg, size_t msg_cap);
+int swing_report_svg_arm(const char *path, const swing_task *task,
+                         const swing_report_traj_pt *pts, int n, char *msg, size_t msg_cap);
+int swing_report_svg_sil(const char *path, const swing_task *task, const swing_report_sil_pt *pts,
+                         int n, double tf_s, char *msg, size_t msg_cap);
+int swing_report_svg_sweep(const char *path, const swing_task *task,
+                           const swing_report_sweep_row *rows, int n, double baseline_J,
+                           char *msg, size_t msg_cap);
+
+#endif
