@@ -42,6 +42,12 @@ void swing_model_inverse_jac(const swing_model *mdl, const double q_rad[2],
                              double tau_Nm[2], double dtau_dq[2][2], double dtau_dqd[2][2],
                              double dtau_dqdd[2][2]);
 
+/* Second partials of inverse dynamics: S[i][a][b] = d2 tau_i / dz_a dz_b with
+ * z = (q1, q2, qd1, qd2, qdd1, qdd2), symmetric 6 x 6 per torque (damping drops out). */
+void swing_model_inverse_hess(const swing_model *mdl, const double q_rad[2],
+                              const double qd_rad_s[2], const double qdd_rad_s2[2],
+                              double S[2][6][6]);
+
 /* Forward dynamics qdd = M^-1 (tau - n). Returns 0, or SWING_STATUS_ENUMERIC if M is singular. */
 int swing_model_forward(const swing_model *mdl, const double q_rad[2], const double qd_rad_s[2],
                         const double tau_Nm[2], double qdd_rad_s2[2]);

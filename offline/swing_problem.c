@@ -467,3 +467,183 @@ void swing_problem_constraint_lgrad(const swing_problem *pb, const double *x, co
             }
     }
 }
+
+/* Second derivatives of z with respect to t_f (d2tt[6]) and to (t_f, free point l) (d2tx[6][l],
+ * l >= 1 local), from q = affine(x, h), qd = A/h + B, qdd = A2/h^2 + B2/h with A, A2 linear in
+ * x (point_eval's dz holds dA/dx / h and dA2/dx / h^2). Needs t_f free. */
+static void point_eval_d2(const swing_problem *pb, double tf, int s, double u, const double z[6],
+                          double dz[6][MAXL], int L, double d2tt[6], double d2tx[6][MAXL])
+{
+    const double h = tf / pb->nseg, ih = 1.0 / h, k1 = 1.0 / pb->nseg, k2 = k1 * k1;
+    double b[4], db[4], ddb[4];
+    int j, a, l;
+    swing_spline_basis(u, b, db, ddb);
+    for (j = 0; j < 6; j++) {
+        d2tt[j] = 0.0;
+        for (l = 0; l < L; l++)
+            d2tx[j][l] = 0.0;
+    }
+    for (j = 0; j < 2; j++) {
+        double vh = 0.0, ah = 0.0;
+        for (a = 0; a < 4; a++) {
+            vh += db[a] * pb->dpdh[j][s + a];
+            ah += ddb[a] * pb->dpdh[j][s + a];
+        }
+        d2tt[2 + j] = 2.0 * (z[2 + j] - vh) * ih * ih * k2;
+        d2tt[4 + j] = (6.0 * z[4 + j] * ih * ih - 4.0 * ah * ih * ih * ih) * k2;
+        for (l = 1; l < L; l++) {
+            d2tx[2 + j][l] = -dz[2 + j][l] * ih * k1;
+            d2tx[4 + j][l] = -2.0 * dz[4 + j][l] * ih * k1;
+        }
+    }
+}
+
+/* Local Hessian of tau_i: dz' S_i dz + sum_k T_ik d2z_k. */
+static void tau_hess(double S[6][6], const double T[6], double dz[6][MAXL], int L, int tff,
+                     const double d2tt[6], double d2tx[6][MAXL], double Ht[MAXL][MAXL])
+{
+    double Sd[6][MAXL];
+    int a, c, l, m;
+    for (a = 0; a < 6; a++) {
+        for (l = 0; l < L; l++)
+            Sd[a][l] = 0.0;
+        for (c = 0; c < 6; c++)
+            if (S[a][c] != 0.0) /* S is sparse: about 15 of 36 entries */
+                for (l = 0; l < L; l++)
+                    Sd[a][l] += S[a][c] * dz[c][l];
+    }
+    for (l = 0; l < L; l++)
+        for (m = 0; m <= l; m++) {
+            double v = 0.0;
+            for (a = 0; a < 6; a++)
+                v += dz[a][l] * Sd[a][m];
+            Ht[l][m] = v;
+        }
+    if (tff) {
+        for (a = 2; a < 6; a++) {
+            Ht[0][0] += T[a] * d2tt[a];
+            for (l = 1; l < L; l++)
+                Ht[l][0] += T[a] * d2tx[a][l];
+        }
+    }
+    for (l = 0; l < L; l++)
+        for (m = 0; m < l; m++)
+            Ht[m][l] = Ht[l][m];
+}
+
+static void scatter(double *H, int nx, const local_map *lm, double Hl[MAXL][MAXL])
+{
+    int l, m;
+    for (l = 0; l < lm->L; l++)
+        for (m = 0; m < lm->L; m++)
+            H[lm->gi[l] * nx + lm->gi[m]] += Hl[l][m];
+}
+
+void swing_problem_hessian(const swing_problem *pb, const double *x, const double *lam,
+                           double thresh, double *H)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf, h;
+    const int nx = pb->nx, tff = pb->tf_free;
+    int s, k, i, l, m, row = 0;
+    tf = swing_problem_expand(pb, x, P);
+    h = tf / pb->nseg;
+    memset(H, 0, sizeof(double) * (size_t)(nx * nx));
+    for (s = 0; s < pb->nseg; s++)
+        for (k = 0; k < pb->nquad; k++) {
+            double z[6], dz[6][MAXL], tau[2], dtau[2][MAXL], Jq[2][2], Jv[2][2], Ja[2][2];
+            double S[2][6][6], T[2][6], d2tt[6], d2tx[6][MAXL], Ht[MAXL][MAXL], Hl[MAXL][MAXL];
+            const double W = pb->quad_w[k] * h, Wt = pb->quad_w[k] / pb->nseg;
+            local_map lm;
+            point_eval(pb, P, tf, s, pb->quad_u[k], z, dz, &lm);
+            point_tau(pb, z, dz, lm.L, tau, dtau);
+            swing_model_inverse_jac(&pb->model, z, z + 2, z + 4, 0, Jq, Jv, Ja);
+            swing_model_inverse_hess(&pb->model, z, z + 2, z + 4, S);
+            if (tff)
+                point_eval_d2(pb, tf, s, pb->quad_u[k], z, dz, lm.L, d2tt, d2tx);
+            memset(Hl, 0, sizeof(Hl));
+            for (i = 0; i < 2; i++) {
+                double wsum = W, phi = 0.0, sg = tau[i] > 0 ? 1.0 : -1.0;
+                T[i][0] = Jq[i][0]; T[i][1] = Jq[i][1];
+                T[i][2] = Jv[i][0]; T[i][3] = Jv[i][1];
+                T[i][4] = Ja[i][0]; T[i][5] = Ja[i][1];
+                tau_hess(S[i], T[i], dz, lm.L, tff, d2tt, d2tx, Ht);
+                /* 1/2 W tau^2: W (g g' + tau Ht) + tau (g Wt' + Wt g') */
+                for (l = 0; l < lm.L; l++)
+                    for (m = 0; m < lm.L; m++)
+                        Hl[l][m] += W * (dtau[i][l] * dtau[i][m] + tau[i] * Ht[l][m]);
+                if (tff)
+                    for (l = 0; l < lm.L; l++) {
+                        Hl[l][0] += tau[i] * dtau[i][l] * Wt;
+                        Hl[0][l] += tau[i] * dtau[i][l] * Wt;
+                    }
+                if (pb->tau_mode == SWING_TAU_SOFT) {
+                    phi = fabs(tau[i]) - pb->tau_max_Nm[i];
+                    if (phi > 0.0) {
+                        const double ws = pb->tau_weight;
+                        for (l = 0; l < lm.L; l++)
+                            for (m = 0; m < lm.L; m++)
+                                Hl[l][m] += ws * wsum * (dtau[i][l] * dtau[i][m]
+                                                         + phi * sg * Ht[l][m]);
+                        if (tff)
+                            for (l = 0; l < lm.L; l++) {
+                                Hl[l][0] += ws * phi * sg * dtau[i][l] * Wt;
+                                Hl[0][l] += ws * phi * sg * dtau[i][l] * Wt;
+                            }
+                    }
+                }
+            }
+            scatter(H, nx, &lm, Hl);
+        }
+    if (!lam)
+        return;
+    {
+        const int tau_rows = pb->tau_mode == SWING_TAU_HARD ? 4 : 0;
+        const int vel_rows = pb->vel_mode == SWING_VEL_POINTWISE ? 4 : 0;
+        if (tau_rows + vel_rows == 0)
+            return;
+        for (k = 0; k < pb->npts; k++, row += tau_rows + vel_rows) {
+            double z[6], dz[6][MAXL], tau[2], dtau[2][MAXL], Jq[2][2], Jv[2][2], Ja[2][2];
+            double S[2][6][6], T[6], d2tt[6], d2tx[6][MAXL], Ht[MAXL][MAXL], Hl[MAXL][MAXL];
+            local_map lm;
+            int any = 0;
+            for (i = 0; i < tau_rows + vel_rows; i++)
+                if (lam[row + i] > thresh)
+                    any = 1;
+            if (!any)
+                continue;
+            point_eval(pb, P, tf, pb->pt_seg[k], pb->pt_u[k], z, dz, &lm);
+            if (tff)
+                point_eval_d2(pb, tf, pb->pt_seg[k], pb->pt_u[k], z, dz, lm.L, d2tt, d2tx);
+            memset(Hl, 0, sizeof(Hl));
+            if (tau_rows) {
+                point_tau(pb, z, dz, lm.L, tau, dtau);
+                swing_model_inverse_jac(&pb->model, z, z + 2, z + 4, 0, Jq, Jv, Ja);
+                swing_model_inverse_hess(&pb->model, z, z + 2, z + 4, S);
+                for (i = 0; i < 2; i++) {
+                    const double tm = pb->tau_max_Nm[i] - pb->tau_shrink_Nm;
+                    const double w = (lam[row + 2 * i] - lam[row + 2 * i + 1]) / tm;
+                    T[0] = Jq[i][0]; T[1] = Jq[i][1];
+                    T[2] = Jv[i][0]; T[3] = Jv[i][1];
+                    T[4] = Ja[i][0]; T[5] = Ja[i][1];
+                    if (w == 0.0)
+                        continue;
+                    tau_hess(S[i], T, dz, lm.L, tff, d2tt, d2tx, Ht);
+                    for (l = 0; l < lm.L; l++)
+                        for (m = 0; m < lm.L; m++)
+                            Hl[l][m] += w * Ht[l][m];
+                }
+            }
+            if (vel_rows && tff)
+                for (i = 0; i < 2; i++) {
+                    const double w = (lam[row + tau_rows + 2 * i] - lam[row + tau_rows + 2 * i + 1])
+                                     / pb->qd_max_rad_s[i];
+                    Hl[0][0] += w * d2tt[2 + i];
+                    for (l = 1; l < lm.L; l++) {
+                        Hl[l][0] += w * d2tx[2 + i][l];
+                        Hl[0][l] += w * d2tx[2 + i][l];
+                    }
+                }
+            scatter(H, nx, &lm, Hl);
+        }
+    }
+}

@@ -74,6 +74,11 @@ void swing_problem_constraints(const swing_problem *pb, const double *x, double 
  * are active. Linear (hull) rows are left out: they add no curvature. */
 void swing_problem_constraint_lgrad(const swing_problem *pb, const double *x, const double *lam,
                                     double thresh, double *g);
+/* Exact Hessian of the Lagrangian f + sum lam_i c_i (lam may be NULL: objective only) into
+ * H[nx*nx]: second derivatives of inverse dynamics (swing_model_inverse_hess) through the spline,
+ * including the t_f terms; rows with lam_i <= thresh are skipped (linear rows add nothing). */
+void swing_problem_hessian(const swing_problem *pb, const double *x, const double *lam,
+                           double thresh, double *H);
 /* Box bounds on x: t_f in [tf_min, tf_max], free points in +-pt_bound_rad. */
 void swing_problem_bounds(const swing_problem *pb, double *lb, double *ub);
 

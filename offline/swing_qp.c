@@ -12,7 +12,7 @@
 size_t swing_qp_memsize(int n, int m)
 {
     const size_t ipm = (size_t)(n * n + 5 * n + 8 * m);
-    const size_t gi = (size_t)(2 * n * n + 6 * n + 2 + m) + (size_t)(n + 1); /* + int set */
+    const size_t gi = (size_t)(2 * n * n + 6 * n + 2 + 2 * m) + (size_t)(n + 1); /* + int set */
     return sizeof(double) * (ipm > gi ? ipm : gi);
 }
 
@@ -227,7 +227,7 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
                    const double *h, double *x, double *lam, void *work, int *iters)
 {
     double *J = (double *)work, *R = J + n * n, *d = R + n * n, *z = d + n, *r = z + n;
-    double *u = r + n + 1, *sl = u + n + 1, *tmp = sl + m;
+    double *u = r + n + 1, *sl = u + n + 1, *rn = sl + m, *tmp = rn + m;
     int *act = (int *)(tmp + n), q = 0, it, i, j, k, status = SWING_QP_MAXITER;
     const int maxit = 10 * (n + m) + 50;
     double gnorm = 0.0;
@@ -261,8 +261,14 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
     }
     memcpy(J, R, sizeof(double) * (size_t)(n * n));
     memset(R, 0, sizeof(double) * (size_t)(n * n));
-    for (i = 0; i < m; i++)
+    for (i = 0; i < m; i++) {
+        const double *Gi = G + i * n;
+        double nn = 0.0;
+        for (j = 0; j < n; j++)
+            nn += Gi[j] * Gi[j];
+        rn[i] = nn > 0.0 ? 1.0 / sqrt(nn) : 0.0; /* violations are compared per unit normal */
         lam[i] = 0.0;
+    }
 
     for (it = 0; it < maxit; it++) {
         /* most violated row: s_i = h_i - G_i x < 0, scaled by |G_i| */
@@ -270,15 +276,13 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
         double worst = 0.0, sp;
         for (i = 0; i < m; i++) {
             const double *Gi = G + i * n;
-            double v = h[i], nn = 0.0;
-            for (j = 0; j < n; j++) {
+            double v = h[i];
+            for (j = 0; j < n; j++)
                 v -= Gi[j] * x[j];
-                nn += Gi[j] * Gi[j];
-            }
             sl[i] = v;
-            if (lam[i] != 0.0 || nn == 0.0) /* lam marks the active set while iterating */
+            if (lam[i] != 0.0 || rn[i] == 0.0) /* lam marks the active set while iterating */
                 continue;
-            v /= sqrt(nn);
+            v *= rn[i];
             if (v < worst) {
                 worst = v;
                 p = i;

@@ -741,8 +741,8 @@ static void axis_fit(double lo, double hi, double target, double *amin, double *
     }
     /* a little air, so a curve or a limit line does not run along the frame */
     pad = 0.03 * (hi - lo);
-    lo -= pad;
-    hi += pad;
+    lo = (lo >= 0 && lo - pad < 0) ? 0.0 : lo - pad;   /* keep a one-signed range one-signed */
+    hi = (hi <= 0 && hi + pad > 0) ? 0.0 : hi + pad;
     *step = nice_step(lo, hi, target);
     *amin = floor(lo / *step + 1e-9) * *step;
     *amax = ceil(hi / *step - 1e-9) * *step;
@@ -1346,13 +1346,11 @@ int swing_report_svg_sweep(const char *path, const swing_task *task,
         x[m] = rows[i].n_ctrl;
         y[m] = rows[i].J;
         ts[m] = rows[i].time_s;
-        if (rows[i].ok)
-            range_add(&lo, &hi, rows[i].J);
+        range_add(&lo, &hi, rows[i].J);
         m++;
     }
-    if (!(hi >= lo))
-        for (i = 0; i < m; i++)
-            range_add(&lo, &hi, y[i]);
+    if (isfinite(baseline_J))
+        range_add(&lo, &hi, baseline_J);
     st = afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
@@ -1362,11 +1360,11 @@ int swing_report_svg_sweep(const char *path, const swing_task *task,
     fig_title(a.f, W, title);
     xlo = x[0] - 0.5;
     xhi = x[m - 1] + 0.5;
-    panel_begin(a.f, &p, 1, PX, TOP, PW, PH, xlo, xhi, 1, lo, hi, 0,
+    /* J* spans decades between few and many points: log axis */
+    panel_begin(a.f, &p, 1, PX, TOP, PW, PH, xlo, xhi, 1, 0.9 * lo, 1.1 * hi, 1,
                 "control points per joint n_ctrl", "J* [N\xc2\xb2 m\xc2\xb2 s]",
-                "Optimal effort J*");
-    p.xstep = 1;  /* integer counts */
-    if (isfinite(baseline_J) && baseline_J <= p.ymax)
+                "Optimal effort J* (log scale)");
+    if (isfinite(baseline_J))
         panel_hline(a.f, &p, baseline_J, C_REF, DASH_LIM);
     panel_line(a.f, &p, x, 1, y, 1, m, C_J1, 1.5, 0);
     for (i = 0; i < m; i++)
@@ -1377,7 +1375,7 @@ int swing_report_svg_sweep(const char *path, const swing_task *task,
     leg[2] = (legend_item){C_LIM, 0, 2, "not converged / limits not met"};
     snprintf(lab, sizeof(lab), "best cubic polynomial J = %.4g", baseline_J);
     leg[3] = (legend_item){C_REF, DASH_LIM, 0, lab};
-    svg_legend(a.f, PX + PW - 6, TOP + 6, leg, isfinite(baseline_J) && baseline_J <= p.ymax ? 4 : 3);
+    svg_legend(a.f, PX + PW - 6, TOP + 6, leg, isfinite(baseline_J) ? 4 : 3);
 
     lo = 0;
     hi = -1e300;

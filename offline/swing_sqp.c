@@ -87,41 +87,30 @@ static double clip(double v, double lo, double hi)
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
-/* Lagrangian Hessian by forward differences of the exact gradient of L = f + lam'c (only the
- * nonlinear rows with a positive multiplier contribute), eigenvalues clipped from below
- * (modified Newton) so the QP stays strictly convex. On exit mm->H holds the result; if the
- * eigen-solver fails, H keeps the Gauss-Newton matrix it held on entry. */
+/* Exact Lagrangian Hessian of f + lam'c (swing_problem_hessian: second derivatives of the
+ * inverse dynamics through the spline), eigenvalues clipped from below (modified Newton) so the
+ * QP stays strictly convex. On exit mm->H holds the result (Gauss-Newton if the eigen-solver
+ * fails). */
 static void lagrangian_hessian(const swing_problem *pb, const double *x, sqp_mem *mm, int nc,
                                int *fev)
 {
     const int nx = pb->nx;
-    double xt[SWING_PROBLEM_MAX_NX], lmax = 0.0, thresh, emax = 0.0, floor_;
+    double lmax = 0.0, emax = 0.0, floor_;
     int i, j, k;
     for (i = 0; i < nc; i++)
         if (mm->lamc[i] > lmax)
             lmax = mm->lamc[i];
-    thresh = 1e-9 * lmax;
-    swing_problem_constraint_lgrad(pb, x, mm->lamc, thresh, mm->gl0);
-    for (j = 0; j < nx; j++)
-        mm->gl0[j] += mm->grad[j];
-    memcpy(xt, x, sizeof(double) * (size_t)nx);
-    for (k = 0; k < nx; k++) {
-        const double e = 1e-7 * (1.0 + fabs(x[k]));
-        xt[k] = x[k] + e;
-        swing_problem_objective(pb, xt, mm->g2, 0, 0);
-        swing_problem_constraint_lgrad(pb, xt, mm->lamc, thresh, mm->xt);
-        (*fev)++;
-        for (j = 0; j < nx; j++)
-            mm->Hq[j * nx + k] = (mm->g2[j] + mm->xt[j] - mm->gl0[j]) / e; /* column k */
-        xt[k] = x[k];
-    }
+    swing_problem_hessian(pb, x, nc ? mm->lamc : 0, 1e-9 * lmax, mm->Hq);
+    (*fev)++;
     for (j = 0; j < nx; j++)
         for (k = 0; k < j; k++) {
             const double v = 0.5 * (mm->Hq[j * nx + k] + mm->Hq[k * nx + j]);
             mm->Hq[j * nx + k] = mm->Hq[k * nx + j] = v;
         }
-    if (swing_sym_eig(mm->Hq, nx, mm->ev, mm->V) != 0)
+    if (swing_sym_eig(mm->Hq, nx, mm->ev, mm->V) != 0) {
+        swing_problem_objective(pb, x, 0, mm->H, 0); /* fall back to Gauss-Newton */
         return;
+    }
     for (j = 0; j < nx; j++)
         if (fabs(mm->ev[j]) > emax)
             emax = fabs(mm->ev[j]);
@@ -211,6 +200,7 @@ int swing_sqp_solve(const swing_problem *pb, double *x, const swing_sqp_opts *op
     double nu = 100.0, f, phi, kkt = HUGE_VAL, best_viol = HUGE_VAL;
     sqp_mem mm;
     int it, i, j, status = SWING_SQP_ITERLIMIT, last_gain = 0;
+    const int gn = opts->hessian == SWING_SQP_HESS_GN; /* else H comes from lagrangian_hessian */
 
     layout(pb, work, &mm);
     for (i = 0; i < nc; i++)
@@ -220,7 +210,7 @@ int swing_sqp_solve(const swing_problem *pb, double *x, const swing_sqp_opts *op
     for (j = 0; j < nx; j++)
         x[j] = clip(x[j], lb[j], ub[j]);
 
-    f = swing_problem_objective(pb, x, mm.grad, mm.H, &res->effort);
+    f = swing_problem_objective(pb, x, mm.grad, gn ? mm.H : 0, &res->effort);
     if (nc)
         swing_problem_constraints(pb, x, mm.c, mm.Jc);
     res->f_evals = 1;
@@ -367,7 +357,7 @@ int swing_sqp_solve(const swing_problem *pb, double *x, const swing_sqp_opts *op
         else if (a < 1.0)
             delta = a * dn > 1e-3 ? a * dn : 1e-3;
         memcpy(x, mm.xt, sizeof(double) * (size_t)nx);
-        f = swing_problem_objective(pb, x, mm.grad, mm.H, &res->effort);
+        f = swing_problem_objective(pb, x, mm.grad, gn ? mm.H : 0, &res->effort);
         if (nc)
             swing_problem_constraints(pb, x, mm.c, mm.Jc);
         res->f_evals++;

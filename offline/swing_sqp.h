@@ -1,5 +1,5 @@
-/* swing_sqp.h - the built-in NLP solver: SQP with a Gauss-Newton Hessian (the effort is a sum
- * of squared quadrature residuals), an elastic dense interior-point QP subproblem, a box trust
+/* swing_sqp.h - the built-in NLP solver: SQP with the exact Lagrangian Hessian (or Gauss-Newton:
+ * the effort is a sum of squared quadrature residuals), an elastic dense QP subproblem, a box trust
  * region and an l-inf exact-penalty line search. libc + libm only; caller-owned workspace. */
 #ifndef SWING_SQP_H
 #define SWING_SQP_H
@@ -16,7 +16,7 @@ typedef enum swing_sqp_status {
 
 typedef enum swing_sqp_hess {
     SWING_SQP_HESS_GN = 0,     /* Gauss-Newton: J'J of the quadrature residuals (PSD) */
-    SWING_SQP_HESS_EXACT = 1   /* Lagrangian Hessian, differences of the exact gradients,
+    SWING_SQP_HESS_EXACT = 1   /* exact Lagrangian Hessian (analytic second derivatives),
                                   eigenvalues clipped to stay positive definite */
 } swing_sqp_hess;
 

@@ -56,7 +56,8 @@ void swing_model_inverse_jac(const swing_model *mdl, const double q_rad[2],
     swing_model_consts c;
     const double s1 = sin(q_rad[0]), c1 = cos(q_rad[0]);
     const double s2 = sin(q_rad[1]), c2 = cos(q_rad[1]);
-    const double s12 = sin(q_rad[0] + q_rad[1]), c12 = cos(q_rad[0] + q_rad[1]);
+    /* angle addition instead of a third sin/cos pair */
+    const double s12 = s1 * c2 + c1 * s2, c12 = c1 * c2 - s1 * s2;
     const double w1 = qd_rad_s[0], w2 = qd_rad_s[1];
     const double a1 = qdd_rad_s2[0], a2 = qdd_rad_s2[1];
     double m11, m12, m22;
@@ -126,4 +127,44 @@ double swing_model_energy(const swing_model *mdl, const double q_rad[2], const d
     /* eq. A.5: V = (m1 r1 + m2 l1) g s1 + m2 r2 g s12 */
     V = c.g1 * sin(q_rad[0]) + c.g2 * sin(q_rad[0] + q_rad[1]);
     return T + V;
+}
+
+void swing_model_inverse_hess(const swing_model *mdl, const double q_rad[2],
+                              const double qd_rad_s[2], const double qdd_rad_s2[2],
+                              double S[2][6][6])
+{
+    swing_model_consts c;
+    const double s1 = sin(q_rad[0]), c1 = cos(q_rad[0]);
+    const double s2 = sin(q_rad[1]), c2 = cos(q_rad[1]);
+    const double c12 = c1 * c2 - s1 * s2;
+    const double w1 = qd_rad_s[0], w2 = qd_rad_s[1], a1 = qdd_rad_s2[0], a2 = qdd_rad_s2[1];
+    double bs, bc;
+    int i, j, k;
+    swing_model_consts_get(mdl, &c);
+    bs = c.beta * s2;
+    bc = c.beta * c2;
+    for (k = 0; k < 2; k++)
+        for (i = 0; i < 6; i++)
+            for (j = 0; j < 6; j++)
+                S[k][i][j] = 0.0;
+    /* z = (q1, q2, qd1, qd2, qdd1, qdd2); second partials of eq. A.6 */
+    S[0][0][0] = -c.g1 * c1 - c.g2 * c12;
+    S[0][0][1] = -c.g2 * c12;
+    S[0][1][1] = -2.0 * bc * a1 - bc * a2 + bs * (2.0 * w1 * w2 + w2 * w2) - c.g2 * c12;
+    S[0][1][2] = -2.0 * bc * w2;
+    S[0][1][3] = -2.0 * bc * (w1 + w2);
+    S[0][1][4] = -2.0 * bs;
+    S[0][1][5] = -bs;
+    S[0][2][3] = -2.0 * bs;
+    S[0][3][3] = -2.0 * bs;
+    S[1][0][0] = -c.g2 * c12;
+    S[1][0][1] = -c.g2 * c12;
+    S[1][1][1] = -bc * a1 - bs * w1 * w1 - c.g2 * c12;
+    S[1][1][2] = 2.0 * bc * w1;
+    S[1][1][4] = -bs;
+    S[1][2][2] = 2.0 * bs;
+    for (k = 0; k < 2; k++)
+        for (i = 0; i < 6; i++)
+            for (j = 0; j < i; j++)
+                S[k][i][j] = S[k][j][i];
 }

@@ -78,6 +78,33 @@ static void model_jacobian_should_match_central_differences(void)
     }
 }
 
+static void model_hessian_should_match_differences_of_the_jacobian(void)
+{
+    swing_model mdl;
+    const double eps = 1e-6, tol = 1e-6;
+    int k, i, a, b;
+    swing_model_default(&mdl);
+    for (k = 0; k < 20; k++) {
+        double z[6] = {sin(k * 0.9) * 2, cos(k * 0.4) * 2, sin(k * 0.6) * 4, cos(k * 1.3) * 4,
+                       sin(k * 0.25) * 9, cos(k * 0.7) * 9};
+        double S[2][6][6];
+        swing_model_inverse_hess(&mdl, z, z + 2, z + 4, S);
+        for (b = 0; b < 6; b++) {
+            double zp[6], zm[6], Jp[3][2][2], Jm[3][2][2], tau[2];
+            for (i = 0; i < 6; i++)
+                zp[i] = zm[i] = z[i];
+            zp[b] += eps;
+            zm[b] -= eps;
+            swing_model_inverse_jac(&mdl, zp, zp + 2, zp + 4, tau, Jp[0], Jp[1], Jp[2]);
+            swing_model_inverse_jac(&mdl, zm, zm + 2, zm + 4, tau, Jm[0], Jm[1], Jm[2]);
+            for (i = 0; i < 2; i++)
+                for (a = 0; a < 6; a++)
+                    CHECK_NEAR(S[i][a][b], (Jp[a / 2][i][a % 2] - Jm[a / 2][i][a % 2]) / (2 * eps),
+                               tol);
+        }
+    }
+}
+
 /* RK4 with tau = 0, b = 0: energy must be conserved to integration accuracy. */
 static void model_should_conserve_energy_without_torque(void)
 {
@@ -113,6 +140,7 @@ int main(void)
     RUN(model_should_match_check_values);
     RUN(model_inverse_and_forward_should_agree);
     RUN(model_jacobian_should_match_central_differences);
+    RUN(model_hessian_should_match_differences_of_the_jacobian);
     RUN(model_should_conserve_energy_without_torque);
     return TEST_SUMMARY();
 }

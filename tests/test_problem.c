@@ -136,11 +136,53 @@ static void gauss_newton_hessian_should_be_symmetric_psd(void)
     }
 }
 
+/* The analytic Lagrangian Hessian against central differences of the exact gradients. */
+static void lagrangian_hessian_should_match_differences_of_the_gradient(void)
+{
+    static double c[4096], Jp[4096 * 20], Jm[4096 * 20], lam[4096];
+    swing_task t;
+    swing_problem pb;
+    double x[SWING_PROBLEM_MAX_NX], H[SWING_PROBLEM_MAX_NX * SWING_PROBLEM_MAX_NX];
+    int mode, i, j, r, n;
+    for (mode = 0; mode < 4; mode++) {
+        make_task(&t, mode & 1);
+        t.vel_mode = SWING_VEL_POINTWISE;
+        t.tau_max_Nm[0] = 1.0;
+        if (mode >= 2)
+            t.tau_mode = SWING_TAU_SOFT;
+        swing_problem_init(&pb, &t, 8);
+        test_x(&pb, x);
+        n = swing_problem_ncon(&pb);
+        for (r = 0; r < n; r++)
+            lam[r] = (r % 3 == 0) ? 0.5 + 0.1 * (r % 7) : 0.0;
+        swing_problem_hessian(&pb, x, lam, 0.0, H);
+        for (j = 0; j < pb.nx; j++) {
+            double xp[SWING_PROBLEM_MAX_NX], xm[SWING_PROBLEM_MAX_NX], gp[SWING_PROBLEM_MAX_NX];
+            double gm[SWING_PROBLEM_MAX_NX], e = 1e-6;
+            memcpy(xp, x, sizeof(x));
+            memcpy(xm, x, sizeof(x));
+            xp[j] += e;
+            xm[j] -= e;
+            swing_problem_objective(&pb, xp, gp, 0, 0);
+            swing_problem_objective(&pb, xm, gm, 0, 0);
+            swing_problem_constraints(&pb, xp, c, Jp);
+            swing_problem_constraints(&pb, xm, c, Jm);
+            for (i = 0; i < pb.nx; i++) {
+                double fd = (gp[i] - gm[i]) / (2 * e);
+                for (r = 0; r < n; r++)
+                    fd += lam[r] * (Jp[r * pb.nx + i] - Jm[r * pb.nx + i]) / (2 * e);
+                CHECK_NEAR(H[i * pb.nx + j], fd, 1e-5 * (1 + fabs(fd)));
+            }
+        }
+    }
+}
+
 int main(void)
 {
     RUN(effort_quadrature_should_converge);
     RUN(effort_gradient_should_match_central_differences);
     RUN(constraint_jacobian_should_match_central_differences);
     RUN(gauss_newton_hessian_should_be_symmetric_psd);
+    RUN(lagrangian_hessian_should_match_differences_of_the_gradient);
     return TEST_SUMMARY();
 }
