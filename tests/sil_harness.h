@@ -199,6 +199,8 @@ typedef struct sil_scn {
     uint32_t stall_ticks;
     double extra_s;         /* keep simulating this long after the controller's t_f */
     double track_bound_rad; /* per-tick bound on |q_d - q| (true q) while tracking; 0: none */
+    const swing_params *params; /* run the runtime on these (a generated header) instead of
+                                   the set built from the case; K, limits must match it */
 } sil_scn;
 
 typedef struct sil_out {
@@ -290,6 +292,7 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
     const double (*K)[4] = s->own_K ? s->K : c->K;
     double ring[SIL_MAX_DELAY + 1][4], q_prev[2], qd_filt[2], frozen_q[2], frozen_qd[2];
     double tau[2] = {0.0, 0.0}, a_filt, x0[4], enc_step;
+    const swing_params *pp;
     swing_plant_opts po;
     swing_plant pl;
     sil_pulse pulse;
@@ -323,7 +326,8 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
     S = s->substeps > 0 ? s->substeps : (int)ceil(4000.0 / hz);
 
     sil_params_make(&sp, c, K, s->err_max_rad);
-    o->init_status = swing_ctrl_init(&ctl, &sp.p);
+    pp = s->params ? s->params : &sp.p;
+    o->init_status = swing_ctrl_init(&ctl, pp);
     if (o->init_status != SWING_STATUS_OK && !s->host_law)
         return;
 
@@ -398,13 +402,13 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
             if (tracking)
                 sil_ref(c, (double)k_ctrl * dt, qr, qdr, qddr);
             for (j = 0; j < 2; j++)
-                if (!(isfinite(qm[j]) && fabs(qm[j]) <= sil_d(sp.p.meas_q_max_rad) &&
-                      isfinite(qdm[j]) && fabs(qdm[j]) <= sil_d(sp.p.meas_qd_max_rad_s)))
+                if (!(isfinite(qm[j]) && fabs(qm[j]) <= sil_d(pp->meas_q_max_rad) &&
+                      isfinite(qdm[j]) && fabs(qdm[j]) <= sil_d(pp->meas_qd_max_rad_s)))
                     sane = 0;
             /* frozen sensor: the first tick the stale reading is err_max from the reference */
             if (tracking && !latched && frozen && o->track_bad_tick == UINT32_MAX)
                 for (j = 0; j < 2; j++)
-                    if (fabs(qr[j] - qm[j]) > sil_d(sp.p.err_max_rad))
+                    if (fabs(qr[j] - qm[j]) > sil_d(pp->err_max_rad))
                         o->track_bad_tick = k_ctrl;
             if (s->host_law) {
                 if (tracking)
@@ -432,10 +436,10 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
                     for (j = 0; j < 2; j++) {
                         qm2[j] = sil_d(m.q_rad[j]);
                         qd_use[j] = sil_d(m.qd_rad_s[j]);
-                        if (!(isfinite(qm2[j]) && fabs(qm2[j]) <= sil_d(sp.p.meas_q_max_rad)))
+                        if (!(isfinite(qm2[j]) && fabs(qm2[j]) <= sil_d(pp->meas_q_max_rad)))
                             q_ok = 0;
                         if (!(isfinite(qd_use[j]) &&
-                              fabs(qd_use[j]) <= sil_d(sp.p.meas_qd_max_rad_s)))
+                              fabs(qd_use[j]) <= sil_d(pp->meas_qd_max_rad_s)))
                             qd_ok = 0;
                     }
                     if (!qd_ok)

@@ -1,0 +1,24 @@
+# mk/sil.mk - SIL: plant + runtime closed-loop tests (tests/rt_sil*.c, built per scalar type by
+# the Makefile) and the gain study. rt_sil_gen compiles the real generated headers of both
+# shipped tasks, so they are made first (the same command as "make offline TASK=<task>").
+# "make sil-gains" prints the gain study of docs/sil.md (also part of "make bench").
+
+.PHONY: sil-gains
+
+SIL_GEN_H := $(GEN)/swing_gen_shoulder.h $(GEN)/swing_gen_throw.h
+
+$(GEN)/swing_gen_%.h: tasks/%.task $(TOOL)
+	@mkdir -p $(GEN)
+	$(TOOL) $< -o $@ -q
+
+$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil_gen): $(SIL_GEN_H)
+$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil $(B)/tests/$(s)/rt_sil_gen): tests/sil_harness.h
+
+$(B)/sil/sil_gains: tests/sil_gains.c tests/sil_harness.h $(LIBOFF) $(LIBSWING) $(call rtlib,double)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALLCFLAGS) -Iruntime -Itests -o $@ $< $(LIBOFF) $(LIBSWING) $(call rtlib,double) $(IPOPT_LIBS) $(LDLIBS) -lpthread
+
+sil-gains: $(B)/sil/sil_gains
+	./$(B)/sil/sil_gains
+
+BENCH_EXTRA += sil-gains
