@@ -381,7 +381,7 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
         }
         if (k_plant == fault_k) {
             if (s->fault == SIL_FAULT_NAN)
-                qm[0] = NAN;
+                qm[0] = (double)NAN;
             else if (s->fault == SIL_FAULT_RANGE_Q)
                 qm[0] = 1e4;
             else if (s->fault == SIL_FAULT_RANGE_QD)

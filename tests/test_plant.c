@@ -163,8 +163,8 @@ static void plant_should_refuse_bad_input_and_keep_its_state(void)
     swing_model mdl;
     swing_plant_opts o;
     swing_plant pl;
-    const double x0[4] = {0.1, 0.2, 0.0, 0.0}, bad_x[4] = {NAN, 0.0, 0.0, 0.0};
-    const double nan_tau[2] = {NAN, 0.0}, tau[2] = {0.0, 0.0};
+    const double x0[4] = {0.1, 0.2, 0.0, 0.0}, bad_x[4] = {(double)NAN, 0.0, 0.0, 0.0};
+    const double nan_tau[2] = {(double)NAN, 0.0}, tau[2] = {0.0, 0.0};
     swing_model_default(&mdl);
     swing_plant_opts_default(&o, &mdl);
     CHECK_INT(swing_plant_init(&pl, &o, bad_x), SWING_STATUS_ENONFINITE);
