@@ -161,6 +161,7 @@ typedef struct start_rec {
     double x[SWING_PROBLEM_MAX_NX];
     swing_sqp_result r;
     double t_s;
+    int seeded;               /* a continuation seed: already near-optimal, no soft phase */
 } start_rec;
 
 typedef struct opt_mem {
@@ -274,8 +275,11 @@ static void *ms_worker(void *arg)
     for (k = jb->tid; k < jb->nrec; k += jb->nthr) {
         start_rec *rc = &jb->mem->rec[k];
         double t0 = now_s();
-        solve_start(jb->pb, jb->mem->soft[jb->tid], rc->x, jb->opts, &rc->r,
-                    jb->mem->sqpw[jb->tid]);
+        if (rc->seeded)
+            run_solver(jb->pb, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
+        else
+            solve_start(jb->pb, jb->mem->soft[jb->tid], rc->x, jb->opts, &rc->r,
+                        jb->mem->sqpw[jb->tid]);
         rc->t_s = now_s() - t0;
         if (jb->opts->progress) {
             pthread_mutex_lock(jb->lock);
@@ -375,52 +379,67 @@ static int multistart(const swing_problem *pb, const swing_task *task, const swi
 
 /* ---- verification and refinement ------------------------------------------------------------ */
 
-/* Add grid points where the torque bound is violated: per segment, the worst dense-grid or tick
- * point. Returns the number added. */
+/* Violation of the gridded limits at one instant: torque (hard mode) and velocity (pointwise
+ * mode), each as value - bound (> 0 violated). */
+static void point_viol(const swing_problem *pb, const double *x, double t, double *vt, double *vv)
+{
+    double z[6], tau[2];
+    int i;
+    swing_problem_state(pb, x, t, z, tau);
+    *vt = *vv = -HUGE_VAL;
+    for (i = 0; i < 2; i++) {
+        if (pb->tau_mode == SWING_TAU_HARD && fabs(tau[i]) - (pb->tau_max_Nm[i] - pb->tau_shrink_Nm) > *vt)
+            *vt = fabs(tau[i]) - (pb->tau_max_Nm[i] - pb->tau_shrink_Nm);
+        if (pb->vel_mode == SWING_VEL_POINTWISE && fabs(z[2 + i]) - pb->qd_max_rad_s[i] > *vv)
+            *vv = fabs(z[2 + i]) - pb->qd_max_rad_s[i];
+    }
+}
+
+/* Add grid points where a gridded limit is violated: per segment, the worst dense-grid or tick
+ * point for torque and for velocity. Returns the number added. */
 static int refine_grid(swing_problem *pb, const double *x, int tick_hz)
 {
-    double P[2][SWING_SPLINE_MAX_CTRL], tf, worst[SWING_SPLINE_MAX_CTRL], wu[SWING_SPLINE_MAX_CTRL];
-    int s, k, added = 0, i;
+    double P[2][SWING_SPLINE_MAX_CTRL], tf, wt[SWING_SPLINE_MAX_CTRL], ut[SWING_SPLINE_MAX_CTRL];
+    double wv[SWING_SPLINE_MAX_CTRL], uv[SWING_SPLINE_MAX_CTRL];
+    int s, k, added = 0;
+    long t, nt;
     tf = swing_problem_expand(pb, x, P);
     for (s = 0; s < pb->nseg; s++) {
-        worst[s] = 0.0;
-        wu[s] = -1.0;
+        wt[s] = wv[s] = 1e-12; /* only real violations count */
+        ut[s] = uv[s] = -1.0;
     }
-    for (s = 0; s < pb->nseg; s++)
-        for (k = 0; k <= SWING_OPT_VERIFY_PER_SEG; k++) {
-            double z[6], tau[2], u = (double)k / SWING_OPT_VERIFY_PER_SEG;
-            swing_problem_state(pb, x, (s + u) * tf / pb->nseg, z, tau);
-            for (i = 0; i < 2; i++) {
-                const double v = fabs(tau[i]) - (pb->tau_max_Nm[i] - pb->tau_shrink_Nm);
-                if (v > worst[s]) {
-                    worst[s] = v;
-                    wu[s] = u;
-                }
-            }
+    nt = tick_hz > 0 ? (long)floor(tf * tick_hz + 1e-9) : -1;
+    for (k = 0; k <= pb->nseg * SWING_OPT_VERIFY_PER_SEG + (int)(nt + 1); k++) {
+        double tt, u, vt, vv;
+        if (k <= pb->nseg * SWING_OPT_VERIFY_PER_SEG)
+            tt = tf * k / (pb->nseg * SWING_OPT_VERIFY_PER_SEG);
+        else {
+            t = k - pb->nseg * SWING_OPT_VERIFY_PER_SEG - 1;
+            tt = (double)t / tick_hz;
         }
-    if (tick_hz > 0) {
-        const long nt = (long)floor(tf * tick_hz + 1e-9);
-        long t;
-        for (t = 0; t <= nt; t++) {
-            double z[6], tau[2], u;
-            swing_spline_locate(pb->n_ctrl, tf, (double)t / tick_hz, &s, &u);
-            swing_problem_state(pb, x, (double)t / tick_hz, z, tau);
-            for (i = 0; i < 2; i++) {
-                const double v = fabs(tau[i]) - (pb->tau_max_Nm[i] - pb->tau_shrink_Nm);
-                if (v > worst[s]) {
-                    worst[s] = v;
-                    wu[s] = u;
-                }
-            }
+        swing_spline_locate(pb->n_ctrl, tf, tt, &s, &u);
+        point_viol(pb, x, tt, &vt, &vv);
+        if (vt > wt[s]) {
+            wt[s] = vt;
+            ut[s] = u;
+        }
+        if (vv > wv[s]) {
+            wv[s] = vv;
+            uv[s] = u;
         }
     }
-    for (s = 0; s < pb->nseg && pb->npts < SWING_PROBLEM_MAX_PTS; s++)
-        if (wu[s] >= 0.0 && worst[s] > 1e-12) {
+    for (s = 0; s < pb->nseg; s++) {
+        if (ut[s] >= 0.0 && pb->npts < SWING_PROBLEM_MAX_PTS) {
             pb->pt_seg[pb->npts] = s;
-            pb->pt_u[pb->npts] = wu[s];
-            pb->npts++;
+            pb->pt_u[pb->npts++] = ut[s];
             added++;
         }
+        if (uv[s] >= 0.0 && pb->npts < SWING_PROBLEM_MAX_PTS) {
+            pb->pt_seg[pb->npts] = s;
+            pb->pt_u[pb->npts++] = uv[s];
+            added++;
+        }
+    }
     return added;
 }
 
@@ -438,16 +457,21 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     int k, best, round;
     double x[SWING_PROBLEM_MAX_NX];
     swing_sqp_result last;
-    for (k = 0; k < o->starts; k++)
+    for (k = 0; k < o->starts; k++) {
         swing_opt_start_point(pb, task, o->seed, k, m->rec[k].x);
-    for (k = 0; k < ns; k++)
+        m->rec[k].seeded = 0;
+    }
+    for (k = 0; k < ns; k++) {
         memcpy(m->rec[o->starts + k].x, seeds[k], sizeof(double) * (size_t)pb->nx);
+        m->rec[o->starts + k].seeded = 1;
+    }
     best = multistart(pb, task, o, m, nrec, &res->stats);
     memcpy(x, m->rec[best].x, sizeof(x));
     last = m->rec[best].r;
     res->status = m->rec[best].r.status;
     res->iters = m->rec[best].r.iters;
     res->tf_free_s = x[pb->nx - 1];
+    res->J_free = m->rec[best].r.effort;
     res->tf_at_bound = 0;
     if (res->tf_free_s <= task->tf_min_s * (1.0 + 1e-6))
         res->tf_at_bound = -1;
@@ -471,14 +495,17 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
         run_solver(pb, x, o, &last, m->sqpw[0]);
         res->status = last.status;
     }
-    /* hard limits: verify at every tick and densely; refine the grid where violated */
+    /* gridded limits: verify at every tick and densely; refine the grid where violated */
     res->refine_rounds = 0;
-    if (pb->tau_mode == SWING_TAU_HARD)
-        for (round = 0; round < 6; round++) {
+    if (pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_POINTWISE)
+        for (round = 0; round < 8; round++) {
+            int tau_bad, vel_bad;
             swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
-            if (res->verify.tau_margin_Nm >= 0.0 || res->status != SWING_SQP_CONVERGED)
+            tau_bad = pb->tau_mode == SWING_TAU_HARD && res->verify.tau_margin_Nm < 0.0;
+            vel_bad = pb->vel_mode == SWING_VEL_POINTWISE && res->verify.qd_margin_rad_s < 0.0;
+            if ((!tau_bad && !vel_bad) || res->status != SWING_SQP_CONVERGED)
                 break;
-            if (round >= 3 || refine_grid(pb, x, task->tick_hz) == 0) {
+            if ((round >= 4 || refine_grid(pb, x, task->tick_hz) == 0) && tau_bad) {
                 /* the grid alone did not do it: tighten the bound by what is still missing */
                 pb->tau_shrink_Nm += 1.5 * -res->verify.tau_margin_Nm;
             }

@@ -44,6 +44,8 @@ typedef struct swing_opt_result {
     double P[2][SWING_SPLINE_MAX_CTRL];  /* control points [rad], joint x point */
     double tf_s;                 /* final time (snapped when snap_tf) */
     double tf_free_s;            /* t_f of the best free-t_f solution, before snapping */
+    double J_free;               /* its effort (splines nest: J_free(n) <= J_free(k) whenever
+                                    (n-3) is a multiple of (k-3), with continuation on) */
     int tf_at_bound;             /* the free-t_f optimum sits on a bound: -1 tf_min, +1 tf_max */
     uint32_t ticks_per_seg;      /* tf_s = ticks_per_seg * (n_ctrl - 3) / tick_hz */
     double J;                    /* effort 1/2 int |tau|^2 dt [N^2 m^2 s] */
