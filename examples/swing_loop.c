@@ -1,0 +1,268 @@
+/* swing_loop.c - how a firmware control loop drives the swingopt runtime: a timer interrupt at
+ * tick_hz, encoders read, swing_ctrl_step, torque commands written, every status handled.
+ * On the host the board is simulated (timer, 20-bit encoders, motor drivers, the arm itself as
+ * swing_plant from the host library); on a microcontroller only the board_* functions change.
+ *
+ * Build (installed library):
+ *   cc -std=c99 swing_loop.c -I<folder with swing_gen_shoulder.h> \
+ *      $(pkg-config --cflags --libs swingopt) -o swing_loop
+ * Other header: -DSWING_EXAMPLE_HEADER='"swing_gen_throw.h"' -DSWING_EXAMPLE_PARAMS=swing_gen_throw
+ * Written for the double and float runtime builds (it converts measurements with plain casts).
+ * Exit status 0 when every scenario ended as expected. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include "swing_ctrl.h"
+#include "swing_plant.h"
+#include "swing_status.h"
+
+#ifndef SWING_EXAMPLE_HEADER
+#define SWING_EXAMPLE_HEADER "swing_gen_shoulder.h"
+#define SWING_EXAMPLE_PARAMS swing_gen_shoulder
+#endif
+#include SWING_EXAMPLE_HEADER
+
+#define EX_PI 3.14159265358979323846
+#define ENC_COUNTS_PER_REV 1048576.0   /* 20-bit absolute encoders, multi-turn counting */
+#define HOLD_AFTER_DONE_TICKS 200u     /* keep holding this long after the motion is done */
+
+/* ==== the board: replace these on real hardware ============================================ */
+
+typedef enum scenario {
+    SCENARIO_NOMINAL = 0,   /* the planned motion */
+    SCENARIO_PUSH,          /* someone pushes the arm: torques saturate, tracking recovers */
+    SCENARIO_ENCODER,       /* encoder 2 stops answering: EFAULT, safe command, reset */
+    SCENARIO_STALL,         /* joint 1 hits an obstacle: ETRACKING */
+    SCENARIO_COUNT
+} scenario;
+
+static const char *const scenario_name[SCENARIO_COUNT] = {
+    "nominal", "push (external torque)", "encoder 2 read error", "joint 1 blocked"};
+
+typedef struct board_sim {
+    swing_plant arm;          /* the simulated arm, motors and load */
+    double tau_applied_Nm[2]; /* what the motor drivers apply until the next write (ZOH) */
+    double dt_s;
+    uint32_t tick;
+    scenario sc;
+} board_sim;
+
+static board_sim board;
+static volatile uint32_t tick_pending;   /* set by the timer interrupt, cleared by the loop */
+
+/* The timer interrupt. On the MCU: the vector of a hardware timer programmed to tick_hz; it only
+ * raises a flag (or task notification) so the control step runs in thread context. */
+static void timer_isr(void)
+{
+    tick_pending++;
+}
+
+/* Disturbances of the simulated world (the plant's hook: joint torques added to the motors'). */
+static void world_disturbance(void *ctx, double t_s, const double x[4], double tau_Nm[2])
+{
+    const board_sim *b = (const board_sim *)ctx;
+    tau_Nm[0] = 0.0;
+    tau_Nm[1] = 0.0;
+    if (b->sc == SCENARIO_PUSH && t_s >= 0.8 && t_s < 0.85)
+        tau_Nm[0] = 3.0;                          /* a 50 ms shove on the shoulder */
+    if (b->sc == SCENARIO_STALL && t_s >= 0.6)
+        tau_Nm[0] = -40.0 * x[2] - 60.0 * (x[0] - (-0.3)); /* a stiff, damped obstacle */
+}
+
+static int board_init(scenario sc, double tick_hz, const double x0[4])
+{
+    swing_plant_opts o;
+    swing_model m;
+    memset(&board, 0, sizeof(board));
+    board.sc = sc;
+    board.dt_s = 1.0 / tick_hz;
+    swing_model_default(&m);   /* report Table 3.1: the model the shipped tasks use */
+    swing_plant_opts_default(&o, &m);
+    o.disturb = world_disturbance;
+    o.disturb_ctx = &board;
+    tick_pending = 0;
+    return swing_plant_init(&board.arm, &o, x0);
+}
+
+/* Wait for the next tick. MCU: __WFI() until the timer interrupt fired. Host: one tick of
+ * simulated time passes (the arm moves under the torque written last), then the "timer" fires. */
+static void board_wait_for_tick(void)
+{
+    while (!tick_pending) {
+        (void)swing_plant_step(&board.arm, board.tau_applied_Nm, board.dt_s, 4);
+        board.tick++;
+        timer_isr();
+    }
+    tick_pending--;
+}
+
+/* Read both encoders and form the measurement. Angles from counts; velocities from the count
+ * difference over one tick (a drive that reports velocity would be read instead). A read error
+ * is passed on as NaN: the controller then latches EFAULT and issues its safe command. */
+static void board_read_encoders(swing_meas *meas)
+{
+    static double last_q[2];
+    static uint32_t last_tick = UINT32_MAX;
+    const double rad_per_count = 2.0 * EX_PI / ENC_COUNTS_PER_REV;
+    int j;
+    for (j = 0; j < 2; j++) {
+        double counts = floor(board.arm.x[j] / rad_per_count + 0.5);
+        double q = counts * rad_per_count;
+        double qd = (last_tick + 1u == board.tick) ? (q - last_q[j]) / board.dt_s
+                                                   : board.arm.x[2 + j];
+        int read_ok = !(board.sc == SCENARIO_ENCODER && j == 1 && board.tick >= 1000u);
+        last_q[j] = q;
+        meas->q_rad[j] = read_ok ? (swing_real)q : (swing_real)NAN;
+        meas->qd_rad_s[j] = read_ok ? (swing_real)qd : (swing_real)NAN;
+    }
+    last_tick = board.tick;
+}
+
+/* Write the torque commands to the motor drivers (MCU: current set-points, tau / K_t). */
+static void board_write_torque(const swing_real tau_Nm[2])
+{
+    board.tau_applied_Nm[0] = (double)tau_Nm[0];
+    board.tau_applied_Nm[1] = (double)tau_Nm[1];
+}
+
+/* Motors off: the last resort when the controller itself cannot be used. */
+static void board_motors_off(void)
+{
+    board.tau_applied_Nm[0] = 0.0;
+    board.tau_applied_Nm[1] = 0.0;
+}
+
+/* ==== the application ======================================================================= */
+
+typedef struct run_log {
+    uint32_t ticks, ok, saturated, done, efault, etracking;
+    int last_status;
+    double err_peak_rad;
+} run_log;
+
+/* The control loop: one swing_ctrl_step per tick until the motion is done (and held a while),
+ * a fault has been latched and handled, or a hard stop. */
+static void control_loop(swing_ctrl *ctl, run_log *log, uint32_t max_ticks)
+{
+    uint32_t done_ticks = 0, fault_ticks = 0;
+    memset(log, 0, sizeof(*log));
+    while (log->ticks < max_ticks) {
+        swing_meas meas;
+        swing_cmd cmd;
+        int st;
+
+        board_wait_for_tick();
+        board_read_encoders(&meas);
+        st = swing_ctrl_step(ctl, &meas, &cmd);
+        log->ticks++;
+        log->last_status = st;
+        switch (st) {
+        case SWING_STATUS_OK:          /* tracking */
+            log->ok++;
+            board_write_torque(cmd.tau_Nm);
+            break;
+        case SWING_STATUS_SATURATED:   /* tracking, a torque was clipped to +-tau_max: apply it;
+                                          the counter in ctl->d.sat_ticks tells how often */
+            log->saturated++;
+            board_write_torque(cmd.tau_Nm);
+            break;
+        case SWING_STATUS_DONE:        /* past t_f: braking tail, then holding the end posture */
+            log->done++;
+            board_write_torque(cmd.tau_Nm);
+            if (++done_ticks >= HOLD_AFTER_DONE_TICKS)
+                return;
+            break;
+        case SWING_STATUS_EFAULT:      /* a measurement was NaN/inf or out of range: latched;
+                                          cmd holds the safe (braking) command, apply it */
+            if (log->efault++ == 0)
+                printf("    tick %u: EFAULT (faults 0x%x): sensor fault, braking\n",
+                       (unsigned)ctl->d.fault_tick, (unsigned)ctl->d.faults);
+            board_write_torque(cmd.tau_Nm);
+            if (++fault_ticks >= 100u)     /* brake 0.1 s, then hand over to the operator */
+                return;
+            break;
+        case SWING_STATUS_ETRACKING:   /* |q_d - q| beyond err_max_rad: latched, braking */
+            if (log->etracking++ == 0)
+                printf("    tick %u: ETRACKING: tracking error beyond %.3g rad, braking\n",
+                       (unsigned)ctl->d.fault_tick, (double)ctl->c.p->err_max_rad);
+            board_write_torque(cmd.tau_Nm);
+            if (++fault_ticks >= 100u)
+                return;
+            break;
+        default:                       /* EINVAL: controller not initialised - motors off */
+            printf("    tick %u: %s: motors off\n", (unsigned)log->ticks, swing_status_str(st));
+            board_motors_off();
+            return;
+        }
+    }
+}
+
+static int run_scenario(scenario sc, const swing_params *params)
+{
+    static swing_ctrl ctl;   /* the controller's whole memory: static, no heap */
+    double q0[4];
+    run_log log;
+    uint32_t max_ticks;
+    int st, ok;
+
+    st = swing_ctrl_init(&ctl, params);
+    if (st != SWING_STATUS_OK) {
+        printf("swing_ctrl_init: %s\n", swing_status_str(st));
+        return 0;
+    }
+    /* start where the trajectory starts (a real arm would be homed there first) */
+    {
+        swing_real q[2], qd[2];
+        (void)swing_ctrl_reference(&ctl, 0, q, qd, 0);
+        q0[0] = (double)q[0];
+        q0[1] = (double)q[1];
+        q0[2] = (double)qd[0];
+        q0[3] = (double)qd[1];
+    }
+    if (board_init(sc, (double)params->tick_hz, q0) != SWING_STATUS_OK)
+        return 0;
+    max_ticks = ctl.c.n_seg * ctl.c.seg_ticks + ctl.c.tail_ticks + 2u * HOLD_AFTER_DONE_TICKS;
+    printf("  scenario: %s\n", scenario_name[sc]);
+    control_loop(&ctl, &log, max_ticks);
+    printf("    %u ticks: %u ok, %u saturated, %u done, %u efault, %u etracking; diag: "
+           "sat_ticks %u, peak error %.3g rad\n", (unsigned)log.ticks, (unsigned)log.ok,
+           (unsigned)log.saturated, (unsigned)log.done, (unsigned)log.efault,
+           (unsigned)log.etracking, (unsigned)ctl.d.sat_ticks, (double)ctl.d.err_peak_rad);
+
+    switch (sc) {
+    case SCENARIO_NOMINAL:
+        ok = log.last_status == SWING_STATUS_DONE && !log.efault && !log.etracking;
+        break;
+    case SCENARIO_PUSH:
+        ok = log.saturated > 0 && log.last_status == SWING_STATUS_DONE;
+        break;
+    case SCENARIO_ENCODER:
+        ok = log.efault > 0 && (ctl.d.faults & SWING_CTRL_FAULT_MEAS_Q);
+        /* the operator clears the fault: reset puts the clock back to tick 0 */
+        if (ok && swing_ctrl_reset(&ctl) != SWING_STATUS_OK)
+            ok = 0;
+        if (ok)
+            printf("    swing_ctrl_reset: faults cleared (0x%x), clock at tick %u\n",
+                   (unsigned)ctl.d.faults, (unsigned)ctl.d.ticks);
+        break;
+    default:
+        ok = log.etracking > 0 && (ctl.d.faults & SWING_CTRL_FAULT_TRACKING);
+        break;
+    }
+    printf("    -> %s\n", ok ? "as expected" : "UNEXPECTED");
+    return ok;
+}
+
+int main(void)
+{
+    const swing_params *params = &SWING_EXAMPLE_PARAMS;
+    int sc, all = 1;
+    printf("swing_loop: %u control points, t_f %.3g s, tick %u Hz, runtime %s\n",
+           (unsigned)params->n_ctrl, (double)params->traj[2 * params->n_ctrl],
+           (unsigned)params->tick_hz, SWING_SCALAR_NAME);
+    for (sc = 0; sc < SCENARIO_COUNT; sc++)
+        all &= run_scenario((scenario)sc, params);
+    printf("swing_loop: %s\n", all ? "all scenarios as expected" : "SOME SCENARIOS UNEXPECTED");
+    return all ? 0 : 1;
+}
