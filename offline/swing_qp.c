@@ -12,7 +12,9 @@
 size_t swing_qp_memsize(int n, int m)
 {
     const size_t ipm = (size_t)(n * n + 5 * n + 8 * m);
-    const size_t gi = (size_t)(2 * n * n + 6 * n + 2 + 2 * m) + (size_t)(n + 1); /* + int set */
+    /* + ints: active set (n), row nonzero counts (m) and column indices (m n) */
+    const size_t gi = (size_t)(2 * n * n + 6 * n + 2 + 2 * m)
+                      + ((size_t)(n + m + m * n) * sizeof(int) + sizeof(double) - 1) / sizeof(double);
     return sizeof(double) * (ipm > gi ? ipm : gi);
 }
 
@@ -228,7 +230,8 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
 {
     double *J = (double *)work, *R = J + n * n, *d = R + n * n, *z = d + n, *r = z + n;
     double *u = r + n + 1, *sl = u + n + 1, *rn = sl + m, *tmp = rn + m;
-    int *act = (int *)(tmp + n), q = 0, it, i, j, k, status = SWING_QP_MAXITER;
+    int *act = (int *)(tmp + n), *nnz = act + n, *col = nnz + m;
+    int q = 0, it, i, j, k, status = SWING_QP_MAXITER;
     const int maxit = 10 * (n + m) + 50;
     double gnorm = 0.0;
 
@@ -262,10 +265,15 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
     memcpy(J, R, sizeof(double) * (size_t)(n * n));
     memset(R, 0, sizeof(double) * (size_t)(n * n));
     for (i = 0; i < m; i++) {
+        /* rows are sparse (a torque row touches <= 9 variables): keep their nonzero columns */
         const double *Gi = G + i * n;
         double nn = 0.0;
+        nnz[i] = 0;
         for (j = 0; j < n; j++)
-            nn += Gi[j] * Gi[j];
+            if (Gi[j] != 0.0) {
+                nn += Gi[j] * Gi[j];
+                col[i * n + nnz[i]++] = j;
+            }
         rn[i] = nn > 0.0 ? 1.0 / sqrt(nn) : 0.0; /* violations are compared per unit normal */
         lam[i] = 0.0;
     }
@@ -276,9 +284,10 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
         double worst = 0.0, sp;
         for (i = 0; i < m; i++) {
             const double *Gi = G + i * n;
+            const int *ci = col + i * n;
             double v = h[i];
-            for (j = 0; j < n; j++)
-                v -= Gi[j] * x[j];
+            for (k = 0; k < nnz[i]; k++)
+                v -= Gi[ci[k]] * x[ci[k]];
             sl[i] = v;
             if (lam[i] != 0.0 || rn[i] == 0.0) /* lam marks the active set while iterating */
                 continue;
@@ -299,10 +308,11 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
             double t1 = HUGE_VAL, t2 = HUGE_VAL, zn = 0.0, t;
             int kdrop = -1;
             const double *Gp = G + p * n;
+            const int *cp = col + p * n;
             for (j = 0; j < n; j++) {
                 double s = 0.0;
-                for (i = 0; i < n; i++)
-                    s -= J[i * n + j] * Gp[i];
+                for (k = 0; k < nnz[p]; k++)
+                    s -= J[cp[k] * n + j] * Gp[cp[k]];
                 d[j] = s;
             }
             for (i = 0; i < n; i++) { /* z = J2 d2 */
@@ -322,8 +332,8 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
                     t1 = u[j] / r[j];
                     kdrop = j;
                 }
-            for (i = 0; i < n; i++)
-                zn -= z[i] * Gp[i];
+            for (k = 0; k < nnz[p]; k++)
+                zn -= z[cp[k]] * Gp[cp[k]];
             if (fabs(zn) > 1e-14 * (1.0 + gnorm))
                 t2 = -sp / zn;
             if (t1 == HUGE_VAL && t2 == HUGE_VAL) {

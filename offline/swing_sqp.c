@@ -7,6 +7,11 @@
 #include "swing_qp.h"
 #include "swing_linalg.h"
 
+/* Up to this many variables the indefinite Hessian is convexified by clipping eigenvalues (better
+ * steps: n_ctrl = 8 finds more and better minima); above, by a shift tau I (Jacobi costs O(n^3)
+ * per sweep and dominated the solve at n_ctrl = 20). */
+#define EIG_CLIP_MAX_NX 24
+
 void swing_sqp_defaults(swing_sqp_opts *opts)
 {
     opts->max_iter = 200;
@@ -107,6 +112,38 @@ static void lagrangian_hessian(const swing_problem *pb, const double *x, sqp_mem
             const double v = 0.5 * (mm->Hq[j * nx + k] + mm->Hq[k * nx + j]);
             mm->Hq[j * nx + k] = mm->Hq[k * nx + j] = v;
         }
+    {
+        /* Positive definite as it is? Else, for large nx, convexify by a multiple of the identity
+         * (Nocedal & Wright, Alg. 3.3): the smallest tau of a geometric search with H + tau I
+         * positive definite and sane pivots. */
+        double dmax = 0.0, tau = 0.0;
+        int tries;
+        for (j = 0; j < nx; j++)
+            if (fabs(mm->Hq[j * nx + j]) > dmax)
+                dmax = fabs(mm->Hq[j * nx + j]);
+        if (dmax == 0.0)
+            dmax = 1.0;
+        for (tries = 0; tries < 60 && (tries == 0 || nx > EIG_CLIP_MAX_NX); tries++) {
+            double pmin = HUGE_VAL;
+            memcpy(mm->V, mm->Hq, sizeof(double) * (size_t)(nx * nx));
+            for (j = 0; j < nx; j++)
+                mm->V[j * nx + j] += tau;
+            if (swing_chol_factor(mm->V, nx) == 0) {
+                for (j = 0; j < nx; j++)
+                    if (mm->V[j * nx + j] * mm->V[j * nx + j] < pmin)
+                        pmin = mm->V[j * nx + j] * mm->V[j * nx + j];
+                if (pmin >= 1e-6 * dmax)
+                    break;
+            }
+            tau = tau == 0.0 ? 1e-4 * dmax : 2.0 * tau;
+        }
+        if (tries < 60 && (tau == 0.0 || nx > EIG_CLIP_MAX_NX)) {
+            memcpy(mm->H, mm->Hq, sizeof(double) * (size_t)(nx * nx));
+            for (j = 0; j < nx; j++)
+                mm->H[j * nx + j] += tau;
+            return;
+        }
+    }
     if (swing_sym_eig(mm->Hq, nx, mm->ev, mm->V) != 0) {
         swing_problem_objective(pb, x, 0, mm->H, 0); /* fall back to Gauss-Newton */
         return;
