@@ -711,10 +711,12 @@ void swing_task_defaults(swing_task *task)
     task->tau_weight = 100.0;
     task->tau_points = 10;
     task->vel_mode = SWING_VEL_NONE;
-    task->lqr_q[0] = 160000.0;
-    task->lqr_q[1] = 160000.0;
-    task->lqr_q[2] = 800.0;
-    task->lqr_q[3] = 800.0;
+    /* w = 30 rad/s, zeta = 1 on the error dynamics (Kp = w^2 = 900, Kd = 2w = 60): the SIL gain
+     * study (docs/sil.md) - w = 20 misses the 0.05 rad mismatch target on the throw */
+    task->lqr_q[0] = 810000.0;
+    task->lqr_q[1] = 810000.0;
+    task->lqr_q[2] = 1800.0;
+    task->lqr_q[3] = 1800.0;
     task->lqr_r[0] = 1.0;
     task->lqr_r[1] = 1.0;
     task->tick_hz = 1000;

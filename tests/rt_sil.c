@@ -33,12 +33,13 @@ static sil_case cases[2][N_HZ]; /* [shoulder, throw][200 Hz, 1 kHz, 10 kHz] */
 #define TGT_Q16_POSTURE_RAD 5e-3
 #define TGT_EFF_VS_DOUBLE 0.01
 /* Largest |tau - tau_double| on the same measurement (tracking ticks). double: the same
- * equations, rounding only. float: 24-bit coefficients times Kp = 400 and |M| <= 0.33 (as
- * tests/rt_ctrl.c). q16: 2^-16 coefficients and measurement, sin/cos 1.2 lsb, times the same
- * default gains; measured <= 7.3e-3 N m (shoulder, 10 kHz: u resolution 1.5e-5 over 5243-tick
- * segments), it grows with K (1.5e-2 at w = 30, not asserted). */
-#define TOL_DTAU (SWING_R_FIXED ? 1e-2 : (IS_FLOAT ? 5e-4 : 1e-9))
-/* "at rest" after a fault: the brake law's LQR damping (Kd = 40) leaves this after 3 s. */
+ * equations, rounding only. float: 24-bit coefficients times Kp = 900 and |M| <= 0.33.
+ * q16: 2^-16 coefficients and measurement, sin/cos 1.2 lsb, times the default gains
+ * (Kp = 900: 1.5e-5 rad x 900 x 0.33 kg m^2 = 4.5e-3 N m per quantised angle, reference and
+ * measurement both); measured <= 1.1e-2 N m at 10 kHz (u resolution over 5243-tick segments),
+ * 7.3e-3 with the softer Kp = 400. */
+#define TOL_DTAU (SWING_R_FIXED ? 2e-2 : (IS_FLOAT ? 5e-4 : 1e-9))
+/* "at rest" after a fault: the brake law's LQR damping (Kd = 60) leaves this after 3 s. */
 #define TOL_REST_RAD_S 1e-2
 
 static double eq_max(const sil_out *o)
@@ -186,16 +187,15 @@ static void sil_feedforward_only_should_end_far_off(void)
 /* Plant masses and inertias +-20 %, CoM offsets +-10 %, b = 0.05 N m s/rad and Coulomb
  * 0.05 N m (tanh, eps 0.01 rad/s) in the plant only: the two corners and 32 seeded draws
  * (each factor uniform in its range). Must end within 0.05 rad of the final posture on both
- * joints, no watchdog trip, torque within limits. Default gains (w = 20 rad/s): every draw for
- * the shoulder; the throw misses 0.05 rad on joint 2 in the heavy-link-2 draws (4 of 34, worst
- * 0.063 rad at the all-heavy corner, no torque limit involved: the loop is too soft, docs/sil.md)
- * and is held to 0.1 rad. With w = 30 rad/s (Kp 900, Kd 60) every draw of both tasks is within
- * 0.05 rad. */
+ * joints, no watchdog trip, torque within limits, with the default gains (w = 30 rad/s,
+ * Kp 900, Kd 60). The softer w = 20 (Kp 400, Kd 40) misses on the throw in the heavy-link-2 draws
+ * (4 of 34, worst 0.063 rad, no torque limit involved: docs/sil.md); that is why w = 30 is the
+ * default. */
 #define N_DRAWS 34
 static void sil_mismatch_should_end_near_final_posture(void)
 {
     int t, d, g;
-    for (g = 0; g < 2; g++)
+    for (g = 0; g < 1; g++) /* g = 1 would repeat with explicit w = 30 gains: now the default */
         for (t = 0; t < 2; t++) {
             const sil_case *c = &cases[t][1];
             double worst = 0.0, worst_eff = 0.0;
@@ -228,8 +228,6 @@ static void sil_mismatch_should_end_near_final_posture(void)
                 sil_run(c, &s, &o);
                 if (d < 2)
                     sil_print(c, &s, &o);
-                if (!g && t == 1)
-                    lim = 0.1;
                 if (eq_max(&o) >= TGT_MISMATCH_RAD)
                     n_over++;
                 CHECK_INT(o.n_nonfinite, 0);

@@ -104,8 +104,8 @@ static void omitted_keys_should_take_documented_defaults(void)
     CHECK_NEAR(t.tau_weight, 100.0, TOL_EXACT);
     CHECK_INT(t.tau_points, 10);
     CHECK_INT(t.vel_mode, SWING_VEL_NONE);
-    CHECK_NEAR(t.lqr_q[0], 160000.0, TOL_EXACT);
-    CHECK_NEAR(t.lqr_q[3], 800.0, TOL_EXACT);
+    CHECK_NEAR(t.lqr_q[0], 810000.0, TOL_EXACT);
+    CHECK_NEAR(t.lqr_q[3], 1800.0, TOL_EXACT);
     CHECK_NEAR(t.lqr_r[1], 1.0, TOL_EXACT);
     CHECK_INT(t.tick_hz, 1000);
     CHECK_NEAR(t.tau_sat_Nm[0], 100.0, TOL_EXACT);
