@@ -432,46 +432,6 @@ void swing_problem_verify(const swing_problem *pb, const double *x, int tick_hz,
     }
 }
 
-void swing_problem_constraint_lgrad(const swing_problem *pb, const double *x, const double *lam,
-                                    double thresh, double *g)
-{
-    double P[2][SWING_SPLINE_MAX_CTRL], tf;
-    int row = 0, k, i, l;
-    const int tau_rows = pb->tau_mode == SWING_TAU_HARD ? 4 : 0;
-    const int vel_rows = pb->vel_mode == SWING_VEL_POINTWISE ? 4 : 0;
-    memset(g, 0, sizeof(double) * (size_t)pb->nx);
-    if (tau_rows + vel_rows == 0)
-        return; /* hull rows are linear: no curvature */
-    tf = swing_problem_expand(pb, x, P);
-    for (k = 0; k < pb->npts; k++, row += tau_rows + vel_rows) {
-        double z[6], dz[6][MAXL], tau[2], dtau[2][MAXL];
-        local_map lm;
-        int any = 0;
-        for (i = 0; i < tau_rows + vel_rows; i++)
-            if (lam[row + i] > thresh)
-                any = 1;
-        if (!any)
-            continue;
-        point_eval(pb, P, tf, pb->pt_seg[k], pb->pt_u[k], z, dz, &lm);
-        if (tau_rows) {
-            point_tau(pb, z, dz, lm.L, tau, dtau);
-            for (i = 0; i < 2; i++) {
-                const double tm = pb->tau_max_Nm[i] - pb->tau_shrink_Nm;
-                const double w = (lam[row + 2 * i] - lam[row + 2 * i + 1]) / tm;
-                for (l = 0; l < lm.L; l++)
-                    g[lm.gi[l]] += w * dtau[i][l];
-            }
-        }
-        if (vel_rows)
-            for (i = 0; i < 2; i++) {
-                const double w = (lam[row + tau_rows + 2 * i] - lam[row + tau_rows + 2 * i + 1])
-                                 / pb->qd_max_rad_s[i];
-                for (l = 0; l < lm.L; l++)
-                    g[lm.gi[l]] += w * dz[2 + i][l];
-            }
-    }
-}
-
 /* Second derivatives of z with respect to t_f (d2tt[6]) and to (t_f, free point l) (d2tx[6][l],
  * l >= 1 local), from q = affine(x, h), qd = A/h + B, qdd = A2/h^2 + B2/h with A, A2 linear in
  * x (point_eval's dz holds dA/dx / h and dA2/dx / h^2). Needs t_f free. */

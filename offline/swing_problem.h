@@ -69,11 +69,6 @@ int swing_problem_ncon(const swing_problem *pb);
 /* c[ncon] and its Jacobian Jc[ncon*nx] (row-major, may be NULL). Rows are scaled by the bound
  * (c = tau/tau_max - 1 etc.), so c is a relative violation. */
 void swing_problem_constraints(const swing_problem *pb, const double *x, double *c, double *Jc);
-/* g = sum_i lam_i grad c_i(x) over the nonlinear rows (torque grid, pointwise velocity) whose
- * multiplier exceeds thresh: the constraint part of the Lagrangian gradient, cheap when few rows
- * are active. Linear (hull) rows are left out: they add no curvature. */
-void swing_problem_constraint_lgrad(const swing_problem *pb, const double *x, const double *lam,
-                                    double thresh, double *g);
 /* Exact Hessian of the Lagrangian f + sum lam_i c_i (lam may be NULL: objective only) into
  * H[nx*nx]: second derivatives of inverse dynamics (swing_model_inverse_hess) through the spline,
  * including the t_f terms; rows with lam_i <= thresh are skipped (linear rows add nothing). */

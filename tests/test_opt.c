@@ -150,6 +150,15 @@ static void outcome_codes_should_be_reported(void)
     pb.tau_mode = SWING_TAU_NONE;
     CHECK_INT(swing_sqp_solve(&pb, x, &o, &r, w), SWING_SQP_CONVERGED);
     CHECK(r.kkt <= o.kkt_tol * (1 + fabs(r.f)));
+    {   /* the Gauss-Newton option converges too (to a local minimum of its own: the problem
+         * has many, and the two Hessians take different paths from the same start) */
+        o.hessian = SWING_SQP_HESS_GN;
+        o.max_iter = 500;
+        swing_opt_start_point(&pb, &t, 1, 0, x);
+        CHECK_INT(swing_sqp_solve(&pb, x, &o, &r, w), SWING_SQP_CONVERGED);
+        CHECK(r.kkt <= o.kkt_tol * (1 + fabs(r.f)));
+        swing_sqp_defaults(&o);
+    }
     /* iteration limit */
     o.max_iter = 2;
     swing_opt_start_point(&pb, &t, 1, 0, x);
