@@ -46,6 +46,7 @@ typedef struct cell {
     bk_fig bk[NBK];
     double ref_J, ref_tf;    /* issue 3 reference (0 = none) */
     double best_known;
+    double bc_rate_excess;   /* > 0: a boundary joint rate exceeds the velocity bound by this */
 } cell;
 
 typedef struct bench_opts {
@@ -245,10 +246,13 @@ static const char *lim_name(int tk, int lim)
     return buf[lim];
 }
 
+/* Margins near zero (an active bound) in exponent form, so a small violation shows its size. */
 static void fmt_margin(char *s, size_t cap, double m)
 {
     if (isinf(m))
         snprintf(s, cap, "-");
+    else if (fabs(m) < 1e-3)
+        snprintf(s, cap, "%+.1e", m);
     else
         snprintf(s, cap, "%+.3f", m);
 }
@@ -318,6 +322,13 @@ int main(int argc, char **argv)
                 set_reference(c);
                 if (make_task(tk, lim, nn, &t) != 0)
                     return 2;
+                if (t.vel_mode != SWING_VEL_NONE)
+                    for (j = 0; j < 2; j++) {
+                        const double e = fmax(fabs(t.q0[2 + j]), fabs(t.qf[2 + j]))
+                                         - t.qd_max_rad_s[j];
+                        if (e > c->bc_rate_excess)
+                            c->bc_rate_excess = e;
+                    }
                 fprintf(stderr, "bench: %s %s n=%d ...\n", task_names[tk], lim_name(tk, lim), nn);
                 run_pairs(&t, target ? bo.target_pairs : (nn == N_EXTRA ? 2 : bo.pairs), c);
                 run_ms(&t, SWING_OPT_BUILTIN, &bo, &c->bk[BK_BUILTIN]);
@@ -352,19 +363,22 @@ int main(int argc, char **argv)
         "alternately (\"1 start\": median wall time, single thread), then the default multi-start "
         "(%d starts, continuation on, %d threads). t_f in [0.1, 30] s, torque bound at 10 points "
         "per segment, margins from the driver's verification (every 1 kHz tick + %d points per "
-        "segment). J = effort of the delivered (t_f-snapped) trajectory [N^2 m^2 s]; J/best: "
-        "against the best known (issue reference, any figure of this run, nested smaller "
-        "splines). Backends: %s.\n\n",
+        "segment). J = effort [N^2 m^2 s]: \"J grid\" = best free-t_f optimum of the multi-start "
+        "on the 10-points-per-segment formulation (the issue's references are on it), "
+        "\"J header\" = the delivered trajectory after t_f snapping and any grid refinement "
+        "the dense verification needed. J/best = J grid against the best known (issue "
+        "reference, any figure of this run, nested smaller splines). Backends: %s.\n\n",
         bo.starts, bo.threads, SWING_OPT_VERIFY_PER_SEG, nb > 1 ? "builtin, ipopt" : "builtin");
-    out("| task | limits | n | backend | J | J/best | t_f [s] | t_f bound | tau margin [N m] "
-        "| qd margin [rad/s] | 1 start [ms] | multi-start [s] | conv / within 1%% | reference |\n");
-    out("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    out("| task | limits | n | backend | J grid | J/best | J header | t_f [s] | t_f bound "
+        "| tau margin [N m] | qd margin [rad/s] | 1 start [ms] | multi-start [s] "
+        "| conv / within 1%% | reference |\n");
+    out("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (i = 0; i < nc; i++) {
         cell *c = &cells[i];
         for (b = 0; b < nb; b++) {
             bk_fig *f = &c->bk[b];
-            char J[32] = "-", rel[32] = "-", tf[32] = "-", bnd[32] = "-", tm[32] = "-";
-            char qm[32] = "-", one[48] = "-", ms[32] = "-", cw[32] = "-", ref[48] = "";
+            char J[32] = "-", Jh[32] = "-", rel[32] = "-", tf[32] = "-", bnd[32] = "-", tm[32] = "-";
+            char qm[32] = "-", one[48] = "-", ms[32] = "-", cw[32] = "-", ref[80] = "";
             if (f->have_pairs) {
                 if (b == BK_IPOPT && c->bk[0].pair_median_s > 0.0)
                     snprintf(one, sizeof(one), "%.2f (%.0fx)", 1e3 * f->pair_median_s,
@@ -374,9 +388,10 @@ int main(int argc, char **argv)
             }
             if (f->have_ms == 1) {
                 if (f->status == SWING_SQP_CONVERGED) {
-                    snprintf(J, sizeof(J), "%.5f", f->J);
-                    snprintf(rel, sizeof(rel), "%.4f%s", f->J / c->best_known,
-                             f->J > QUALITY_TARGET * c->best_known ? " **!**" : "");
+                    snprintf(J, sizeof(J), "%.5f", f->J_free);
+                    snprintf(Jh, sizeof(Jh), "%.5f", f->J);
+                    snprintf(rel, sizeof(rel), "%.4f%s", f->J_free / c->best_known,
+                             f->J_free > QUALITY_TARGET * c->best_known ? " **!**" : "");
                 } else
                     snprintf(J, sizeof(J), "%s", swing_sqp_status_str(f->status));
                 snprintf(tf, sizeof(tf), "%.3f", f->tf_s);
@@ -394,9 +409,12 @@ int main(int argc, char **argv)
                 snprintf(J, sizeof(J), "(%.5f)", f->pair_bestJ);
             if (b == 0 && c->ref_J > 0.0)
                 snprintf(ref, sizeof(ref), "%.3f at %.2f s", c->ref_J, c->ref_tf);
-            out("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                task_names[c->task], lim_name(c->task, c->lim), c->n, bk_names[b], J, rel, tf,
-                bnd, tm, qm, one, ms, cw, ref);
+            if (b == 0 && c->bc_rate_excess > 0.0)
+                snprintf(ref, sizeof(ref), "infeasible: boundary rate exceeds bound by %.3g",
+                         c->bc_rate_excess);
+            out("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+                task_names[c->task], lim_name(c->task, c->lim), c->n, bk_names[b], J, rel, Jh,
+                tf, bnd, tm, qm, one, ms, cw, ref);
         }
     }
     out("\nJ in parentheses: best of the single starts only (no multi-start run for that "
@@ -465,10 +483,10 @@ int main(int argc, char **argv)
         for (i = 0; i < nc; i++)
             if (cell_ok(&cells[i].bk[0])) {
                 rows++;
-                met += cells[i].bk[0].J <= QUALITY_TARGET * cells[i].best_known;
+                met += cells[i].bk[0].J_free <= QUALITY_TARGET * cells[i].best_known;
             }
-        out("- quality, builtin default multi-start J <= %.3f x best known: %d of %d converged "
-            "rows\n", QUALITY_TARGET, met, rows);
+        out("- quality, builtin default multi-start J grid <= %.3f x best known: %d of %d "
+            "converged rows\n", QUALITY_TARGET, met, rows);
     }
     out("- nesting: %d violations in %d pairs\n", nest_viol, nest_checked);
     out("\nBench wall time %.1f s.\n", now_s() - t_begin);
