@@ -10,8 +10,8 @@
 #include "swing_scalar.h"
 #include "swing_status.h"
 
-/* Largest n_ctrl this build accepts (default: all the parameter format allows). Define it
- * smaller, identically for every file, to shrink swing_ctrl: each segment costs 18 swing_real. */
+/* Largest n_ctrl this build accepts (default: all the parameter format allows). swing_ctrl
+ * does not grow with it: the tick reads the control points from the parameter set. */
 #ifndef SWING_CTRL_MAX_CTRL
 #define SWING_CTRL_MAX_CTRL SWING_PARAMS_MAX_CTRL
 #endif
@@ -53,26 +53,42 @@ typedef struct swing_ctrl_diag {
     swing_real err_peak_rad; /* largest |q_d - q| seen on any joint while tracking */
 } swing_ctrl_diag;
 
-/* One segment's polynomials per joint, in the segment parameter u in [0, 1]:
- * q = ((q3 u + q2) u + q1) u + q0, qd = (d2 u + d1) u + d0, qdd = e1 u + e0,
- * with the 1/h and 1/h^2 of eq. 1.21 already folded in. */
-typedef struct swing_ctrl_seg {
-    swing_real q[2][4];  /* joint x [q0 q1 q2 q3], rad */
-    swing_real qd[2][3]; /* joint x [d0 d1 d2], rad/s */
-    swing_real qdd[2][2]; /* joint x [e0 e1], rad/s^2 */
-} swing_ctrl_seg;
+/* One joint's reference on one piece of the motion, in the piece's parameter u in [0, 1]:
+ *   q   = base + (c0 + u (3 cd + u (3 b + u a))) / 6
+ *   qd  = ((a u + 2 b) u + cd) k1
+ *   qdd = (a u + b) k2
+ * Spline segment s (report eq. 1.20, 1.21) from its control points P0..P3 = P[s..s+3]:
+ * base = P1, c0 = b = P0 - 2 P1 + P2, a = P3 - P0 + 3 (P1 - P2), cd = P2 - P0, k1 = 1 / (2 h),
+ * k2 = 1 / h^2; these are formed per tick from the points (exact in q16: integer sums), so
+ * only the braking tail and the final hold are stored in this form. */
+typedef struct swing_ctrl_form {
+    swing_real base; /* rad */
+    swing_real c0;   /* rad */
+    swing_real a;    /* rad */
+    swing_real b;    /* rad */
+    swing_real cd;   /* rad */
+} swing_ctrl_form;
 
 /* Derived at init, constant until the next init. */
 typedef struct swing_ctrl_const {
-    const swing_params *p;   /* the parameter set (kept, not copied: must outlive ctl) */
+    const swing_params *p;   /* the parameter set (kept, not copied: must outlive ctl); the
+                                tick reads its control points p->traj */
+    uint32_t n_ctrl;         /* control points per joint */
     uint32_t n_seg;          /* spline segments = n_ctrl - 3; segment n_seg is the braking tail */
     uint32_t seg_ticks;      /* N = ticks_per_seg */
     uint32_t tail_ticks;     /* braking tail length T [ticks], 1..SWING_CTRL_MAX_SEG_TICKS */
     swing_uinv seg_uinv;     /* u = r / N */
     swing_uinv tail_uinv;    /* u = r / T */
+    swing_real k1[2];        /* [spline, tail]: 1 / (2 h), 1 / (2 T) [1/s] */
+    swing_real k2[2];        /* [spline, tail]: 1 / h^2, 1 / T^2 [1/s^2] */
     swing_real beta2;        /* 2 beta */
+    swing_rmag q_max_m;      /* swing_r_mag keys of meas_q_max_rad, meas_qd_max_rad_s, */
+    swing_rmag qd_max_m;     /* err_max_rad and tau_max_Nm[] (cheap compares per tick) */
+    swing_rmag err_max_m;
+    swing_rmag tau_max_m[2];
     swing_real hold_q_rad[2]; /* where the tail ends: q(t_f) + qd(t_f) T / 3 */
-    swing_ctrl_seg seg[SWING_CTRL_MAX_SEG + 1]; /* spline segments, then the tail */
+    swing_ctrl_form after[2][2]; /* [tail, hold][joint]: the braking tail, then the final hold
+                                    (base = hold_q_rad, the rest 0) */
 } swing_ctrl_const;
 
 /* Persists across ticks. */
@@ -126,7 +142,7 @@ int swing_ctrl_reset(swing_ctrl *ctl);
  * it is not sane); if q is not sane, zero torque. Always clipped. Only reset/init unlatch.
  * After t_f: a braking tail, qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for
  * both joints, T = max_j 4 |v_j| M_jj,max / tau_max_j (the deceleration 2|v_j|/T then takes at
- * most half the torque budget at the largest inertia), so q_d and qd_d are continuous at t_f and
+ * most half the torque budget at the largest inertia) but at least 1/64 s, so q_d and qd_d are continuous at t_f and
  * reach rest with zero acceleration; then hold q_d = the tail's end, q(t_f) + v T / 3.
  * qdd_d steps at t_f from qdd(t_f) to -2 v / T. For a rest-to-rest task v = 0 and this is
  * "hold the final posture" (qdd_d steps to 0). Whether the hold posture is reachable within

@@ -81,24 +81,31 @@ typedef float swing_uinv;
 #define SWING_R_LIT(x) ((float)(x))
 /* Single-precision sin and cos without libm (Cody-Waite reduction to [-pi/4, pi/4] by the
  * quadrant n = round(2x/pi) with pi/2 split in three parts, Cephes sinf/cosf polynomials).
- * Error <= 2e-7 + |x| * 1e-7 for |x| <= 1000 (tests/rt_scalar.c measures it); the runtime
- * only passes angles bounded by meas_q_max_rad. */
+ * n comes from adding 1.5 2^23 (the sum is rounded to an integer, ties to even; its low bits
+ * are n mod 4), the quadrant is a swap and two sign flips: no branch, no float-to-int
+ * conversion. Error <= 2e-7 + |x| * 1e-7 for |x| <= 1000 (tests/rt_scalar.c measures it); the
+ * runtime only passes angles bounded by meas_q_max_rad (|x| < 2^21 keeps n exact). */
 static inline void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
 {
-    float fn = x * 0.636619772f;
-    int32_t n = (int32_t)(fn + (fn >= 0.0f ? 0.5f : -0.5f));
-    float nf = (float)n;
-    float r = ((x - nf * 1.5703125f) - nf * 4.837512969970703125e-4f) - nf * 7.549789954891882e-8f;
-    float z = r * r;
-    float sr = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
-    float cr = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f)
-                   * z * z - 0.5f * z + 1.0f;
-    switch ((uint32_t)n & 3u) {
-    case 0: *s = sr; *c = cr; break;
-    case 1: *s = cr; *c = -sr; break;
-    case 2: *s = -sr; *c = -cr; break;
-    default: *s = -cr; *c = sr; break;
-    }
+    union {
+        float f;
+        uint32_t u;
+    } t, ss, cc;
+    float nf, r, z, sr, cr;
+    t.f = x * 0.636619772f + 12582912.0f;
+    nf = t.f - 12582912.0f;
+    r = ((x - nf * 1.5703125f) - nf * 4.837512969970703125e-4f) - nf * 7.549789954891882e-8f;
+    z = r * r;
+    sr = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
+    cr = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z
+         - 0.5f * z + 1.0f;
+    /* quadrant n: (s, c) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr) */
+    ss.f = (t.u & 1u) ? cr : sr;
+    cc.f = (t.u & 1u) ? sr : cr;
+    ss.u ^= (t.u & 2u) << 30;
+    cc.u ^= ((t.u + 1u) & 2u) << 30;
+    *s = ss.f;
+    *c = cc.f;
 }
 #endif
 
@@ -172,6 +179,89 @@ static inline swing_real swing_u_at(uint32_t r, swing_uinv inv)
 {
     return (swing_real)r * inv;
 }
+
+/* ---- tick arithmetic: the caller has proved the result fits (swing_ctrl_init's range check),
+ * so nothing saturates and nothing is counted. Plain float/double operations here. */
+#define SWING_R_TICK_MAX SWING_R_LIT(1e30) /* largest magnitude init lets a tick value reach */
+static inline swing_real swing_r_add_fit(swing_real a, swing_real b)
+{
+    return a + b;
+}
+static inline swing_real swing_r_sub_fit(swing_real a, swing_real b)
+{
+    return a - b;
+}
+static inline swing_real swing_r_mul_fit(swing_real a, swing_real b)
+{
+    return a * b;
+}
+/* a * n for a small integer n (2, 3, 6) */
+static inline swing_real swing_r_scale_fit(swing_real a, int32_t n)
+{
+    return a * (swing_real)n;
+}
+/* a / 6, rounded */
+static inline swing_real swing_r_div6_fit(swing_real a)
+{
+    return a * SWING_R_LIT(0.16666666666666666);
+}
+/* swing_rmag: a key that orders |x| (x <= y in key order iff |x| <= |y|), cheap to compare.
+ * NaN keys above every other (so "key <= limit key" is false for NaN and +-inf). float: the bit
+ * pattern without its sign bit (an integer compare, no FPU status transfer); double: |x|. */
+#if defined(SWING_SCALAR_DOUBLE)
+typedef double swing_rmag;
+static inline swing_rmag swing_r_mag(swing_real x)
+{
+    return x < 0.0 ? -x : x;
+}
+static inline swing_real swing_r_of_mag(swing_rmag m)
+{
+    return m;
+}
+/* x clipped to +-lim (lim >= 0, lim_m = its key); NaN -> 0; *sat = 1 when changed. */
+static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag lim_m, int *sat)
+{
+    (void)lim_m;
+    if (x <= lim && x >= -lim)
+        return x;
+    *sat = 1;
+    return x > lim ? lim : (x < -lim ? -lim : 0.0);
+}
+#else
+typedef uint32_t swing_rmag;
+static inline swing_rmag swing_r_mag(swing_real x)
+{
+    union {
+        float f;
+        uint32_t u;
+    } b;
+    b.f = x;
+    return b.u & 0x7FFFFFFFu;
+}
+static inline swing_real swing_r_of_mag(swing_rmag m)
+{
+    union {
+        float f;
+        uint32_t u;
+    } b;
+    b.u = m;
+    return b.f;
+}
+static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag lim_m, int *sat)
+{
+    union {
+        float f;
+        uint32_t u;
+    } b;
+    (void)lim;
+    b.f = x;
+    if ((b.u & 0x7FFFFFFFu) <= lim_m)
+        return x;
+    *sat = 1;
+    b.u = (b.u & 0x7FFFFFFFu) > 0x7F800000u ? 0u : (b.u & 0x80000000u) | lim_m;
+    return b.f;
+}
+#endif
 
 #else /* SWING_SCALAR_Q16 */
 
@@ -302,6 +392,76 @@ static inline swing_real swing_u_at(uint32_t r, swing_uinv inv)
     if (inv != 0xFFFFFFFFu && x < r) /* r == N: the product wrapped past 2^32 */
         return SWING_R_ONE;
     return (int32_t)((x >> 16) + ((x >> 15) & 1u));
+}
+
+/* ---- tick arithmetic (q16): the caller has proved the result fits.
+ * swing_ctrl_init bounds every value the tick computes (control points, reference, errors,
+ * K e, the model terms and every partial sum of them) from the parameters and the measurement
+ * limits, and refuses the set (ERANGE) unless all bounds are <= SWING_R_TICK_MAX = 16384.0,
+ * half the Q16.16 range, so rounding (a few lsb per operation) cannot reach +-32768 either.
+ * Under that proof these helpers cannot overflow: no saturation, nothing counted, and the
+ * results are bit-identical to the saturating helpers above. Sums wrap as uint32_t (never
+ * reached, but no signed-overflow UB either). */
+#define SWING_R_TICK_MAX ((int32_t)(16384 * 65536 - 1))
+static inline swing_real swing_r_add_fit(swing_real a, swing_real b)
+{
+    return (int32_t)((uint32_t)a + (uint32_t)b);
+}
+static inline swing_real swing_r_sub_fit(swing_real a, swing_real b)
+{
+    return (int32_t)((uint32_t)a - (uint32_t)b);
+}
+/* (a b + 2^15) >> 16 from four 32-bit partial products summed modulo 2^32 (a = ah 2^16 + al,
+ * b = bh 2^16 + bl, al, bl unsigned): exact whenever the result fits int32, so bit-identical to
+ * swing_r_mul there. Each partial fits: |ah bl|, |al bh| < 2^31, al bl < 2^32 - 2^17. No 64-bit
+ * arithmetic, no __aeabi_lmul: 4 MULS on a Cortex-M0+. */
+static inline swing_real swing_r_mul_fit(swing_real a, swing_real b)
+{
+    int32_t ah = a >> 16, bh = b >> 16;
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    uint32_t r = ((uint32_t)(ah * bh) << 16) + (uint32_t)(ah * (int32_t)bl) +
+                 (uint32_t)((int32_t)al * bh) + ((al * bl + 0x8000u) >> 16);
+    return (int32_t)r;
+}
+/* a * n for a small integer n (2, 3, 6): exact. */
+static inline swing_real swing_r_scale_fit(swing_real a, int32_t n)
+{
+    return (int32_t)((uint32_t)a * (uint32_t)n);
+}
+/* a / 6 rounded to nearest (error <= 0.5 lsb + 8e-11 |a|) for |a| <= 16384.0: a k / 2^32 with
+ * k = round(2^32 / 6) = 715827883 = kh 2^16 + kl (kh = 10922, kl = 43691), a = ah 2^16 + al:
+ * (a k + 2^31) >> 32 = ah kh + ((ah kl + al kh + ((al kl) >> 16) + 2^15) >> 16), every term
+ * within 32 bits because |ah| <= 2^14. */
+static inline swing_real swing_r_div6_fit(swing_real a)
+{
+    int32_t ah = a >> 16;
+    uint32_t al = (uint32_t)a & 0xFFFFu;
+    int32_t mid = ah * 43691 + (int32_t)(al * 10922u) + (int32_t)((al * 43691u) >> 16) + 0x8000;
+    return ah * 10922 + (mid >> 16);
+}
+/* swing_rmag (q16): |x| as uint32_t (|INT32_MIN| = 2^31 is above every valid value). */
+typedef uint32_t swing_rmag;
+static inline swing_rmag swing_r_mag(swing_real x)
+{
+    return x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
+}
+static inline swing_real swing_r_of_mag(swing_rmag m)
+{
+    return (int32_t)m; /* m <= INT32_MAX for every value the tick passes */
+}
+/* x clipped to +-lim (lim >= 0); *sat = 1 when changed. */
+static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag lim_m, int *sat)
+{
+    (void)lim_m;
+    if (x > lim) {
+        *sat = 1;
+        return lim;
+    }
+    if (x < -lim) {
+        *sat = 1;
+        return -lim;
+    }
+    return x;
 }
 
 #endif

@@ -17,7 +17,9 @@ ICOUNT_SHIFT ?= 10
 
 MCU_WARN  := -std=c99 -Wall -Wextra -Werror -Wshadow -Wconversion -Wdouble-promotion \
              -Wstrict-prototypes -Wmissing-prototypes -Werror=vla
-MCU_COMMON := -Os -g -ffreestanding -ffunction-sections -fdata-sections -fstack-usage \
+MCU_OPT_m4f ?= -Os
+MCU_OPT_m0p ?= -Os
+MCU_COMMON := -g -ffreestanding -ffunction-sections -fdata-sections -fstack-usage \
               -fcallgraph-info=su -Iinclude -Iruntime -Imcu
 MCU_m4f   := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -DSWING_SCALAR_FLOAT
 MCU_m0p   := -mcpu=cortex-m0plus -mthumb -DSWING_SCALAR_Q16
@@ -35,10 +37,10 @@ QEMU_RUN = timeout 60 $(QEMU_ARM) -M $(1) -display none -monitor none -serial no
 define MCU_RULES
 $(MCU)/$(1)/rt/%.o: runtime/%.c include/swing_scalar.h include/swing_ctrl.h include/swing_params.h mk/runtime.mk
 	@mkdir -p $$(dir $$@)
-	$(ARM_CC) $(MCU_WARN) $(MCU_COMMON) $(MCU_$(1)) -c $$< -o $$@
+	$(ARM_CC) $(MCU_WARN) $(MCU_OPT_$(1)) $(MCU_COMMON) $(MCU_$(1)) -c $$< -o $$@
 $(MCU)/$(1)/img/%.o: mcu/%.c mcu/rt_image.h mcu/rt_vectors.h include/swing_ctrl.h mk/runtime.mk
 	@mkdir -p $$(dir $$@)
-	$(ARM_CC) $(MCU_WARN) $(MCU_COMMON) $(MCU_$(1)) -c $$< -o $$@
+	$(ARM_CC) $(MCU_WARN) -Os $(MCU_COMMON) $(MCU_$(1)) -c $$< -o $$@
 $(MCU)/$(1)/rt_image.elf: $(RT_C:runtime/%.c=$(MCU)/$(1)/rt/%.o) $(MCU)/$(1)/img/rt_image.o \
                           $(MCU)/$(1)/img/startup.o mcu/cm.ld
 	$(ARM_CC) $(MCU_$(1)) -nostdlib -nostartfiles -T mcu/cm.ld -Wl,--gc-sections \

@@ -5,6 +5,14 @@
 
 #define SWING_CTRL_MAGIC 0x5357434Cu /* "SWCL" */
 
+/* The tick's helpers are inlined into swing_ctrl_step (no call overhead, values stay in
+ * registers); plain static inline elsewhere. */
+#if defined(__GNUC__)
+#define SWING_CTRL_TICK static inline __attribute__((always_inline))
+#else
+#define SWING_CTRL_TICK static inline
+#endif
+
 uint32_t swing_params_checksum(const swing_params *p)
 {
     uint32_t h = 2166136261u;
@@ -30,60 +38,62 @@ uint32_t swing_params_checksum(const swing_params *p)
     return h;
 }
 
-/* Evaluate segment polynomials at u[j] per joint. Any output may be NULL. */
-static void swing_ctrl_seg_eval(const swing_ctrl_seg *sg, const swing_real u[2], swing_real q[2],
-                                swing_real qd[2], swing_real qdd[2], uint32_t *ov)
+/* One joint's form on spline segment s from its control points P[0..3] (exact in q16). */
+SWING_CTRL_TICK void swing_ctrl_form_points(swing_ctrl_form *f, const swing_pval *P)
 {
-    int j;
-    for (j = 0; j < 2; ++j) {
-        const swing_real *a = sg->q[j], *b = sg->qd[j], *c = sg->qdd[j];
-        swing_real uj = u[j];
-        if (q) {
-            swing_real y = swing_r_add(swing_r_mulu(a[3], uj, ov), a[2], ov);
-            y = swing_r_add(swing_r_mulu(y, uj, ov), a[1], ov);
-            q[j] = swing_r_add(swing_r_mulu(y, uj, ov), a[0], ov);
-        }
-        if (qd) {
-            swing_real y = swing_r_add(swing_r_mulu(b[2], uj, ov), b[1], ov);
-            qd[j] = swing_r_add(swing_r_mulu(y, uj, ov), b[0], ov);
-        }
-        if (qdd)
-            qdd[j] = swing_r_add(swing_r_mulu(c[1], uj, ov), c[0], ov);
-    }
+    swing_real p12 = swing_r_sub_fit(P[1], P[2]);
+    swing_real b = swing_r_add_fit(swing_r_sub_fit(P[0], P[1]), swing_r_sub_fit(P[2], P[1]));
+    f->base = P[1];
+    f->c0 = b;
+    f->b = b;
+    f->a = swing_r_add_fit(swing_r_sub_fit(P[3], P[0]), swing_r_scale_fit(p12, 3));
+    f->cd = swing_r_sub_fit(P[2], P[0]);
 }
 
-/* Desired state at phase (seg, r). Returns 1 when t >= t_f. */
-static int swing_ctrl_ref_at(const swing_ctrl_const *c, uint32_t seg, uint32_t r, swing_real q[2],
-                             swing_real qd[2], swing_real qdd[2], uint32_t *ov)
+/* Evaluate a form at u (see swing_ctrl_form). */
+SWING_CTRL_TICK void swing_ctrl_form_eval(const swing_ctrl_form *f, swing_real u, swing_real k1,
+                                        swing_real k2, swing_real *q, swing_real *qd,
+                                        swing_real *qdd)
 {
-    swing_real u[2];
-    int j;
-    if (seg < c->n_seg) {
-        u[0] = u[1] = swing_u_at(r, c->seg_uinv);
-        swing_ctrl_seg_eval(&c->seg[seg], u, q, qd, qdd, ov);
-        return 0;
+    swing_real au = swing_r_mulu(f->a, u, 0);
+    swing_real y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(f->b, 3)), u, 0);
+    y = swing_r_mulu(swing_r_add_fit(y, swing_r_scale_fit(f->cd, 3)), u, 0);
+    *q = swing_r_add_fit(f->base, swing_r_div6_fit(swing_r_add_fit(y, f->c0)));
+    y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(f->b, 2)), u, 0);
+    *qd = swing_r_mul_fit(swing_r_add_fit(y, f->cd), k1);
+    *qdd = swing_r_mul_fit(swing_r_add_fit(au, f->b), k2);
+}
+
+/* Desired state at phase (seg, r): seg < n_seg spline, n_seg tail, n_seg + 1 hold (r = 0).
+ * Returns 1 when t >= t_f. The same arithmetic for every piece: constant time per tick. */
+SWING_CTRL_TICK int swing_ctrl_ref_at(const swing_ctrl_const *c, uint32_t seg, uint32_t r,
+                                    swing_real q[2], swing_real qd[2], swing_real qdd[2])
+{
+    swing_ctrl_form f[2];
+    const swing_ctrl_form *fp = f;
+    swing_real u;
+    int j, done = seg >= c->n_seg;
+    if (!done) {
+        const swing_pval *P = c->p->traj + seg;
+        swing_ctrl_form_points(&f[0], P);
+        swing_ctrl_form_points(&f[1], P + c->n_ctrl);
+        u = swing_u_at(r, c->seg_uinv);
+    } else {
+        fp = c->after[seg - c->n_seg];
+        u = swing_u_at(r, c->tail_uinv);
     }
-    if (seg == c->n_seg) {
-        u[0] = u[1] = swing_u_at(r, c->tail_uinv);
-        swing_ctrl_seg_eval(&c->seg[seg], u, q, qd, qdd, ov);
-        return 1;
-    }
-    for (j = 0; j < 2; ++j) {
-        if (q)
-            q[j] = c->hold_q_rad[j];
-        if (qd)
-            qd[j] = SWING_R_ZERO;
-        if (qdd)
-            qdd[j] = SWING_R_ZERO;
-    }
-    return 1;
+    for (j = 0; j < 2; ++j)
+        swing_ctrl_form_eval(&fp[j], u, c->k1[done], c->k2[done], &q[j], &qd[j], &qdd[j]);
+    return done;
 }
 
 int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
                          swing_real qd_rad_s[2], swing_real qdd_rad_s2[2])
 {
     const swing_ctrl_const *c;
-    uint32_t seg, r, ov = 0;
+    swing_real q[2], qd[2], qdd[2];
+    uint32_t seg, r;
+    int j, done;
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC)
         return SWING_STATUS_EINVAL;
     c = &ctl->c;
@@ -93,37 +103,21 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
         uint32_t kt = k - c->n_seg * c->seg_ticks;
         seg = c->n_seg;
         r = kt;
-        if (kt >= c->tail_ticks)
+        if (kt >= c->tail_ticks) {
             seg = c->n_seg + 1u;
+            r = 0;
+        }
     }
-    return swing_ctrl_ref_at(c, seg, r, q_rad, qd_rad_s, qdd_rad_s2, &ov) ? SWING_STATUS_DONE
-                                                                          : SWING_STATUS_OK;
-}
-
-/* Spline segment s (report eq. 1.20, 1.21) from its four control points per joint:
- * q = [u^3 u^2 u 1] (1/6) M_B P, qd = (1/h) dq/du, qdd = (1/h^2) d2q/du2, 1/h = hz / N. */
-static void swing_ctrl_seg_from_points(swing_ctrl_seg *sg, int j, const swing_pval *P,
-                                       uint32_t hz, uint32_t n, uint32_t *ov)
-{
-    /* third difference, second difference, central difference, 1-4-1 sum: exact in q16 */
-    swing_real p12 = swing_r_sub(P[1], P[2], ov);
-    swing_real a = swing_r_add(swing_r_sub(P[3], P[0], ov),
-                               swing_r_add(swing_r_add(p12, p12, ov), p12, ov), ov);
-    swing_real b = swing_r_sub(swing_r_add(P[0], P[2], ov), swing_r_add(P[1], P[1], ov), ov);
-    swing_real cd = swing_r_sub(P[2], P[0], ov);
-    swing_real p1x4 = swing_r_add(swing_r_add(P[1], P[1], ov), swing_r_add(P[1], P[1], ov), ov);
-    swing_real d = swing_r_add(swing_r_add(P[0], P[2], ov), p1x4, ov);
-    swing_real a_h = swing_r_muldiv(a, hz, n, ov);
-    swing_real b_h = swing_r_muldiv(b, hz, n, ov);
-    sg->q[j][0] = swing_r_muldiv(d, 1u, 6u, ov);
-    sg->q[j][1] = swing_r_muldiv(cd, 1u, 2u, ov);
-    sg->q[j][2] = swing_r_muldiv(b, 1u, 2u, ov);
-    sg->q[j][3] = swing_r_muldiv(a, 1u, 6u, ov);
-    sg->qd[j][0] = swing_r_muldiv(cd, hz, 2u * n, ov);
-    sg->qd[j][1] = b_h;
-    sg->qd[j][2] = swing_r_muldiv(a, hz, 2u * n, ov);
-    sg->qdd[j][0] = swing_r_muldiv(b_h, hz, n, ov);
-    sg->qdd[j][1] = swing_r_muldiv(a_h, hz, n, ov);
+    done = swing_ctrl_ref_at(c, seg, r, q, qd, qdd);
+    for (j = 0; j < 2; ++j) {
+        if (q_rad)
+            q_rad[j] = q[j];
+        if (qd_rad_s)
+            qd_rad_s[j] = qd[j];
+        if (qdd_rad_s2)
+            qdd_rad_s2[j] = qdd[j];
+    }
+    return done ? SWING_STATUS_DONE : SWING_STATUS_OK;
 }
 
 static int swing_ctrl_check(const swing_params *p)
@@ -178,16 +172,20 @@ static int swing_ctrl_check(const swing_params *p)
     return SWING_STATUS_OK;
 }
 
-/* Braking tail (see swing_ctrl.h): per joint, q = q_f + v T (u - u^2 + u^3 / 3), u = tau / T. */
+/* Braking tail (see swing_ctrl.h): per joint, q = q_f + v T (u - u^2 + u^3 / 3), u = tau / T,
+ * as a form: base = q_f, c0 = 0, a = cd = 2 v T, b = -2 v T, k1 = 1 / (2T), k2 = 1 / T^2
+ * (qd = v (1 - u)^2, qdd = -2 v (1 - u) / T); then the hold form at the tail's end. */
 static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
 {
     const swing_params *p = c->p;
-    swing_ctrl_seg *tl = &c->seg[c->n_seg];
-    swing_real one[2] = {SWING_R_ONE, SWING_R_ONE};
-    swing_real qf[2], vf[2], mjj[2], q_end[2];
-    uint32_t hz = p->tick_hz, nt = 1u;
+    swing_ctrl_form f[2];
+    swing_real qf[2], vf[2], unused[2], mjj[2], kh;
+    uint32_t hz = p->tick_hz, nt = (hz + 63u) / 64u; /* T >= 1/64 s: 1/T^2 <= 4096 fits q16 */
     int j;
-    swing_ctrl_seg_eval(&c->seg[c->n_seg - 1u], one, qf, vf, 0, ov);
+    for (j = 0; j < 2; ++j) {
+        swing_ctrl_form_points(&f[j], p->traj + (uint32_t)j * c->n_ctrl + (c->n_seg - 1u));
+        swing_ctrl_form_eval(&f[j], SWING_R_ONE, c->k1[0], c->k2[0], &qf[j], &vf[j], &unused[j]);
+    }
     mjj[0] = swing_r_add(p->model[0], swing_r_add(swing_r_abs(p->model[1]),
                                                   swing_r_abs(p->model[1]), ov), ov);
     mjj[1] = p->model[2];
@@ -201,23 +199,103 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
     }
     c->tail_ticks = nt;
     c->tail_uinv = swing_uinv_make(nt);
+    kh = swing_r_muldiv(SWING_R_ONE, hz, nt, ov); /* 1 / T */
+    c->k1[1] = swing_r_muldiv(SWING_R_ONE, hz, 2u * nt, ov);
+    c->k2[1] = swing_r_muldiv(kh, hz, nt, ov);
     for (j = 0; j < 2; ++j) {
-        swing_real v = vf[j], vt = swing_r_muldiv(vf[j], nt, hz, ov); /* v T */
-        swing_real e = swing_r_muldiv(swing_r_add(v, v, ov), hz, nt, ov); /* 2 v / T */
-        tl->q[j][0] = qf[j];
-        tl->q[j][1] = vt;
-        tl->q[j][2] = swing_r_sub(SWING_R_ZERO, vt, ov);
-        tl->q[j][3] = swing_r_muldiv(vt, 1u, 3u, ov);
-        tl->qd[j][0] = v;
-        tl->qd[j][1] = swing_r_sub(SWING_R_ZERO, swing_r_add(v, v, ov), ov);
-        tl->qd[j][2] = v;
-        tl->qdd[j][0] = swing_r_sub(SWING_R_ZERO, e, ov);
-        tl->qdd[j][1] = e;
+        swing_ctrl_form *tl = &c->after[0][j], *hd = &c->after[1][j];
+        swing_real vt2 = swing_r_muldiv(swing_r_add(vf[j], vf[j], ov), nt, hz, ov); /* 2 v T */
+        swing_real qd_end, qdd_end;
+        tl->base = qf[j];
+        tl->c0 = SWING_R_ZERO;
+        tl->a = vt2;
+        tl->b = swing_r_sub(SWING_R_ZERO, vt2, ov);
+        tl->cd = vt2;
+        /* the hold point is exactly where the tail evaluates at u = 1 */
+        hd->c0 = hd->a = hd->b = hd->cd = SWING_R_ZERO;
+        swing_ctrl_form_eval(tl, SWING_R_ONE, c->k1[1], c->k2[1], &hd->base, &qd_end, &qdd_end);
+        c->hold_q_rad[j] = hd->base;
     }
-    /* the hold point is exactly where the tail evaluates at u = 1 */
-    swing_ctrl_seg_eval(tl, one, q_end, 0, 0, ov);
-    c->hold_q_rad[0] = q_end[0];
-    c->hold_q_rad[1] = q_end[1];
+}
+
+/* Largest |x| of a form's q, qd, qdd over u in [0, 1] (triangle inequality on each Horner step;
+ * every partial sum of the evaluation is bounded by the same sums). */
+static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing_real k2,
+                                  swing_real bd[4], uint32_t *ov)
+{
+    swing_real a = swing_r_abs(f->a), b = swing_r_abs(f->b), cd = swing_r_abs(f->cd);
+    swing_real b3 = swing_r_add(swing_r_add(b, b, ov), b, ov);
+    swing_real s6 = swing_r_add(swing_r_add(swing_r_add(a, b3, ov), swing_r_add(b3, b3, ov), ov),
+                                swing_r_add(swing_r_abs(f->c0), swing_r_add(swing_r_add(cd, cd, ov),
+                                                                            cd, ov), ov), ov);
+    swing_real sd = swing_r_add(swing_r_add(a, swing_r_add(b, b, ov), ov), cd, ov);
+    swing_real sdd = swing_r_add(a, b, ov);
+    swing_real bq = swing_r_add(swing_r_abs(f->base), s6, ov); /* >= |base| + s6 / 6 */
+    swing_real m = s6;
+    int i;
+    if (bq > m)
+        m = bq;
+    bd[0] = bq > bd[0] ? bq : bd[0];
+    bd[1] = swing_r_mul(sd, k1, ov) > bd[1] ? swing_r_mul(sd, k1, ov) : bd[1];
+    bd[2] = swing_r_mul(sdd, k2, ov) > bd[2] ? swing_r_mul(sdd, k2, ov) : bd[2];
+    for (i = 0; i < 3; ++i)
+        if (bd[i] > m)
+            m = bd[i];
+    bd[3] = m > bd[3] ? m : bd[3];
+}
+
+/* The range proof behind the tick's unsaturated arithmetic (swing_scalar.h, "tick
+ * arithmetic"): bound every value and partial sum of a tick from the parameters and the
+ * measurement limits; refuse (ERANGE) unless all are <= SWING_R_TICK_MAX. With the
+ * reference bounds Q, QD, QDD (forms above), W = meas_qd_max, Qm = meas_q_max:
+ *   |q_d - q| <= Q + Qm, while tracking |e_q| <= err_max, |e_qd| <= QD + W (safe: 0 and W);
+ *   |v_i| <= QDD + sum_k |K_ik| E_k = V_i (each partial sum too);
+ *   |c|, |s| <= 1, |M11| <= alpha + 2 |beta|, |M12| <= delta + |beta|;
+ *   |tau1| <= M11 V1 + M12 V2 + |beta| W 3W + |b1| W + |g1| + |g2|,
+ *   |tau2| <= M12 V1 + delta V2 + |beta| W^2 + |b2| W + |g2|, and so every partial sum. */
+static int swing_ctrl_range_ok(const swing_ctrl_const *c)
+{
+    const swing_params *p = c->p;
+    const swing_pval *m = p->model;
+    swing_real bd[4] = {SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO};
+    swing_real w = p->meas_qd_max_rad_s, e[4], v[2], m11, m12, t1, t2, lim = SWING_R_TICK_MAX;
+    swing_real be = swing_r_abs(m[1]);
+    uint32_t s, ov = 0;
+    int i, k;
+    for (s = 0; s < c->n_seg; ++s)
+        for (i = 0; i < 2; ++i) {
+            swing_ctrl_form f;
+            swing_ctrl_form_points(&f, p->traj + (uint32_t)i * c->n_ctrl + s);
+            swing_ctrl_form_bound(&f, c->k1[0], c->k2[0], bd, &ov);
+        }
+    for (i = 0; i < 2; ++i) {
+        swing_ctrl_form_bound(&c->after[0][i], c->k1[1], c->k2[1], bd, &ov);
+        swing_ctrl_form_bound(&c->after[1][i], c->k1[1], c->k2[1], bd, &ov);
+    }
+    e[0] = e[1] = swing_r_add(bd[0], p->meas_q_max_rad, &ov); /* |q_d - q| */
+    if (e[0] > bd[3])
+        bd[3] = e[0];
+    if (p->err_max_rad < e[0])
+        e[0] = e[1] = p->err_max_rad;
+    e[2] = e[3] = swing_r_add(bd[1], w, &ov);
+    for (i = 0; i < 2; ++i) {
+        v[i] = bd[2];
+        for (k = 0; k < 4; ++k)
+            v[i] = swing_r_add(v[i], swing_r_mul(swing_r_abs(p->K[i][k]), e[k], &ov), &ov);
+    }
+    m11 = swing_r_add(swing_r_abs(m[0]), swing_r_add(be, be, &ov), &ov);
+    m12 = swing_r_add(swing_r_abs(m[2]), be, &ov);
+    t1 = swing_r_add(swing_r_mul(m11, v[0], &ov), swing_r_mul(m12, v[1], &ov), &ov);
+    t1 = swing_r_add(t1, swing_r_mul(swing_r_mul(be, w, &ov),
+                                     swing_r_add(swing_r_add(w, w, &ov), w, &ov), &ov), &ov);
+    t1 = swing_r_add(t1, swing_r_mul(swing_r_abs(m[5]), w, &ov), &ov);
+    t1 = swing_r_add(t1, swing_r_add(swing_r_abs(m[3]), swing_r_abs(m[4]), &ov), &ov);
+    t2 = swing_r_add(swing_r_mul(m12, v[0], &ov), swing_r_mul(swing_r_abs(m[2]), v[1], &ov), &ov);
+    t2 = swing_r_add(t2, swing_r_mul(swing_r_mul(be, w, &ov), w, &ov), &ov);
+    t2 = swing_r_add(t2, swing_r_mul(swing_r_abs(m[6]), w, &ov), &ov);
+    t2 = swing_r_add(t2, swing_r_abs(m[4]), &ov);
+    return !ov && bd[3] <= lim && e[2] <= lim && swing_r_add(w, swing_r_add(w, w, &ov), &ov) <= lim
+           && v[0] <= lim && v[1] <= lim && t1 <= lim && t2 <= lim && !ov;
 }
 
 int swing_ctrl_reset(swing_ctrl *ctl)
@@ -239,8 +317,9 @@ int swing_ctrl_reset(swing_ctrl *ctl)
 int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
 {
     swing_ctrl_const *c;
-    uint32_t ov = 0, s, n;
-    int j, st;
+    uint32_t ov = 0, n, hz, N;
+    int st;
+    swing_real kh;
     if (!ctl)
         return SWING_STATUS_EINVAL;
     ctl->s.magic = 0;
@@ -251,83 +330,75 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
         return st;
     c = &ctl->c;
     n = p->n_ctrl;
+    hz = p->tick_hz;
+    N = p->ticks_per_seg;
     c->p = p;
+    c->n_ctrl = n;
     c->n_seg = n - 3u;
-    c->seg_ticks = p->ticks_per_seg;
-    c->seg_uinv = swing_uinv_make(p->ticks_per_seg);
+    c->seg_ticks = N;
+    c->seg_uinv = swing_uinv_make(N);
     c->beta2 = swing_r_add(p->model[1], p->model[1], &ov);
-    for (s = 0; s < c->n_seg; ++s)
-        for (j = 0; j < 2; ++j)
-            swing_ctrl_seg_from_points(&c->seg[s], j, &p->traj[(uint32_t)j * n + s], p->tick_hz,
-                                       p->ticks_per_seg, &ov);
+    c->q_max_m = swing_r_mag(p->meas_q_max_rad);
+    c->qd_max_m = swing_r_mag(p->meas_qd_max_rad_s);
+    c->err_max_m = swing_r_mag(p->err_max_rad);
+    c->tau_max_m[0] = swing_r_mag(p->tau_max_Nm[0]);
+    c->tau_max_m[1] = swing_r_mag(p->tau_max_Nm[1]);
+    kh = swing_r_muldiv(SWING_R_ONE, hz, N, &ov); /* 1 / h */
+    c->k1[0] = swing_r_muldiv(SWING_R_ONE, hz, 2u * N, &ov);
+    c->k2[0] = swing_r_muldiv(kh, hz, N, &ov);
     swing_ctrl_make_tail(c, &ov);
-    if (ov)
-        return SWING_STATUS_ERANGE; /* a derived value left the q16 range */
+    if (ov || !swing_ctrl_range_ok(c))
+        return SWING_STATUS_ERANGE; /* a derived value or a tick value beyond the q16 range */
     ctl->s.magic = SWING_CTRL_MAGIC;
     return swing_ctrl_reset(ctl);
 }
 
-/* tau = M(q) v + C(q, qd) qd + B qd + G(q), v = qdd_ref + K e (eq. 2.10, A.6). */
-static void swing_ctrl_law(const swing_params *p, swing_real beta2, const swing_real q[2],
-                           const swing_real qd[2], const swing_real e[4],
-                           const swing_real qdd_ref[2], swing_real tau[2], uint32_t *ov)
+/* tau = M(q) v + C(q, qd) qd + B qd + G(q), v = qdd_ref + K e (eq. 2.10, A.6). Ranges: see
+ * swing_ctrl_range_ok. */
+SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, const swing_real q[2],
+                                  const swing_real qd[2], const swing_real e[4],
+                                  const swing_real qdd_ref[2], swing_real tau[2])
 {
     const swing_pval *m = p->model; /* alpha beta delta g1 g2 b1 b2 */
     swing_real v[2], s1, c1, s2, c2, c12, m11, m12, bs2, t1, t2, g2c12;
     int i;
     for (i = 0; i < 2; ++i) {
         swing_real a = qdd_ref[i];
-        a = swing_r_add(a, swing_r_mul(p->K[i][0], e[0], ov), ov);
-        a = swing_r_add(a, swing_r_mul(p->K[i][1], e[1], ov), ov);
-        a = swing_r_add(a, swing_r_mul(p->K[i][2], e[2], ov), ov);
-        v[i] = swing_r_add(a, swing_r_mul(p->K[i][3], e[3], ov), ov);
+        a = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][0], e[0]));
+        a = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][1], e[1]));
+        a = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][2], e[2]));
+        v[i] = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][3], e[3]));
     }
     swing_r_sincos(q[0], &s1, &c1);
     swing_r_sincos(q[1], &s2, &c2);
-    c12 = swing_r_sub(swing_r_mul(c1, c2, ov), swing_r_mul(s1, s2, ov), ov);
-    m12 = swing_r_add(m[2], swing_r_mul(m[1], c2, ov), ov);
-    m11 = swing_r_add(m[0], swing_r_mul(beta2, c2, ov), ov);
-    bs2 = swing_r_mul(m[1], s2, ov);
-    g2c12 = swing_r_mul(m[4], c12, ov);
+    c12 = swing_r_sub_fit(swing_r_mul_fit(c1, c2), swing_r_mul_fit(s1, s2));
+    m12 = swing_r_add_fit(m[2], swing_r_mul_fit(m[1], c2));
+    m11 = swing_r_add_fit(m[0], swing_r_mul_fit(beta2, c2));
+    bs2 = swing_r_mul_fit(m[1], s2);
+    g2c12 = swing_r_mul_fit(m[4], c12);
     /* joint 1: M11 v1 + M12 v2 - beta s2 qd2 (2 qd1 + qd2) + b1 qd1 + g1 c1 + g2 c12 */
-    t1 = swing_r_add(swing_r_mul(m11, v[0], ov), swing_r_mul(m12, v[1], ov), ov);
-    t1 = swing_r_sub(t1, swing_r_mul(swing_r_mul(bs2, qd[1], ov),
-                                     swing_r_add(swing_r_add(qd[0], qd[0], ov), qd[1], ov), ov),
-                     ov);
-    t1 = swing_r_add(t1, swing_r_mul(m[5], qd[0], ov), ov);
-    t1 = swing_r_add(t1, swing_r_add(swing_r_mul(m[3], c1, ov), g2c12, ov), ov);
+    t1 = swing_r_add_fit(swing_r_mul_fit(m11, v[0]), swing_r_mul_fit(m12, v[1]));
+    t1 = swing_r_sub_fit(t1, swing_r_mul_fit(swing_r_mul_fit(bs2, qd[1]),
+                                             swing_r_add_fit(swing_r_scale_fit(qd[0], 2), qd[1])));
+    t1 = swing_r_add_fit(t1, swing_r_mul_fit(m[5], qd[0]));
+    t1 = swing_r_add_fit(t1, swing_r_add_fit(swing_r_mul_fit(m[3], c1), g2c12));
     /* joint 2: M12 v1 + delta v2 + beta s2 qd1^2 + b2 qd2 + g2 c12 */
-    t2 = swing_r_add(swing_r_mul(m12, v[0], ov), swing_r_mul(m[2], v[1], ov), ov);
-    t2 = swing_r_add(t2, swing_r_mul(swing_r_mul(bs2, qd[0], ov), qd[0], ov), ov);
-    t2 = swing_r_add(t2, swing_r_mul(m[6], qd[1], ov), ov);
+    t2 = swing_r_add_fit(swing_r_mul_fit(m12, v[0]), swing_r_mul_fit(m[2], v[1]));
+    t2 = swing_r_add_fit(t2, swing_r_mul_fit(swing_r_mul_fit(bs2, qd[0]), qd[0]));
+    t2 = swing_r_add_fit(t2, swing_r_mul_fit(m[6], qd[1]));
     tau[0] = t1;
-    tau[1] = swing_r_add(t2, g2c12, ov);
-}
-
-static int swing_ctrl_clip(swing_real *tau, swing_real lim)
-{
-    if (*tau > lim) {
-        *tau = lim;
-        return 1;
-    }
-    if (*tau < -lim) {
-        *tau = -lim;
-        return 1;
-    }
-    if (!swing_r_isfinite(*tau)) { /* cannot happen with sane inputs; never pass a NaN on */
-        *tau = SWING_R_ZERO;
-        return 1;
-    }
-    return 0;
+    tau[1] = swing_r_add_fit(t2, g2c12);
 }
 
 int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
 {
     const swing_ctrl_const *c;
     const swing_params *p;
-    swing_real qr[2], qdr[2], qddr[2], e[4], tau[2], qd_use[2];
-    uint32_t ov = 0, flags = 0, bad = 0;
-    int done, st, j, q_ok = 1, qd_ok = 1;
+    swing_real qr[2], qdr[2], qddr[2], e[4], tau[2], q[2], qd[2];
+    swing_rmag peak_m, ea_m;
+    uint32_t flags = 0, bad = 0, seg, ticks;
+    int32_t latched;
+    int done, st, j, sat = 0;
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC || !meas || !cmd) {
         if (cmd) {
             cmd->tau_Nm[0] = cmd->tau_Nm[1] = SWING_R_ZERO;
@@ -338,78 +409,80 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
     }
     c = &ctl->c;
     p = c->p;
-    done = swing_ctrl_ref_at(c, ctl->s.seg, ctl->s.r, qr, qdr, qddr, &ov);
-    for (j = 0; j < 2; ++j) {
-        swing_real q = meas->q_rad[j], qd = meas->qd_rad_s[j];
-        if (!swing_r_isfinite(q) || !(swing_r_abs(q) <= p->meas_q_max_rad))
-            q_ok = 0;
-        if (!swing_r_isfinite(qd) || !(swing_r_abs(qd) <= p->meas_qd_max_rad_s))
-            qd_ok = 0;
+    seg = ctl->s.seg;
+    latched = ctl->s.latched;
+    ticks = ctl->d.ticks;
+    done = swing_ctrl_ref_at(c, seg, ctl->s.r, qr, qdr, qddr);
+    q[0] = meas->q_rad[0];
+    q[1] = meas->q_rad[1];
+    qd[0] = meas->qd_rad_s[0];
+    qd[1] = meas->qd_rad_s[1];
+    /* key(x) <= key(limit) is false for NaN and +-inf too */
+    if (!(swing_r_mag(q[0]) <= c->q_max_m) || !(swing_r_mag(q[1]) <= c->q_max_m)) {
+        bad = SWING_CTRL_FAULT_MEAS_Q;
+        q[0] = q[1] = SWING_R_ZERO; /* torque is zeroed below; keep the arithmetic finite */
     }
-    if (!q_ok)
-        bad |= SWING_CTRL_FAULT_MEAS_Q;
-    if (!qd_ok)
+    if (!(swing_r_mag(qd[0]) <= c->qd_max_m) || !(swing_r_mag(qd[1]) <= c->qd_max_m)) {
         bad |= SWING_CTRL_FAULT_MEAS_QD;
-    if (bad == 0 && ctl->s.latched == 0) {
+        qd[0] = qd[1] = SWING_R_ZERO; /* the brake law takes qd = 0 */
+    }
+    for (j = 0; j < 2; ++j) {
+        e[j] = swing_r_sub_fit(qr[j], q[j]);
+        e[2 + j] = swing_r_sub_fit(qdr[j], qd[j]);
+    }
+    if (bad == 0 && latched == 0) {
+        peak_m = swing_r_mag(ctl->d.err_peak_rad);
         for (j = 0; j < 2; ++j) {
-            swing_real ea = swing_r_abs(swing_r_sub(qr[j], meas->q_rad[j], &ov));
-            if (ea > ctl->d.err_peak_rad)
-                ctl->d.err_peak_rad = ea;
-            if (!(ea <= p->err_max_rad))
-                bad |= SWING_CTRL_FAULT_TRACKING;
+            ea_m = swing_r_mag(e[j]);
+            if (ea_m > peak_m)
+                peak_m = ea_m;
+            if (!(ea_m <= c->err_max_m))
+                bad = SWING_CTRL_FAULT_TRACKING;
         }
+        ctl->d.err_peak_rad = swing_r_of_mag(peak_m);
     }
     if (bad) {
-        if (ctl->s.latched == 0) {
-            ctl->s.latched = (bad & SWING_CTRL_FAULT_TRACKING) ? SWING_STATUS_ETRACKING
-                                                               : SWING_STATUS_EFAULT;
-            ctl->d.fault_tick = ctl->d.ticks;
+        if (latched == 0) {
+            latched = (bad & SWING_CTRL_FAULT_TRACKING) ? SWING_STATUS_ETRACKING
+                                                        : SWING_STATUS_EFAULT;
+            ctl->s.latched = latched;
+            ctl->d.fault_tick = ticks;
         }
         ctl->d.faults |= bad;
     }
-    if (ctl->s.latched) {
-        flags |= SWING_CTRL_FLAG_SAFE;
-        if (q_ok) {
-            static const swing_real zero2[2] = {SWING_R_ZERO, SWING_R_ZERO};
-            for (j = 0; j < 2; ++j)
-                qd_use[j] = qd_ok ? meas->qd_rad_s[j] : SWING_R_ZERO;
-            e[0] = e[1] = SWING_R_ZERO;
-            e[2] = swing_r_sub(SWING_R_ZERO, qd_use[0], &ov);
-            e[3] = swing_r_sub(SWING_R_ZERO, qd_use[1], &ov);
-            swing_ctrl_law(p, c->beta2, meas->q_rad, qd_use, e, zero2, tau, &ov);
-        } else {
-            tau[0] = tau[1] = SWING_R_ZERO;
-        }
-    } else {
-        for (j = 0; j < 2; ++j) {
-            e[j] = swing_r_sub(qr[j], meas->q_rad[j], &ov);
-            e[2 + j] = swing_r_sub(qdr[j], meas->qd_rad_s[j], &ov);
-        }
-        swing_ctrl_law(p, c->beta2, meas->q_rad, meas->qd_rad_s, e, qddr, tau, &ov);
+    if (latched) {
+        /* brake: q_d = q, qd_d = 0, qdd_d = 0 (qd is 0 already if it was not sane) */
+        flags = SWING_CTRL_FLAG_SAFE;
+        e[0] = e[1] = qddr[0] = qddr[1] = SWING_R_ZERO;
+        e[2] = swing_r_sub_fit(SWING_R_ZERO, qd[0]);
+        e[3] = swing_r_sub_fit(SWING_R_ZERO, qd[1]);
     }
-    if (swing_ctrl_clip(&tau[0], p->tau_max_Nm[0]) | swing_ctrl_clip(&tau[1], p->tau_max_Nm[1])) {
+    swing_ctrl_law(p, c->beta2, q, qd, e, qddr, tau);
+    if (bad & SWING_CTRL_FAULT_MEAS_Q)
+        tau[0] = tau[1] = SWING_R_ZERO; /* this tick's q is not sane */
+    tau[0] = swing_r_clip(tau[0], p->tau_max_Nm[0], c->tau_max_m[0], &sat);
+    tau[1] = swing_r_clip(tau[1], p->tau_max_Nm[1], c->tau_max_m[1], &sat);
+    if (sat) {
         flags |= SWING_CTRL_FLAG_SATURATED;
         ++ctl->d.sat_ticks;
-    }
-    if (ov) {
-        flags |= SWING_CTRL_FLAG_FIXOV;
-        ctl->d.fixov_count += ov;
     }
     if (done)
         flags |= SWING_CTRL_FLAG_DONE;
     /* advance the integer clock: exact, no accumulated time */
-    if (ctl->s.seg <= c->n_seg) {
-        uint32_t len = ctl->s.seg < c->n_seg ? c->seg_ticks : c->tail_ticks;
-        if (++ctl->s.r >= len) {
-            ctl->s.r = 0;
-            ++ctl->s.seg;
+    if (seg <= c->n_seg) {
+        uint32_t len = seg < c->n_seg ? c->seg_ticks : c->tail_ticks;
+        uint32_t r = ctl->s.r + 1u;
+        if (r >= len) {
+            r = 0;
+            ctl->s.seg = seg + 1u;
         }
+        ctl->s.r = r;
     }
-    if (ctl->d.ticks != UINT32_MAX)
-        ++ctl->d.ticks;
-    if (ctl->s.latched)
-        st = ctl->s.latched;
-    else if (flags & SWING_CTRL_FLAG_SATURATED)
+    if (ticks != UINT32_MAX)
+        ctl->d.ticks = ticks + 1u;
+    if (latched)
+        st = latched;
+    else if (sat)
         st = SWING_STATUS_SATURATED;
     else
         st = done ? SWING_STATUS_DONE : SWING_STATUS_OK;

@@ -54,11 +54,17 @@ static int32_t swing_q16_sin_turn(uint32_t ph)
 }
 
 /* x [rad, Q16.16] -> Q0.32 turn: x * 2^16 / (2 pi) = x * 10430.378...; the constant is
- * round(10430.378350470453 * 2^16) = 683565276, the product is taken modulo 2^32 after the
- * shift, which is the exact wrap modulo 2 pi. Relative error of the constant 7e-10. */
+ * C = round(10430.378350470453 * 2^16) = 683565276, the product (x C + 2^15) >> 16 is taken
+ * modulo 2^32, which is the exact wrap modulo 2 pi. Relative error of the constant 7e-10.
+ * Without 64-bit arithmetic (no __aeabi_lmul on a Cortex-M0): C = 10430 2^16 + 24796 and
+ * x = xh 2^16 + xl (xl unsigned), so (x C + 2^15) >> 16 = x 10430 + xh 24796
+ * + ((xl 24796 + 2^15) >> 16) exactly; the first term is only needed modulo 2^32 and the
+ * others fit 32 bits, so this is bit-identical to the 64-bit product for every int32 x. */
 void swing_q16_sincos(int32_t x_rad, int32_t *s, int32_t *c)
 {
-    uint32_t ph = (uint32_t)(((int64_t)x_rad * 683565276 + 0x8000) >> 16);
+    uint32_t xl = (uint32_t)x_rad & 0xFFFFu;
+    uint32_t ph = (uint32_t)x_rad * 10430u + (uint32_t)((x_rad >> 16) * 24796) +
+                  ((xl * 24796u + 0x8000u) >> 16);
     *s = swing_q16_sin_turn(ph);
     *c = swing_q16_sin_turn(ph + 0x40000000u);
 }
