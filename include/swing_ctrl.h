@@ -59,8 +59,7 @@ typedef struct swing_ctrl_diag {
  *   qdd = (a u + b) k2
  * Spline segment s (report eq. 1.20, 1.21) from its control points P0..P3 = P[s..s+3]:
  * base = P1, c0 = b = P0 - 2 P1 + P2, a = P3 - P0 + 3 (P1 - P2), cd = P2 - P0, k1 = 1 / (2 h),
- * k2 = 1 / h^2; these are formed per tick from the points (exact in q16: integer sums), so
- * only the braking tail and the final hold are stored in this form. */
+ * k2 = 1 / h^2 (integer sums of the points: exact in q16). Braking tail: see swing_ctrl.c. */
 typedef struct swing_ctrl_form {
     swing_real base; /* rad */
     swing_real c0;   /* rad */
@@ -69,10 +68,20 @@ typedef struct swing_ctrl_form {
     swing_real cd;   /* rad */
 } swing_ctrl_form;
 
+/* The piece the clock is in: a spline segment, the braking tail or the final hold. Formed when
+ * the clock enters it (a few sums, no products), so a tick only evaluates it. */
+typedef struct swing_ctrl_piece {
+    uint32_t len;            /* ticks in the piece; 0: the final hold (the clock stops) */
+    swing_uinv uinv;         /* u = r / len */
+    swing_real k1;           /* 1 / (2 h) [1/s] */
+    swing_real k2;           /* 1 / h^2 [1/s^2] */
+    swing_ctrl_form form[2]; /* per joint */
+} swing_ctrl_piece;
+
 /* Derived at init, constant until the next init. */
 typedef struct swing_ctrl_const {
     const swing_params *p;   /* the parameter set (kept, not copied: must outlive ctl); the
-                                tick reads its control points p->traj */
+                                control points are read from p->traj */
     uint32_t n_ctrl;         /* control points per joint */
     uint32_t n_seg;          /* spline segments = n_ctrl - 3; segment n_seg is the braking tail */
     uint32_t seg_ticks;      /* N = ticks_per_seg */
@@ -87,8 +96,7 @@ typedef struct swing_ctrl_const {
     swing_rmag err_max_m;
     swing_rmag tau_max_m[2];
     swing_real hold_q_rad[2]; /* where the tail ends: q(t_f) + qd(t_f) T / 3 */
-    swing_ctrl_form after[2][2]; /* [tail, hold][joint]: the braking tail, then the final hold
-                                    (base = hold_q_rad, the rest 0) */
+    swing_ctrl_form tail[2];  /* the braking tail per joint */
 } swing_ctrl_const;
 
 /* Persists across ticks. */
@@ -97,6 +105,7 @@ typedef struct swing_ctrl_state {
     uint32_t r;       /* tick within the segment, 0 <= r < its length */
     int32_t latched;  /* 0, SWING_STATUS_EFAULT or SWING_STATUS_ETRACKING */
     uint32_t magic;   /* set by a successful init */
+    swing_ctrl_piece cur; /* segment seg, formed when the clock entered it */
 } swing_ctrl_state;
 
 typedef struct swing_ctrl {

@@ -6,6 +6,13 @@
 
 #include <stdint.h>
 
+/* Helpers the tick must not call out of line (a call costs more than their body). */
+#if defined(__GNUC__)
+#define SWING_SCALAR_INLINE static inline __attribute__((always_inline))
+#else
+#define SWING_SCALAR_INLINE static inline
+#endif
+
 #if !defined(SWING_SCALAR_DOUBLE) && !defined(SWING_SCALAR_FLOAT) && !defined(SWING_SCALAR_Q16)
 #define SWING_SCALAR_DOUBLE 1
 #endif
@@ -80,12 +87,13 @@ typedef float swing_real;
 typedef float swing_uinv;
 #define SWING_R_LIT(x) ((float)(x))
 /* Single-precision sin and cos without libm (Cody-Waite reduction to [-pi/4, pi/4] by the
- * quadrant n = round(2x/pi) with pi/2 split in three parts, Cephes sinf/cosf polynomials).
+ * quadrant n = round(2x/pi) with pi/2 = 1.5703125 (n * it is exact for |n| < 2^16) + the rest
+ * rounded to float (its error 3e-11 |n| is far below the bound), Cephes sinf/cosf polynomials).
  * n comes from adding 1.5 2^23 (the sum is rounded to an integer, ties to even; its low bits
  * are n mod 4), the quadrant is a swap and two sign flips: no branch, no float-to-int
  * conversion. Error <= 2e-7 + |x| * 1e-7 for |x| <= 1000 (tests/rt_scalar.c measures it); the
  * runtime only passes angles bounded by meas_q_max_rad (|x| < 2^21 keeps n exact). */
-static inline void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
+SWING_SCALAR_INLINE void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
 {
     union {
         float f;
@@ -94,7 +102,7 @@ static inline void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
     float nf, r, z, sr, cr;
     t.f = x * 0.636619772f + 12582912.0f;
     nf = t.f - 12582912.0f;
-    r = ((x - nf * 1.5703125f) - nf * 4.837512969970703125e-4f) - nf * 7.549789954891882e-8f;
+    r = (x - nf * 1.5703125f) - nf * 4.8382679e-4f;
     z = r * r;
     sr = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
     cr = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z

@@ -52,48 +52,72 @@ SWING_CTRL_TICK void swing_ctrl_form_points(swing_ctrl_form *f, const swing_pval
 
 /* Evaluate a form at u (see swing_ctrl_form). */
 SWING_CTRL_TICK void swing_ctrl_form_eval(const swing_ctrl_form *f, swing_real u, swing_real k1,
-                                        swing_real k2, swing_real *q, swing_real *qd,
-                                        swing_real *qdd)
+                                          swing_real k2, swing_real *q, swing_real *qd,
+                                          swing_real *qdd)
 {
-    swing_real au = swing_r_mulu(f->a, u, 0);
-    swing_real y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(f->b, 3)), u, 0);
-    y = swing_r_mulu(swing_r_add_fit(y, swing_r_scale_fit(f->cd, 3)), u, 0);
-    *q = swing_r_add_fit(f->base, swing_r_div6_fit(swing_r_add_fit(y, f->c0)));
-    y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(f->b, 2)), u, 0);
-    *qd = swing_r_mul_fit(swing_r_add_fit(y, f->cd), k1);
-    *qdd = swing_r_mul_fit(swing_r_add_fit(au, f->b), k2);
+    swing_real a = f->a, b = f->b, cd = f->cd, c0 = f->c0, base = f->base;
+    swing_real au = swing_r_mulu(a, u, 0);
+    swing_real y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 3)), u, 0);
+    swing_real yd = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 2)), u, 0);
+    y = swing_r_mulu(swing_r_add_fit(y, swing_r_scale_fit(cd, 3)), u, 0);
+    *q = swing_r_add_fit(base, swing_r_div6_fit(swing_r_add_fit(y, c0)));
+    *qd = swing_r_mul_fit(swing_r_add_fit(yd, cd), k1);
+    *qdd = swing_r_mul_fit(swing_r_add_fit(au, b), k2);
 }
 
-/* Desired state at phase (seg, r): seg < n_seg spline, n_seg tail, n_seg + 1 hold (r = 0).
- * Returns 1 when t >= t_f. The same arithmetic for every piece: constant time per tick. */
-SWING_CTRL_TICK int swing_ctrl_ref_at(const swing_ctrl_const *c, uint32_t seg, uint32_t r,
-                                    swing_real q[2], swing_real qd[2], swing_real qdd[2])
+/* The piece for segment seg (< n_seg spline, n_seg tail, beyond: the final hold). */
+static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_ctrl_piece *pc)
 {
-    swing_ctrl_form f[2];
-    const swing_ctrl_form *fp = f;
-    swing_real u;
-    int j, done = seg >= c->n_seg;
-    if (!done) {
+    int j;
+    if (seg < c->n_seg) {
         const swing_pval *P = c->p->traj + seg;
-        swing_ctrl_form_points(&f[0], P);
-        swing_ctrl_form_points(&f[1], P + c->n_ctrl);
-        u = swing_u_at(r, c->seg_uinv);
-    } else {
-        fp = c->after[seg - c->n_seg];
-        u = swing_u_at(r, c->tail_uinv);
+        swing_ctrl_form_points(&pc->form[0], P);
+        swing_ctrl_form_points(&pc->form[1], P + c->n_ctrl);
+        pc->len = c->seg_ticks;
+        pc->uinv = c->seg_uinv;
+        pc->k1 = c->k1[0];
+        pc->k2 = c->k2[0];
+        return;
     }
-    for (j = 0; j < 2; ++j)
-        swing_ctrl_form_eval(&fp[j], u, c->k1[done], c->k2[done], &q[j], &qd[j], &qdd[j]);
-    return done;
+    pc->len = seg == c->n_seg ? c->tail_ticks : 0u;
+    pc->uinv = c->tail_uinv;
+    pc->k1 = c->k1[1];
+    pc->k2 = c->k2[1];
+    for (j = 0; j < 2; ++j) {
+        if (seg == c->n_seg) {
+            pc->form[j] = c->tail[j];
+        } else {
+            pc->form[j].base = c->hold_q_rad[j];
+            pc->form[j].c0 = pc->form[j].a = pc->form[j].b = pc->form[j].cd = SWING_R_ZERO;
+        }
+    }
+}
+
+/* Desired state at tick r of a piece. */
+SWING_CTRL_TICK void swing_ctrl_piece_eval(const swing_ctrl_piece *pc, uint32_t r,
+                                           swing_real q[2], swing_real qd[2], swing_real qdd[2])
+{
+    swing_real u = swing_u_at(r, pc->uinv), k1 = pc->k1, k2 = pc->k2;
+    swing_ctrl_form_eval(&pc->form[0], u, k1, k2, &q[0], &qd[0], &qdd[0]);
+    swing_ctrl_form_eval(&pc->form[1], u, k1, k2, &q[1], &qd[1], &qdd[1]);
+}
+
+/* Put the clock at the start of segment seg. */
+static void swing_ctrl_enter(swing_ctrl *ctl, uint32_t seg)
+{
+    ctl->s.seg = seg;
+    ctl->s.r = 0;
+    swing_ctrl_piece_at(&ctl->c, seg, &ctl->s.cur);
 }
 
 int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
                          swing_real qd_rad_s[2], swing_real qdd_rad_s2[2])
 {
     const swing_ctrl_const *c;
+    swing_ctrl_piece pc;
     swing_real q[2], qd[2], qdd[2];
     uint32_t seg, r;
-    int j, done;
+    int j;
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC)
         return SWING_STATUS_EINVAL;
     c = &ctl->c;
@@ -108,7 +132,8 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
             r = 0;
         }
     }
-    done = swing_ctrl_ref_at(c, seg, r, q, qd, qdd);
+    swing_ctrl_piece_at(c, seg, &pc);
+    swing_ctrl_piece_eval(&pc, r, q, qd, qdd);
     for (j = 0; j < 2; ++j) {
         if (q_rad)
             q_rad[j] = q[j];
@@ -117,7 +142,7 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
         if (qdd_rad_s2)
             qdd_rad_s2[j] = qdd[j];
     }
-    return done ? SWING_STATUS_DONE : SWING_STATUS_OK;
+    return seg >= c->n_seg ? SWING_STATUS_DONE : SWING_STATUS_OK;
 }
 
 static int swing_ctrl_check(const swing_params *p)
@@ -174,7 +199,7 @@ static int swing_ctrl_check(const swing_params *p)
 
 /* Braking tail (see swing_ctrl.h): per joint, q = q_f + v T (u - u^2 + u^3 / 3), u = tau / T,
  * as a form: base = q_f, c0 = 0, a = cd = 2 v T, b = -2 v T, k1 = 1 / (2T), k2 = 1 / T^2
- * (qd = v (1 - u)^2, qdd = -2 v (1 - u) / T); then the hold form at the tail's end. */
+ * (qd = v (1 - u)^2, qdd = -2 v (1 - u) / T); the hold point is the tail at u = 1. */
 static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
 {
     const swing_params *p = c->p;
@@ -203,7 +228,7 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
     c->k1[1] = swing_r_muldiv(SWING_R_ONE, hz, 2u * nt, ov);
     c->k2[1] = swing_r_muldiv(kh, hz, nt, ov);
     for (j = 0; j < 2; ++j) {
-        swing_ctrl_form *tl = &c->after[0][j], *hd = &c->after[1][j];
+        swing_ctrl_form *tl = &c->tail[j];
         swing_real vt2 = swing_r_muldiv(swing_r_add(vf[j], vf[j], ov), nt, hz, ov); /* 2 v T */
         swing_real qd_end, qdd_end;
         tl->base = qf[j];
@@ -212,9 +237,8 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
         tl->b = swing_r_sub(SWING_R_ZERO, vt2, ov);
         tl->cd = vt2;
         /* the hold point is exactly where the tail evaluates at u = 1 */
-        hd->c0 = hd->a = hd->b = hd->cd = SWING_R_ZERO;
-        swing_ctrl_form_eval(tl, SWING_R_ONE, c->k1[1], c->k2[1], &hd->base, &qd_end, &qdd_end);
-        c->hold_q_rad[j] = hd->base;
+        swing_ctrl_form_eval(tl, SWING_R_ONE, c->k1[1], c->k2[1], &c->hold_q_rad[j], &qd_end,
+                             &qdd_end);
     }
 }
 
@@ -269,8 +293,9 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
             swing_ctrl_form_bound(&f, c->k1[0], c->k2[0], bd, &ov);
         }
     for (i = 0; i < 2; ++i) {
-        swing_ctrl_form_bound(&c->after[0][i], c->k1[1], c->k2[1], bd, &ov);
-        swing_ctrl_form_bound(&c->after[1][i], c->k1[1], c->k2[1], bd, &ov);
+        swing_ctrl_form_bound(&c->tail[i], c->k1[1], c->k2[1], bd, &ov);
+        if (swing_r_abs(c->hold_q_rad[i]) > bd[0]) /* the hold form: base only */
+            bd[0] = swing_r_abs(c->hold_q_rad[i]);
     }
     e[0] = e[1] = swing_r_add(bd[0], p->meas_q_max_rad, &ov); /* |q_d - q| */
     if (e[0] > bd[3])
@@ -302,8 +327,7 @@ int swing_ctrl_reset(swing_ctrl *ctl)
 {
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC)
         return SWING_STATUS_EINVAL;
-    ctl->s.seg = 0;
-    ctl->s.r = 0;
+    swing_ctrl_enter(ctl, 0);
     ctl->s.latched = 0;
     ctl->d.ticks = 0;
     ctl->d.sat_ticks = 0;
@@ -412,7 +436,8 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
     seg = ctl->s.seg;
     latched = ctl->s.latched;
     ticks = ctl->d.ticks;
-    done = swing_ctrl_ref_at(c, seg, ctl->s.r, qr, qdr, qddr);
+    done = seg >= c->n_seg;
+    swing_ctrl_piece_eval(&ctl->s.cur, ctl->s.r, qr, qdr, qddr);
     q[0] = meas->q_rad[0];
     q[1] = meas->q_rad[1];
     qd[0] = meas->qd_rad_s[0];
@@ -469,14 +494,12 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
     if (done)
         flags |= SWING_CTRL_FLAG_DONE;
     /* advance the integer clock: exact, no accumulated time */
-    if (seg <= c->n_seg) {
-        uint32_t len = seg < c->n_seg ? c->seg_ticks : c->tail_ticks;
+    if (ctl->s.cur.len) {
         uint32_t r = ctl->s.r + 1u;
-        if (r >= len) {
-            r = 0;
-            ctl->s.seg = seg + 1u;
-        }
-        ctl->s.r = r;
+        if (r >= ctl->s.cur.len)
+            swing_ctrl_enter(ctl, seg + 1u); /* the next piece's sums: bounded, once per piece */
+        else
+            ctl->s.r = r;
     }
     if (ticks != UINT32_MAX)
         ctl->d.ticks = ticks + 1u;

@@ -159,6 +159,18 @@ static void ctrl_should_reject_out_of_range_sizes(void)
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_ERANGE);
 }
 
+/* q16: init refuses a set whose tick values could leave the range it proves (K e with a
+ * 50 rad/s velocity error and Kd = 400 is 20000 rad/s^2); float and double accept it. */
+static void ctrl_should_refuse_params_beyond_tick_range(void)
+{
+    static rt_fixture f;
+    static swing_ctrl ctl;
+    rt_fixture_shoulder(&f, 20.0);
+    f.p.K[0][2] = f.p.K[1][3] = SWING_R_FROM_DOUBLE(400.0);
+    rt_fixture_seal(&f);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_R_FIXED ? SWING_STATUS_ERANGE : SWING_STATUS_OK);
+}
+
 static void ctrl_reference_should_match_double_spline(void)
 {
     static rt_fixture f;
@@ -579,6 +591,7 @@ int main(void)
     RUN(ctrl_should_reject_bad_checksum);
     RUN(ctrl_should_reject_nonfinite_param);
     RUN(ctrl_should_reject_out_of_range_sizes);
+    RUN(ctrl_should_refuse_params_beyond_tick_range);
     RUN(ctrl_reference_should_match_double_spline);
     RUN(ctrl_torque_should_match_double_inverse_dynamics);
     RUN(ctrl_torque_should_match_check_values);

@@ -112,6 +112,33 @@ static void scalar_mulu_should_equal_int64_product(void)
     CHECK_INT(ov, 0);
 }
 
+/* The tick's unsaturated q16 helpers equal the int64 formulas wherever the result fits (the
+ * range init proves): products to +-16384, /6 for |a| <= 16384; the turn conversion of sin/cos
+ * is checked through the sin/cos bound above. */
+static void scalar_fit_helpers_should_equal_int64_formulas(void)
+{
+    uint32_t s = 7u, bad = 0;
+    int i;
+    if (!SWING_R_FIXED) {
+        CHECK_NEAR(SWING_R_TO_DOUBLE(swing_r_div6_fit(SWING_R_FROM_DOUBLE(3.0))), 0.5, 1e-7);
+        return;
+    }
+    for (i = 0; i < 2000000; ++i) {
+        int32_t a, b, d;
+        int64_t w;
+        s = s * 1664525u + 1013904223u;
+        a = (int32_t)s >> (s & 15u);
+        b = (int32_t)(s * 2654435761u) >> ((s >> 4) & 15u);
+        w = ((int64_t)a * b + 0x8000) >> 16;
+        if (w < 1073741824 && w > -1073741824) /* |result| < 16384.0 */
+            bad += swing_r_mul_fit((swing_real)a, (swing_real)b) != (swing_real)(int32_t)w;
+        d = (int32_t)(s % 2147418113u) - 1073709056; /* |d| <= 16384.0 */
+        bad += swing_r_div6_fit((swing_real)d)
+               != (swing_real)(int32_t)(((int64_t)d * 715827883 + 0x80000000LL) >> 32);
+    }
+    CHECK_INT(bad, 0);
+}
+
 /* u = r / N from the integer tick, within 1.5 lsb (q16: ceil(2^32/N) adds < 1, rounding 0.5) or rounding (float/double), r = N -> 1. */
 static void scalar_u_clock_should_be_exact_function_of_tick(void)
 {
@@ -138,6 +165,7 @@ int main(void)
     RUN(scalar_sincos_should_match_libm);
     RUN(scalar_should_saturate_and_count);
     RUN(scalar_mulu_should_equal_int64_product);
+    RUN(scalar_fit_helpers_should_equal_int64_formulas);
     RUN(scalar_u_clock_should_be_exact_function_of_tick);
     return TEST_SUMMARY();
 }
