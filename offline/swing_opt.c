@@ -196,7 +196,7 @@ static size_t sqp_bytes_max(const swing_task *task)
     return (b + 63) / 64 * 64;
 }
 
-#define NSEEDS 8 /* continuation seeds at most */
+#define NSEEDS (SWING_SPLINE_MAX_CTRL - SWING_SPLINE_MIN_CTRL) /* one per smaller n_ctrl */
 
 size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts)
 {
@@ -540,23 +540,25 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
 #endif
     carve(task, opts, work, &m);
     memset(res, 0, sizeof(*res));
-    /* continuation: smaller nested splines first ((k-3) divides (n-3)); their optima, refitted
-     * exactly to n points, join the starts, so J(n) <= J(k) whenever they nest */
+    /* continuation: every smaller spline first (k = 5 .. n-1, a quarter of the starts each,
+     * seeded from all smaller ones), and their optima, refitted to n points, join the starts.
+     * The refit is exact when (k-3) divides (n-3) (knot refinement), so J(n) <= J(k) whenever the
+     * splines nest; otherwise it is a least-squares fit, still a good start: without it J(n) was
+     * not even monotone in n (throw: J(12) = 1.65 > J(9) = 0.49). */
     if (opts->continuation)
         for (k = SWING_SPLINE_MIN_CTRL; k < n && nb < NSEEDS; k++) {
             swing_opt_result sub;
             swing_task tk = *task;
             swing_opt_opts o2 = *opts;
-            if ((n - 3) % (k - 3) != 0)
-                continue;
             tk.n_ctrl = k;
             o2.snap_tf = 0;
             o2.progress = 0;
+            o2.starts = opts->starts / 4 > 8 ? opts->starts / 4 : (opts->starts < 8 ? opts->starts : 8);
             if (swing_problem_init(m.pb, &tk, k) != SWING_STATUS_OK)
                 return SWING_STATUS_EINVAL;
             ns = 0;
             for (i = 0; i < nb; i++)
-                if ((k - 3) % (bestn[i] - 3) == 0 && ns < NSEEDS) {
+                if (ns < NSEEDS) {
                     double P[2][SWING_SPLINE_MAX_CTRL];
                     int j;
                     for (j = 0; j < 2; j++)

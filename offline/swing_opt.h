@@ -1,4 +1,4 @@
-/* swing_opt.h - the optimisation driver: deterministic multi-start SQP, continuation from nested
+/* swing_opt.h - the optimisation driver: deterministic multi-start SQP, continuation from all
  * smaller splines, t_f snapped to the tick grid, hard torque limits verified at every runtime
  * tick and on a dense grid (with grid refinement), and the cubic-polynomial baseline. */
 #ifndef SWING_OPT_H
@@ -22,7 +22,8 @@ typedef struct swing_opt_opts {
     int starts;                  /* multi-start count (task->starts by default) */
     unsigned long seed;          /* task->seed by default */
     int threads;                 /* worker threads (result does not depend on it) */
-    int continuation;            /* 1: also solve nested smaller splines and refit (default 1) */
+    int continuation;            /* 1: also solve every smaller spline (a quarter of the starts
+                                    each) and start from their refitted optima (default 1) */
     int snap_tf;                 /* 1: snap t_f so a segment is a whole number of ticks (1) */
     int solver;                  /* swing_opt_solver */
     swing_sqp_opts sqp;
