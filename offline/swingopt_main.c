@@ -32,7 +32,7 @@ static void usage(FILE *f)
             "  --seed S           multi-start seed (default: task 'seed', 1)\n"
             "  --threads T        worker threads (default 2; the result does not depend on it)\n"
             "  --n-ctrl N         override the task's control points per joint\n"
-            "  --no-continuation  do not seed from nested smaller splines\n"
+            "  --no-continuation  do not seed from the optima of smaller splines\n"
             "  --force            write the header even if the solver failed (exit status stays 4)\n"
             "  --json FILE        JSON summary of the run (or of the sweep)\n"
             "  --csv DIR          CSV time series: DIR/<task>_traj.csv (optimised trajectory),\n"
