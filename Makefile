@@ -103,12 +103,12 @@ BENCH_EXTRA ?=
 
 $(B)/tests/%: tests/%.c $(LIBOFF) $(LIBSWING) $(call rtlib,double) tests/swing_test.h
 	@mkdir -p $(dir $@)
-	$(CC) $(ALLCFLAGS) -Iruntime -Itests -o $@ $< $(LIBOFF) $(LIBSWING) $(call rtlib,double) $(IPOPT_LIBS) $(LDLIBS) -lpthread
+	$(CC) $(ALLCFLAGS) $(IPOPT_DEF) -Iruntime -Itests -o $@ $< $(LIBOFF) $(LIBSWING) $(call rtlib,double) $(IPOPT_LIBS) $(LDLIBS) -lpthread
 
 define RT_TEST_RULES
 $(B)/tests/$(1)/%: tests/%.c $(LIBOFF) $(LIBSWING) $(call rtlib,$(1)) tests/swing_test.h
 	@mkdir -p $$(dir $$@)
-	$$(CC) $$(ALLCFLAGS) $$(SCALAR_DEF_$(1)) -Iruntime -Itests -o $$@ $$< $(LIBOFF) $(LIBSWING) $(call rtlib,$(1)) $(IPOPT_LIBS) $(LDLIBS) -lpthread
+	$$(CC) $$(ALLCFLAGS) $$(IPOPT_DEF) $$(SCALAR_DEF_$(1)) -Iruntime -Itests -o $$@ $$< $(LIBOFF) $(LIBSWING) $(call rtlib,$(1)) $(IPOPT_LIBS) $(LDLIBS) -lpthread
 endef
 $(foreach s,double float q16,$(eval $(call RT_TEST_RULES,$(s))))
 

@@ -5,7 +5,6 @@
 .PHONY: bench-offline
 
 # Test programs are compiled straight from tests/*.c: tell test_ipopt that the backend is in.
-$(B)/tests/test_ipopt: EXTRA_CFLAGS += $(IPOPT_DEF)
 
 BENCH_OFF := $(B)/bench/bench_offline
 BENCH_ARGS ?=

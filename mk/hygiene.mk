@@ -29,11 +29,15 @@ valgrind: $(TOOL)
 	    echo "valgrind: clean"; \
 	else echo "skipped: valgrind not found"; fi
 
+# cppcheck: --suppress=variableScope because the house style (Linux kernel, STYLE.md) declares
+# locals at the top of their block; every other finding fails the build, and the few inline
+# suppressions in the code say why next to the line.
 static:
 	@if command -v cppcheck >/dev/null 2>&1; then \
 	    cppcheck --std=c99 --enable=warning,style,performance,portability --error-exitcode=1 \
 	        --inline-suppr --quiet -Iinclude -Isrc -Ioffline -Iruntime \
-	        --suppress=missingIncludeSystem src runtime offline && echo "cppcheck: clean"; \
+	        --suppress=missingIncludeSystem --suppress=variableScope src runtime offline \
+	    && echo "cppcheck: clean"; \
 	else echo "skipped: cppcheck not found"; fi
 	@if command -v clang-tidy >/dev/null 2>&1; then \
 	    for f in src/*.c runtime/*.c offline/swing_*.c; do \

@@ -526,7 +526,8 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                 point_eval_d2(pb, tf, s, pb->quad_u[k], z, dz, lm.L, d2tt, d2tx);
             memset(Hl, 0, sizeof(Hl));
             for (i = 0; i < 2; i++) {
-                double wsum = W, phi = 0.0, sg = tau[i] > 0 ? 1.0 : -1.0;
+                const double wsum = W, sg = tau[i] > 0 ? 1.0 : -1.0;
+                double phi;
                 T[i][0] = Jq[i][0]; T[i][1] = Jq[i][1];
                 T[i][2] = Jv[i][0]; T[i][3] = Jv[i][1];
                 T[i][4] = Ja[i][0]; T[i][5] = Ja[i][1];

@@ -230,6 +230,9 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
 {
     double *J = (double *)work, *R = J + n * n, *d = R + n * n, *z = d + n, *r = z + n;
     double *u = r + n + 1, *sl = u + n + 1, *rn = sl + m, *tmp = rn + m;
+    /* the int arrays are carved from the same double-aligned caller buffer (alignment of int
+     * divides that of double): a storage reuse, not a reinterpretation of values */
+    /* cppcheck-suppress invalidPointerCast */
     int *act = (int *)(tmp + n), *nnz = act + n, *col = nnz + m;
     int q = 0, it, i, j, k, status = SWING_QP_MAXITER;
     const int maxit = 10 * (n + m) + 50;

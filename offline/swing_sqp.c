@@ -66,7 +66,10 @@ static size_t layout(const swing_problem *pb, void *work, sqp_mem *mm)
         mm->gl0 = p; p += nx;
         mm->V = p; p += nx * nx;
         mm->ev = p; p += nx;
-        mm->sel = (int *)p; p += ni;
+        /* int storage carved from the double-aligned buffer (no value is reinterpreted) */
+        /* cppcheck-suppress invalidPointerCast */
+        mm->sel = (int *)p;
+        p += ni;
         mm->qpw = p;
     }
     return bytes;
