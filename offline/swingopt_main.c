@@ -373,8 +373,8 @@ static int run_sweep(const cli *c, const swing_task *task0, const swing_opt_opts
         task = *task0;
         task.n_ctrl = (int)n;
         if (tty) {
-            snprintf(pc.prefix, sizeof(pc.prefix), "  sweep n_ctrl %ld (%ld of %ld): ", n,
-                     n - n1 + 1, n2 - n1 + 1);
+            snprintf(pc.prefix, sizeof(pc.prefix), "  sweep n_ctrl %d (%d of %d): ", (int)n,
+                     (int)(n - n1 + 1), (int)(n2 - n1 + 1)); /* n1, n2 are in 5..32 */
             pc.clear_at_end = 1;
             opts.progress = progress_cb;
             opts.progress_ctx = &pc;
