@@ -375,9 +375,9 @@ static void jw_task(jw *w, const swing_task *t, const char *path, uint64_t hash,
     jw_str(w, "state_order", "theta1_rad theta2_rad theta1_dot_rad_s theta2_dot_rad_s");
     jw_num(w, "tf_min_s", t->tf_min_s);
     jw_num(w, "tf_max_s", t->tf_max_s);
-    jw_str(w, "tau_mode", tau_mode_str(t->tau_mode));
+    jw_str(w, "tau_mode", tau_mode_str((int)t->tau_mode));
     jw_nums(w, "tau_max_Nm", t->tau_max_Nm, 2);
-    jw_str(w, "vel_mode", vel_mode_str(t->vel_mode));
+    jw_str(w, "vel_mode", vel_mode_str((int)t->vel_mode));
     if (t->vel_mode != SWING_VEL_NONE)
         jw_nums(w, "qd_max_rad_s", t->qd_max_rad_s, 2);
     jw_int(w, "tick_hz", t->tick_hz);

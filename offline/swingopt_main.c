@@ -356,7 +356,7 @@ static int run_sweep(const cli *c, const swing_task *task0, const swing_opt_opts
     swing_opt_result res;
     swing_task task;
     char path[4200], msg[600];
-    double baseline_J = NAN;
+    double baseline_J = (double)NAN;
     int nrows = 0, all_ok = 1, rc = 0, tty = !c->quiet && isatty(2);
     long n;
 

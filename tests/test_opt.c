@@ -172,7 +172,7 @@ static void outcome_codes_should_be_reported(void)
     CHECK(r.viol > o.viol_tol);
     /* numerical failure: a model that evaluates to NaN */
     pb.tau_mode = SWING_TAU_NONE;
-    pb.model.g_m_s2 = NAN;
+    pb.model.g_m_s2 = (double)NAN;
     swing_opt_start_point(&pb, &t, 1, 0, x);
     CHECK_INT(swing_sqp_solve(&pb, x, &o, &r, w), SWING_SQP_NUMERIC);
     free(w);
