@@ -12,6 +12,13 @@
 #else
 #define SWING_SCALAR_INLINE static inline
 #endif
+/* Init-only helpers that are a few instructions but used many times: one out-of-line copy
+ * (smaller flash on a Cortex-M0+; init is not timed). */
+#if defined(__GNUC__)
+#define SWING_SCALAR_COLD static __attribute__((noinline, unused))
+#else
+#define SWING_SCALAR_COLD static inline
+#endif
 
 #if !defined(SWING_SCALAR_DOUBLE) && !defined(SWING_SCALAR_FLOAT) && !defined(SWING_SCALAR_Q16)
 #define SWING_SCALAR_DOUBLE 1
@@ -62,12 +69,18 @@ typedef int32_t swing_pval;
  * i.e. rounded to nearest, ties towards +infinity, then saturated. Right shifts of negative
  * values are arithmetic (gcc, clang and arm-none-eabi-gcc all guarantee it). */
 
-/* Sine and cosine of a Q16.16 angle [rad], results Q16.16. Quarter-wave table of 256 entries
+/* Sine and cosine of a Q16.16 angle [rad], results Q16.16. Quarter-wave table of 128 entries
  * with linear interpolation (runtime/swing_scalar.c). Worst-case error against libm for the
- * exact value of the Q16.16 input: 1.2 lsb (1.8e-5) + 7e-10 |x|, i.e. 1.2 lsb for any angle the
- * runtime sees (measured 1.12 lsb over [-4 pi, 4 pi] by tests/rt_scalar.c).
+ * exact value of the Q16.16 input: 1.55 lsb (2.4e-5) + 7e-10 |x|, i.e. 1.55 lsb for any angle
+ * the runtime sees (measured 1.50 lsb over [-4 pi, 4 pi] by tests/rt_scalar.c).
  * Integer only, declared in every build (the q16 one uses it); any int32_t input is valid (the angle wraps exactly). */
 void swing_q16_sincos(int32_t x_rad, int32_t *s, int32_t *c);
+
+/* init (q16): floor((a b + r) / den) for den > 0, or UINT32_MAX when the quotient does not fit
+ * 32 bits. The 64-bit product from four 16 x 16 products, the division by 32 shift-subtract
+ * steps: no 64-bit multiply or divide, so no libgcc helper on a Cortex-M0+ (runtime/swing_scalar.c).
+ * Integer only, declared in every build; only the q16 build's init uses it. */
+uint32_t swing_q16_umuldiv(uint32_t a, uint32_t b, uint32_t den, uint32_t r);
 
 #if defined(SWING_SCALAR_DOUBLE) || defined(SWING_SCALAR_FLOAT)
 
@@ -156,6 +169,15 @@ static inline swing_real swing_r_div(swing_real a, swing_real b, uint32_t *ov)
 {
     (void)ov;
     return a / b;
+}
+/* init, range proof: sum and product of bounds (values >= 0). Plain operations here. */
+static inline swing_real swing_r_badd(swing_real a, swing_real b)
+{
+    return a + b;
+}
+static inline swing_real swing_r_bmul(swing_real a, swing_real b)
+{
+    return a * b;
 }
 /* init: smallest integer >= a (a >= 0), clipped to [0, lim]. */
 static inline uint32_t swing_r_ceil_u32(swing_real a, uint32_t lim)
@@ -351,21 +373,34 @@ static inline swing_real swing_r_mulu(swing_real c, swing_real u, uint32_t *ov)
     return (int32_t)(ch * u + (int32_t)((cl * (uint32_t)u + 0x8000u) >> 16));
 }
 /* init: a * num / den rounded to nearest (ties away from zero), saturated; den > 0,
- * num < 2^31. */
+ * num < 2^31. Equal to (|a| num + floor(den / 2)) / den in 64-bit arithmetic with a's sign,
+ * computed by swing_q16_umuldiv (no libgcc 64-bit helpers). */
 static inline swing_real swing_r_muldiv(swing_real a, uint32_t num, uint32_t den, uint32_t *ov)
 {
-    int64_t p = (int64_t)a * (int64_t)num;
-    int64_t h = (int64_t)(den / 2u);
-    p = p >= 0 ? (p + h) / (int64_t)den : -((-p + h) / (int64_t)den);
-    return swing_q16_sat64(p, ov);
+    uint32_t q = swing_q16_umuldiv(a < 0 ? 0u - (uint32_t)a : (uint32_t)a, num, den, den / 2u);
+    if (q > (uint32_t)SWING_Q16_MAX) {
+        ++*ov;
+        q = (uint32_t)SWING_Q16_MAX;
+    }
+    return a < 0 ? -(int32_t)q : (int32_t)q;
 }
-/* init: a / b rounded to nearest, b > 0, saturated. */
+/* init: a / b rounded to nearest (ties away from zero), b > 0, saturated. */
 static inline swing_real swing_r_div(swing_real a, swing_real b, uint32_t *ov)
 {
-    int64_t p = (int64_t)a * 65536;
-    int64_t h = (int64_t)b / 2;
-    p = p >= 0 ? (p + h) / b : -((-p + h) / b);
-    return swing_q16_sat64(p, ov);
+    return swing_r_muldiv(a, 65536u, (uint32_t)b, ov);
+}
+/* init, range proof: sum and product of bounds (values >= 0, Q16.16), the product rounded like
+ * swing_r_mul. Not counted: a result beyond the range is clipped to INT32_MAX, which is above
+ * every limit the proof compares with, so a clipped bound is refused. */
+SWING_SCALAR_COLD swing_real swing_r_badd(swing_real a, swing_real b)
+{
+    uint32_t s = (uint32_t)a + (uint32_t)b; /* a, b <= INT32_MAX: no wrap */
+    return s > (uint32_t)SWING_Q16_MAX ? SWING_Q16_MAX : (int32_t)s;
+}
+SWING_SCALAR_COLD swing_real swing_r_bmul(swing_real a, swing_real b)
+{
+    uint32_t q = swing_q16_umuldiv((uint32_t)a, (uint32_t)b, 65536u, 32768u);
+    return q > (uint32_t)SWING_Q16_MAX ? SWING_Q16_MAX : (int32_t)q;
 }
 /* init: smallest integer >= a (a >= 0), clipped to [0, lim]. */
 static inline uint32_t swing_r_ceil_u32(swing_real a, uint32_t lim)
@@ -376,7 +411,7 @@ static inline uint32_t swing_r_ceil_u32(swing_real a, uint32_t lim)
     n = ((uint32_t)a + 0xFFFFu) >> 16;
     return n > lim ? lim : n;
 }
-static inline swing_real swing_r_abs(swing_real a)
+SWING_SCALAR_COLD swing_real swing_r_abs(swing_real a)
 {
     if (a == INT32_MIN)
         return SWING_Q16_MAX;
@@ -391,7 +426,7 @@ static inline swing_uinv swing_uinv_make(uint32_t n_ticks)
 {
     if (n_ticks <= 1u)
         return 0xFFFFFFFFu; /* r is always 0 */
-    return (uint32_t)((0xFFFFFFFFu / n_ticks) + 1u);
+    return swing_q16_umuldiv(0xFFFFFFFFu, 1u, n_ticks, 0u) + 1u; /* floor((2^32 - 1) / N) + 1 */
 }
 /* u = r / N in Q16.16, within 1.5 lsb of exact, for 0 <= r <= N <= 65535 (r = N gives 65536). */
 static inline swing_real swing_u_at(uint32_t r, swing_uinv inv)

@@ -2,7 +2,10 @@
 """report.py - figures for make mcu / mcu-test.
   report.py stack DIR ROOT...          worst-case stack from gcc -fcallgraph-info=su (*.ci in DIR)
   report.py compare TARGET QEMU HOST SCALAR TOL   compare qemu and host image output, print
-                                       instructions per tick (SysTick under qemu -icount)"""
+                                       instructions per tick (SysTick under qemu -icount)
+  report.py flash MAP                  runtime flash in the linked image: the input sections kept
+                                       from the runtime objects (rt/*.o) plus the libgcc members
+                                       they pull in (the image's own code and data excluded)"""
 import glob, re, struct, sys
 
 def stack(d, roots):
@@ -75,8 +78,28 @@ def compare(target, qf, hf, scalar, tol):
     if not ok:
         raise SystemExit("FAIL: %s output differs from the host build" % target)
 
+def flash(mapfile):
+    txt = open(mapfile).read()
+    txt = txt[txt.index('Linker script and memory map'):]
+    rt, lib, libnames = 0, 0, []
+    # an input section: name (possibly on its own line), address, size, object
+    for m in re.finditer(r'^ (\.(?:text|rodata|data)[^\s]*)\s+0x([0-9a-f]+)\s+0x([0-9a-f]+) (\S+)$',
+                         txt, re.M):
+        size, obj = int(m.group(3), 16), m.group(4)
+        if size == 0:
+            continue
+        if '/rt/' in obj:
+            rt += size
+        elif 'libgcc.a' in obj:
+            lib += size
+            libnames.append(obj.split('(')[-1].rstrip(')'))
+    print("   runtime flash in the linked image: %d B runtime + %d B libgcc (%s) = %d B"
+          % (rt, lib, ", ".join(libnames) or "none", rt + lib))
+
 if __name__ == '__main__':
-    if sys.argv[1] == 'stack':
+    if sys.argv[1] == 'flash':
+        flash(sys.argv[2])
+    elif sys.argv[1] == 'stack':
         stack(sys.argv[2], sys.argv[3:])
     else:
         compare(sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5], float(sys.argv[6]))

@@ -63,6 +63,7 @@ mcu: $(MCU)/m4f/rt_image.elf $(MCU)/m0p/rt_image.elf
 	    echo "== $$t runtime objects (flash = text + data, static RAM = data + bss):"; \
 	    $(ARM_SIZE) -t $(MCU)/$$t/rt/*.o | sed 's/^/   /'; \
 	    python3 mcu/report.py stack $(MCU)/$$t/rt swing_ctrl_step swing_ctrl_init || exit 1; \
+	    python3 mcu/report.py flash $(MCU)/$$t/rt_image.map || exit 1; \
 	    if $(ARM_NM) $(MCU)/$$t/rt/*.o | grep -E ' U (malloc|free|calloc|realloc|printf|puts|exit|abort|fopen)$$'; then \
 	        echo "FAIL: $$t runtime calls the C library"; exit 1; fi; \
 	done

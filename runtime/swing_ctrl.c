@@ -65,14 +65,36 @@ SWING_CTRL_TICK void swing_ctrl_form_eval(const swing_ctrl_form *f, swing_real u
     *qdd = swing_r_mul_fit(swing_r_add_fit(au, b), k2);
 }
 
+/* Out-of-line copies for init and segment entry (one body each instead of one per caller). */
+#if defined(__GNUC__)
+#define SWING_CTRL_COLD static __attribute__((noinline))
+#else
+#define SWING_CTRL_COLD static
+#endif
+SWING_CTRL_COLD void swing_ctrl_form_at(swing_ctrl_form *f, const swing_pval *P)
+{
+    swing_ctrl_form_points(f, P);
+}
+/* A form at u = 1 (the evaluation of swing_ctrl_form_eval there: the products by u = 1 are
+ * exact, so this is the tick's value bit for bit). */
+SWING_CTRL_COLD void swing_ctrl_form_end(const swing_ctrl_form *f, swing_real k1, swing_real *q,
+                                         swing_real *qd)
+{
+    swing_real b3 = swing_r_scale_fit(f->b, 3);
+    *q = swing_r_add_fit(f->base, swing_r_div6_fit(swing_r_add_fit(
+             swing_r_add_fit(swing_r_add_fit(f->a, b3), swing_r_scale_fit(f->cd, 3)), f->c0)));
+    *qd = swing_r_mul_fit(swing_r_add_fit(swing_r_add_fit(f->a, swing_r_scale_fit(f->b, 2)),
+                                          f->cd), k1);
+}
+
 /* The piece for segment seg (< n_seg spline, n_seg tail, beyond: the final hold). */
 static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_ctrl_piece *pc)
 {
     int j;
     if (seg < c->n_seg) {
         const swing_pval *P = c->p->traj + seg;
-        swing_ctrl_form_points(&pc->form[0], P);
-        swing_ctrl_form_points(&pc->form[1], P + c->n_ctrl);
+        swing_ctrl_form_at(&pc->form[0], P);
+        swing_ctrl_form_at(&pc->form[1], P + c->n_ctrl);
         pc->len = c->seg_ticks;
         pc->uinv = c->seg_uinv;
         pc->k1 = c->k1[0];
@@ -178,20 +200,27 @@ static int swing_ctrl_check(const swing_params *p)
         !(p->err_max_rad > SWING_R_ZERO) || !(p->meas_q_max_rad > SWING_R_ZERO) ||
         !(p->meas_qd_max_rad_s > SWING_R_ZERO))
         return SWING_STATUS_ERANGE;
-    /* t_f must be the clock's exact motion time, to 1e-6 relative plus one storage step */
+    /* t_f must be the clock's exact motion time, to 1e-6 relative plus one storage step
+     * (tf, tf_exact > 0: their difference cannot overflow) */
     tf = p->traj[2u * n];
     tf_exact = swing_r_muldiv(SWING_R_ONE, p->ticks_per_seg * (n - 3u), p->tick_hz, &ov);
-    tol = swing_r_add(swing_r_muldiv(tf_exact, 1u, 1000000u, &ov), SWING_R_LIT(3.1e-5), &ov);
-    if (!(tf > SWING_R_ZERO) || !(swing_r_abs(swing_r_sub(tf, tf_exact, &ov)) <= tol) || ov)
+    tol = swing_r_badd(swing_r_muldiv(tf_exact, 1u, 1000000u, &ov), SWING_R_LIT(3.1e-5));
+    if (!(tf > SWING_R_ZERO) || ov)
+        return SWING_STATUS_ERANGE;
+    if (!((tf > tf_exact ? swing_r_sub_fit(tf, tf_exact) : swing_r_sub_fit(tf_exact, tf)) <= tol))
         return SWING_STATUS_ERANGE;
     /* M positive definite for every theta2: alpha, delta > 0 and
-     * det = alpha delta - delta^2 - beta^2 c2^2 >= alpha delta - delta^2 - beta^2 > 0 */
+     * det = alpha delta - delta^2 - beta^2 c2^2 >= alpha delta - delta^2 - beta^2 > 0, i.e.
+     * alpha delta > delta^2 + beta^2 (bounds: a clipped left side is refused, a clipped right
+     * side cannot be exceeded) */
     {
-        swing_real al = p->model[0], be = p->model[1], de = p->model[2];
-        swing_real det = swing_r_sub(swing_r_mul(al, de, &ov),
-                                     swing_r_add(swing_r_mul(de, de, &ov),
-                                                 swing_r_mul(be, be, &ov), &ov), &ov);
-        if (!(al > SWING_R_ZERO) || !(de > SWING_R_ZERO) || !(det > SWING_R_ZERO) || ov)
+        swing_real al = p->model[0], be = swing_r_abs(p->model[1]), de = p->model[2];
+        swing_real lhs;
+        if (!(al > SWING_R_ZERO) || !(de > SWING_R_ZERO))
+            return SWING_STATUS_ERANGE;
+        lhs = swing_r_bmul(al, de);
+        if (!(lhs > swing_r_badd(swing_r_bmul(de, de), swing_r_bmul(be, be))) ||
+            !(lhs < SWING_R_TICK_MAX))
             return SWING_STATUS_ERANGE;
     }
     return SWING_STATUS_OK;
@@ -204,18 +233,18 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
 {
     const swing_params *p = c->p;
     swing_ctrl_form f[2];
-    swing_real qf[2], vf[2], unused[2], mjj[2], kh;
+    swing_real qf[2], vf[2], mjj[2], kh;
     uint32_t hz = p->tick_hz, nt = (hz + 63u) / 64u; /* T >= 1/64 s: 1/T^2 <= 4096 fits q16 */
     int j;
     for (j = 0; j < 2; ++j) {
-        swing_ctrl_form_points(&f[j], p->traj + (uint32_t)j * c->n_ctrl + (c->n_seg - 1u));
-        swing_ctrl_form_eval(&f[j], SWING_R_ONE, c->k1[0], c->k2[0], &qf[j], &vf[j], &unused[j]);
+        swing_ctrl_form_at(&f[j], p->traj + (uint32_t)j * c->n_ctrl + (c->n_seg - 1u));
+        swing_ctrl_form_end(&f[j], c->k1[0], &qf[j], &vf[j]);
     }
-    mjj[0] = swing_r_add(p->model[0], swing_r_add(swing_r_abs(p->model[1]),
-                                                  swing_r_abs(p->model[1]), ov), ov);
+    mjj[0] = swing_r_badd(p->model[0], swing_r_badd(swing_r_abs(p->model[1]),
+                                                    swing_r_abs(p->model[1])));
     mjj[1] = p->model[2];
     for (j = 0; j < 2; ++j) {
-        swing_real t_s = swing_r_div(swing_r_muldiv(swing_r_mul(swing_r_abs(vf[j]), mjj[j], ov),
+        swing_real t_s = swing_r_div(swing_r_muldiv(swing_r_bmul(swing_r_abs(vf[j]), mjj[j]),
                                                     4u, 1u, ov),
                                      p->tau_max_Nm[j], ov);
         uint32_t n = swing_r_ceil_u32(swing_r_muldiv(t_s, hz, 1u, ov), SWING_CTRL_MAX_SEG_TICKS);
@@ -229,98 +258,117 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
     c->k2[1] = swing_r_muldiv(kh, hz, nt, ov);
     for (j = 0; j < 2; ++j) {
         swing_ctrl_form *tl = &c->tail[j];
-        swing_real vt2 = swing_r_muldiv(swing_r_add(vf[j], vf[j], ov), nt, hz, ov); /* 2 v T */
-        swing_real qd_end, qdd_end;
+        swing_real vt2 = swing_r_muldiv(vf[j], 2u * nt, hz, ov); /* 2 v T */
+        swing_real qd_end;
         tl->base = qf[j];
         tl->c0 = SWING_R_ZERO;
         tl->a = vt2;
-        tl->b = swing_r_sub(SWING_R_ZERO, vt2, ov);
+        tl->b = swing_r_sub_fit(SWING_R_ZERO, vt2); /* |vt2| <= INT32_MAX */
         tl->cd = vt2;
         /* the hold point is exactly where the tail evaluates at u = 1 */
-        swing_ctrl_form_eval(tl, SWING_R_ONE, c->k1[1], c->k2[1], &c->hold_q_rad[j], &qd_end,
-                             &qdd_end);
+        swing_ctrl_form_end(tl, c->k1[1], &c->hold_q_rad[j], &qd_end);
     }
 }
 
 /* Largest |x| of a form's q, qd, qdd over u in [0, 1] (triangle inequality on each Horner step;
- * every partial sum of the evaluation is bounded by the same sums). */
+ * every partial sum of the evaluation is bounded by the same sums). bd[3] also takes every
+ * partial sum. Bound arithmetic (swing_r_badd/bmul: plain in float, clipped in q16). */
 static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing_real k2,
-                                  swing_real bd[4], uint32_t *ov)
+                                  swing_real bd[4])
 {
     swing_real a = swing_r_abs(f->a), b = swing_r_abs(f->b), cd = swing_r_abs(f->cd);
-    swing_real b3 = swing_r_add(swing_r_add(b, b, ov), b, ov);
-    swing_real s6 = swing_r_add(swing_r_add(swing_r_add(a, b3, ov), swing_r_add(b3, b3, ov), ov),
-                                swing_r_add(swing_r_abs(f->c0), swing_r_add(swing_r_add(cd, cd, ov),
-                                                                            cd, ov), ov), ov);
-    swing_real sd = swing_r_add(swing_r_add(a, swing_r_add(b, b, ov), ov), cd, ov);
-    swing_real sdd = swing_r_add(a, b, ov);
-    swing_real bq = swing_r_add(swing_r_abs(f->base), s6, ov); /* >= |base| + s6 / 6 */
-    swing_real m = s6;
+    swing_real b3 = swing_r_badd(swing_r_badd(b, b), b), cd3 = swing_r_badd(swing_r_badd(cd, cd), cd);
+    swing_real s6 = swing_r_badd(swing_r_badd(swing_r_badd(a, b3), swing_r_badd(b3, b3)),
+                                 swing_r_badd(swing_r_abs(f->c0), cd3));
+    swing_real x[4];
     int i;
-    if (bq > m)
-        m = bq;
-    bd[0] = bq > bd[0] ? bq : bd[0];
-    bd[1] = swing_r_mul(sd, k1, ov) > bd[1] ? swing_r_mul(sd, k1, ov) : bd[1];
-    bd[2] = swing_r_mul(sdd, k2, ov) > bd[2] ? swing_r_mul(sdd, k2, ov) : bd[2];
-    for (i = 0; i < 3; ++i)
-        if (bd[i] > m)
-            m = bd[i];
-    bd[3] = m > bd[3] ? m : bd[3];
+    x[0] = swing_r_badd(swing_r_abs(f->base), s6); /* >= |base| + s6 / 6 */
+    x[1] = swing_r_bmul(swing_r_badd(swing_r_badd(a, swing_r_badd(b, b)), cd), k1);
+    x[2] = swing_r_bmul(swing_r_badd(a, b), k2);
+    x[3] = s6;
+    for (i = 0; i < 4; ++i) {
+        if (x[i] > bd[i])
+            bd[i] = x[i];
+        if (x[i] > bd[3])
+            bd[3] = x[i];
+    }
 }
 
 /* The range proof behind the tick's unsaturated arithmetic (swing_scalar.h, "tick
  * arithmetic"): bound every value and partial sum of a tick from the parameters and the
- * measurement limits; refuse (ERANGE) unless all are <= SWING_R_TICK_MAX. With the
+ * measurement limits; refuse (ERANGE) unless all are <= SWING_R_TICK_MAX. First every control
+ * point |P| <= SWING_R_TICK_MAX / 8, so the segment sums (|a| <= 8 max |P|) are exact. With the
  * reference bounds Q, QD, QDD (forms above), W = meas_qd_max, Qm = meas_q_max:
  *   |q_d - q| <= Q + Qm, while tracking |e_q| <= err_max, |e_qd| <= QD + W (safe: 0 and W);
  *   |v_i| <= QDD + sum_k |K_ik| E_k = V_i (each partial sum too);
  *   |c|, |s| <= 1, |M11| <= alpha + 2 |beta|, |M12| <= delta + |beta|;
  *   |tau1| <= M11 V1 + M12 V2 + |beta| W 3W + |b1| W + |g1| + |g2|,
- *   |tau2| <= M12 V1 + delta V2 + |beta| W^2 + |b2| W + |g2|, and so every partial sum. */
+ *   |tau2| <= M12 V1 + delta V2 + |beta| W^2 + |b2| W + |g2|, and so every partial sum.
+ * In bound arithmetic every value is >= 0 and monotone in its inputs, so a bound clipped at
+ * the top of the q16 range stays above the limit and the set is refused. */
+/* acc + sum_k |x_k| y_k in bound arithmetic */
+SWING_CTRL_COLD swing_real swing_ctrl_bdot(const swing_real *x, const swing_real *y, int n,
+                                           swing_real acc)
+{
+    int k;
+    for (k = 0; k < n; ++k)
+        acc = swing_r_badd(acc, swing_r_bmul(swing_r_abs(x[k]), y[k]));
+    return acc;
+}
+
 static int swing_ctrl_range_ok(const swing_ctrl_const *c)
 {
     const swing_params *p = c->p;
-    const swing_pval *m = p->model;
+    const swing_pval *m = p->model; /* alpha beta delta g1 g2 b1 b2 */
     swing_real bd[4] = {SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO};
-    swing_real w = p->meas_qd_max_rad_s, e[4], v[2], m11, m12, t1, t2, lim = SWING_R_TICK_MAX;
+    swing_real w = p->meas_qd_max_rad_s, e[4], x[9], y[4];
     swing_real be = swing_r_abs(m[1]);
-    uint32_t s, ov = 0;
-    int i, k;
+    uint32_t s;
+    int i;
+    for (s = 0; s < 2u * c->n_ctrl; ++s)
+        if (!(swing_r_abs(p->traj[s]) <= SWING_R_TICK_MAX / 8))
+            return 0;
     for (s = 0; s < c->n_seg; ++s)
         for (i = 0; i < 2; ++i) {
             swing_ctrl_form f;
-            swing_ctrl_form_points(&f, p->traj + (uint32_t)i * c->n_ctrl + s);
-            swing_ctrl_form_bound(&f, c->k1[0], c->k2[0], bd, &ov);
+            swing_ctrl_form_at(&f, p->traj + (uint32_t)i * c->n_ctrl + s);
+            swing_ctrl_form_bound(&f, c->k1[0], c->k2[0], bd);
         }
     for (i = 0; i < 2; ++i) {
-        swing_ctrl_form_bound(&c->tail[i], c->k1[1], c->k2[1], bd, &ov);
+        swing_ctrl_form_bound(&c->tail[i], c->k1[1], c->k2[1], bd);
         if (swing_r_abs(c->hold_q_rad[i]) > bd[0]) /* the hold form: base only */
             bd[0] = swing_r_abs(c->hold_q_rad[i]);
     }
-    e[0] = e[1] = swing_r_add(bd[0], p->meas_q_max_rad, &ov); /* |q_d - q| */
-    if (e[0] > bd[3])
-        bd[3] = e[0];
+    /* x: Q + Qm, E_qd, 3W, V1, V2, M11, M12, tau1, tau2: each must be <= the limit */
+    e[0] = e[1] = x[0] = swing_r_badd(bd[0], p->meas_q_max_rad); /* |q_d - q| */
     if (p->err_max_rad < e[0])
         e[0] = e[1] = p->err_max_rad;
-    e[2] = e[3] = swing_r_add(bd[1], w, &ov);
-    for (i = 0; i < 2; ++i) {
-        v[i] = bd[2];
-        for (k = 0; k < 4; ++k)
-            v[i] = swing_r_add(v[i], swing_r_mul(swing_r_abs(p->K[i][k]), e[k], &ov), &ov);
-    }
-    m11 = swing_r_add(swing_r_abs(m[0]), swing_r_add(be, be, &ov), &ov);
-    m12 = swing_r_add(swing_r_abs(m[2]), be, &ov);
-    t1 = swing_r_add(swing_r_mul(m11, v[0], &ov), swing_r_mul(m12, v[1], &ov), &ov);
-    t1 = swing_r_add(t1, swing_r_mul(swing_r_mul(be, w, &ov),
-                                     swing_r_add(swing_r_add(w, w, &ov), w, &ov), &ov), &ov);
-    t1 = swing_r_add(t1, swing_r_mul(swing_r_abs(m[5]), w, &ov), &ov);
-    t1 = swing_r_add(t1, swing_r_add(swing_r_abs(m[3]), swing_r_abs(m[4]), &ov), &ov);
-    t2 = swing_r_add(swing_r_mul(m12, v[0], &ov), swing_r_mul(swing_r_abs(m[2]), v[1], &ov), &ov);
-    t2 = swing_r_add(t2, swing_r_mul(swing_r_mul(be, w, &ov), w, &ov), &ov);
-    t2 = swing_r_add(t2, swing_r_mul(swing_r_abs(m[6]), w, &ov), &ov);
-    t2 = swing_r_add(t2, swing_r_abs(m[4]), &ov);
-    return !ov && bd[3] <= lim && e[2] <= lim && swing_r_add(w, swing_r_add(w, w, &ov), &ov) <= lim
-           && v[0] <= lim && v[1] <= lim && t1 <= lim && t2 <= lim && !ov;
+    e[2] = e[3] = x[1] = swing_r_badd(bd[1], w);
+    x[2] = swing_r_badd(swing_r_badd(w, w), w);
+    x[3] = swing_ctrl_bdot(p->K[0], e, 4, bd[2]);
+    x[4] = swing_ctrl_bdot(p->K[1], e, 4, bd[2]);
+    x[5] = swing_r_badd(swing_r_abs(m[0]), swing_r_badd(be, be));
+    x[6] = swing_r_badd(swing_r_abs(m[2]), be);
+    /* tau1 <= M11 V1 + M12 V2 + |beta| W 3W + |b1| W + |g1| + |g2| */
+    y[0] = x[5];
+    y[1] = x[6];
+    y[2] = swing_r_bmul(be, w);
+    y[3] = m[5];
+    e[0] = x[3];
+    e[1] = x[4];
+    e[2] = x[2];
+    e[3] = w;
+    x[7] = swing_ctrl_bdot(y, e, 4, swing_r_badd(swing_r_abs(m[3]), swing_r_abs(m[4])));
+    /* tau2 <= M12 V1 + delta V2 + |beta| W W + |b2| W + |g2| */
+    y[0] = x[6];
+    y[1] = m[2];
+    y[3] = m[6];
+    e[2] = w;
+    x[8] = swing_ctrl_bdot(y, e, 4, swing_r_abs(m[4]));
+    for (i = 0; i < 9; ++i)
+        if (!(x[i] <= SWING_R_TICK_MAX))
+            return 0;
+    return bd[3] <= SWING_R_TICK_MAX;
 }
 
 int swing_ctrl_reset(swing_ctrl *ctl)
@@ -361,7 +409,7 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
     c->n_seg = n - 3u;
     c->seg_ticks = N;
     c->seg_uinv = swing_uinv_make(N);
-    c->beta2 = swing_r_add(p->model[1], p->model[1], &ov);
+    c->beta2 = swing_r_add_fit(p->model[1], p->model[1]); /* the range proof bounds 2 |beta| */
     c->q_max_m = swing_r_mag(p->meas_q_max_rad);
     c->qd_max_m = swing_r_mag(p->meas_qd_max_rad_s);
     c->err_max_m = swing_r_mag(p->err_max_rad);

@@ -5,10 +5,10 @@
 #include "swing_test.h"
 
 /* Worst-case sin/cos errors, stated in swing_scalar.h:
- * q16 table: 1.2 lsb of Q16.16 (table rounding 0.5 + interpolation 0.16 + result rounding 0.5)
- * for the exact value of the Q16.16 input, plus 7e-10 |x| from the rad-to-turn constant;
- * float polynomial: 2e-7 + 1e-7 |x| (|x| <= 1000); double: libm itself. */
-#define TOL_Q16_TRIG (1.2 / 65536.0)
+ * q16 table (128 entries): 1.55 lsb of Q16.16 (table rounding 0.5 + interpolation 0.6 +
+ * result rounding 0.5, measured 1.50) for the exact value of the Q16.16 input, plus 7e-10 |x|
+ * from the rad-to-turn constant; float polynomial: 2e-7 + 1e-7 |x| (|x| <= 1000); double: libm. */
+#define TOL_Q16_TRIG (1.55 / 65536.0)
 
 static void scalar_q16_sincos_should_be_within_bound(void)
 {
@@ -139,6 +139,35 @@ static void scalar_fit_helpers_should_equal_int64_formulas(void)
     CHECK_INT(bad, 0);
 }
 
+/* init's multiply-divide without 64-bit libgcc helpers equals the uint64_t formula, including
+ * the "does not fit" answer; the q16 muldiv/div built on it equal the former int64 code. */
+static void scalar_umuldiv_should_equal_uint64_formula(void)
+{
+    uint32_t s = 11u, bad = 0, ov = 0;
+    int i;
+    for (i = 0; i < 2000000; ++i) {
+        uint32_t a, b, den, r, q;
+        uint64_t w;
+        s = s * 1664525u + 1013904223u;
+        a = s >> (s & 31u);
+        b = (s * 2654435761u) >> ((s >> 5) & 31u);
+        den = ((s * 40503u) >> ((s >> 10) & 31u)) | 1u;
+        r = (i & 1) ? den / 2u : s % den;
+        w = ((uint64_t)a * b + r) / den;
+        q = swing_q16_umuldiv(a, b, den, r);
+        bad += q != (w > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)w);
+        if (SWING_R_FIXED && b < 0x80000000u) { /* the former int64 swing_r_muldiv */
+            int64_t p = (int64_t)(int32_t)a * (int64_t)b, h = (int64_t)(den / 2u);
+            p = p >= 0 ? (p + h) / (int64_t)den : -((-p + h) / (int64_t)den);
+            p = p > INT32_MAX ? INT32_MAX : (p < -INT32_MAX ? -INT32_MAX : p);
+            bad += swing_r_muldiv((swing_real)(int32_t)a, b, den, &ov) != (swing_real)p;
+        }
+    }
+    CHECK_INT(bad, 0);
+    CHECK_INT(swing_q16_umuldiv(0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu), 0xFFFFFFFFu);
+    CHECK_INT(swing_q16_umuldiv(0xFFFFFFFFu, 1u, 7u, 0u), 0xFFFFFFFFu / 7u);
+}
+
 /* u = r / N from the integer tick, within 1.5 lsb (q16: ceil(2^32/N) adds < 1, rounding 0.5) or rounding (float/double), r = N -> 1. */
 static void scalar_u_clock_should_be_exact_function_of_tick(void)
 {
@@ -166,6 +195,7 @@ int main(void)
     RUN(scalar_should_saturate_and_count);
     RUN(scalar_mulu_should_equal_int64_product);
     RUN(scalar_fit_helpers_should_equal_int64_formulas);
+    RUN(scalar_umuldiv_should_equal_uint64_formula);
     RUN(scalar_u_clock_should_be_exact_function_of_tick);
     return TEST_SUMMARY();
 }
