@@ -3,6 +3,7 @@
  * reduced in start order, so the thread count never changes the answer. */
 #include <math.h>
 #include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -591,6 +592,7 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
     res->n_ctrl = n;
     swing_opt_baseline(task, &res->baseline_J, &res->baseline_tf_s);
     res->time_s = now_s() - t0;
-    strcpy(res->solver_name, opts->solver == SWING_OPT_IPOPT ? "ipopt" : "builtin");
+    snprintf(res->solver_name, sizeof(res->solver_name), "%s",
+             opts->solver == SWING_OPT_IPOPT ? "ipopt" : "builtin");
     return SWING_STATUS_OK;
 }

@@ -240,7 +240,7 @@ double swing_problem_objective(const swing_problem *pb, const double *x, double 
         memset(H, 0, sizeof(double) * (size_t)(nx * nx));
     for (s = 0; s < pb->nseg; s++)
         for (k = 0; k < pb->nquad; k++) {
-            double z[6], dz[6][MAXL], tau[2], dtau[2][MAXL], dr[MAXL];
+            double z[6], dz[6][MAXL], tau[2], dtau[2][MAXL], dr[MAXL] = {0};
             local_map lm;
             const double W = pb->quad_w[k] * h, sw = sqrt(W);
             /* d sqrt(W)/d t_f = w_k / (2 sqrt(W) nseg) */

@@ -239,13 +239,17 @@ int swing_sqp_solve(const swing_problem *pb, double *x, const swing_sqp_opts *op
     double lb[SWING_PROBLEM_MAX_NX], ub[SWING_PROBLEM_MAX_NX], delta = 1.0;
     double nu = 100.0, f, phi, kkt = HUGE_VAL, best_viol = HUGE_VAL;
     sqp_mem mm;
-    int it, i, j, status = SWING_SQP_ITERLIMIT, last_gain = 0;
+    int it, i, j, ls, status = SWING_SQP_ITERLIMIT, last_gain = 0;
     const int gn = opts->hessian == SWING_SQP_HESS_GN; /* else H comes from lagrangian_hessian */
 
+    memset(res, 0, sizeof(*res));
+    if (!work || !x || !opts) {
+        res->status = SWING_SQP_NUMERIC;
+        return SWING_SQP_NUMERIC;
+    }
     layout(pb, work, &mm);
     for (i = 0; i < nc; i++)
         mm.lamc[i] = 0.0;
-    memset(res, 0, sizeof(*res));
     swing_problem_bounds(pb, lb, ub);
     for (j = 0; j < nx; j++)
         x[j] = clip(x[j], lb[j], ub[j]);
@@ -342,7 +346,7 @@ int swing_sqp_solve(const swing_problem *pb, double *x, const swing_sqp_opts *op
             status = SWING_SQP_NUMERIC; /* no descent left: classified below by KKT / viol */
             break;
         }
-        for (a = 1.0; a > 1e-10; a *= 0.5) {
+        for (ls = 0, a = 1.0; ls < 34; ls++, a *= 0.5) { /* a down to 2^-33 ~ 1e-10 */
             double ft, eff;
             for (j = 0; j < nx; j++)
                 mm.xt[j] = clip(x[j] + a * mm.dq[j], lb[j], ub[j]);

@@ -93,9 +93,9 @@ void swing_lu_solve(const double *LU, int n, const int *piv, double *b)
 
 int swing_mat_inverse(const double *A, int n, double *Ainv)
 {
-    double LU[256], col[16];
-    int piv[16], i, j;
-    if (n > 16)
+    double LU[256] = {0}, col[16] = {0};
+    int piv[16] = {0}, i, j;
+    if (n < 1 || n > 16)
         return -1;
     for (i = 0; i < n * n; i++)
         LU[i] = A[i];

@@ -63,7 +63,7 @@ int swing_lqr_care(int n, int m, const double *A, const double *B, const double 
     double LU[NN * NN], Mls[SWING_LQR_MAX_N * SWING_LQR_MAX_N];
     double Rl[SWING_LQR_MAX_N * SWING_LQR_MAX_N], Ri[SWING_LQR_MAX_M * SWING_LQR_MAX_M];
     double T[SWING_LQR_MAX_M * SWING_LQR_MAX_N];
-    int piv[NN], N = 2 * n, i, j, k, it;
+    int piv[NN] = {0}, N = 2 * n, i, j, k, it;
     if (n < 1 || n > SWING_LQR_MAX_N || m < 1 || m > SWING_LQR_MAX_M)
         return SWING_STATUS_EINVAL;
     if (brb(n, m, B, R, S) != 0)
