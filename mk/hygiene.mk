@@ -40,10 +40,12 @@ static:
 	    && echo "cppcheck: clean"; \
 	else echo "skipped: cppcheck not found"; fi
 	@if command -v clang-tidy >/dev/null 2>&1; then \
-	    for f in src/*.c runtime/*.c offline/swing_*.c; do \
+	    ip=""; pkg-config --exists ipopt 2>/dev/null && ip="$$(pkg-config --cflags ipopt) -DSWING_HAVE_IPOPT"; \
+	    for f in src/*.c runtime/*.c offline/*.c; do \
+	        case $$f in offline/ipopt_backend.c) [ -n "$$ip" ] || continue;; esac; \
 	        clang-tidy -quiet $$f -- -std=c99 -Iinclude -Isrc -Ioffline -Iruntime \
-	            -D_POSIX_C_SOURCE=200809L 2>/dev/null | grep -E 'warning:|error:' && exit 1; \
-	    done; echo "clang-tidy: clean"; \
+	            -D_POSIX_C_SOURCE=200809L $$ip 2>/dev/null | grep -E 'warning:|error:' && exit 1; \
+	    done; echo "clang-tidy: clean (default clang-analyzer checks)"; \
 	else echo "skipped: clang-tidy not found"; fi
 
 repro:
