@@ -30,6 +30,7 @@ typedef struct swing_meas {
 #define SWING_CTRL_FLAG_DONE 0x2u      /* t >= t_f: braking tail or final hold */
 #define SWING_CTRL_FLAG_SAFE 0x4u      /* a latched fault: the safe command was issued */
 #define SWING_CTRL_FLAG_FIXOV 0x8u     /* q16: a fixed-point value saturated this tick */
+#define SWING_CTRL_FLAG_STO 0x10u      /* safe torque off: zero torque, the sensor is not trusted */
 
 /* Command out, one per tick. */
 typedef struct swing_cmd {
@@ -42,6 +43,8 @@ typedef struct swing_cmd {
 #define SWING_CTRL_FAULT_MEAS_Q 0x1u   /* a q measurement was NaN/inf or |q| > meas_q_max_rad */
 #define SWING_CTRL_FAULT_MEAS_QD 0x2u  /* a qd measurement was NaN/inf or |qd| > meas_qd_max */
 #define SWING_CTRL_FAULT_TRACKING 0x4u /* |q_d - q| > err_max_rad on some joint */
+#define SWING_CTRL_FAULT_STALE 0x8u    /* a joint's q reading did not change for stale_ticks ticks
+                                          while it had to move (see swing_ctrl_step) */
 
 /* Diagnostics: counters and flags, read by the caller whenever it likes. */
 typedef struct swing_ctrl_diag {
@@ -95,6 +98,9 @@ typedef struct swing_ctrl_const {
     swing_rmag qd_max_m;     /* err_max_rad and tau_max_Nm[] (cheap compares per tick) */
     swing_rmag err_max_m;
     swing_rmag tau_max_m[2];
+    swing_rmag stale_qd_m;   /* key of the stale rule's speed V = meas_qd_max_rad_s / 64 */
+    uint16_t stale_ticks;    /* the stale rule's window W (2..65535), see swing_ctrl_step */
+    uint16_t brake_ticks;    /* after ETRACKING: brake this long, then safe torque off (0.5 s) */
     swing_real hold_q_rad[2]; /* where the tail ends: q(t_f) + qd(t_f) T / 3 */
     swing_ctrl_form tail[2];  /* the braking tail per joint */
 } swing_ctrl_const;
@@ -105,6 +111,9 @@ typedef struct swing_ctrl_state {
     uint32_t r;       /* tick within the segment, 0 <= r < its length */
     int32_t latched;  /* 0, SWING_STATUS_EFAULT or SWING_STATUS_ETRACKING */
     uint32_t magic;   /* set by a successful init */
+    swing_real q_last[2];  /* last tick's q reading (the stale rule) */
+    uint16_t stale_n[2];   /* per joint: consecutive ticks the stale condition held */
+    uint32_t sto;          /* 1: safe torque off (latched with the fault) */
     swing_ctrl_piece cur; /* segment seg, formed when the clock entered it */
 } swing_ctrl_state;
 
@@ -145,10 +154,19 @@ int swing_ctrl_reset(swing_ctrl *ctl);
  *   EFAULT     latched: a measurement was NaN/inf or beyond meas_q_max_rad / meas_qd_max_rad_s
  *   ETRACKING  latched: |q_d - q| > err_max_rad on some joint
  *   EINVAL     NULL argument or ctl not initialised (cmd, if given, gets zero torque)
+ *   EFAULT     also: the stale-sensor rule fired (diag.faults has SWING_CTRL_FAULT_STALE)
  * Errors take precedence over SATURATED, SATURATED over DONE; cmd->flags has every condition.
+ * Stale sensor: per joint, the q reading bit-identical to the previous tick's while
+ * |qd reading| >= V or |qd_d| >= V, V = meas_qd_max_rad_s / 64, on W consecutive ticks,
+ * W = round(8 err_max_rad tick_hz / meas_qd_max_rad_s) clipped to [2, 65535]: in W ticks at V
+ * the joint moves err_max / 8, so any sensor that resolves err_max / 8 must have changed.
  * Safe command while latched ("brake"): if this tick's q is sane, computed torque with
  * q_d = q, qd_d = 0, qdd_d = 0 (gravity compensation plus LQR velocity damping; qd taken as 0 if
- * it is not sane); if q is not sane, zero torque. Always clipped. Only reset/init unlatch.
+ * it is not sane); if q is not sane, zero torque. Always clipped. Safe torque off (zero torque,
+ * SWING_CTRL_FLAG_STO) instead, from the tick it applies until reset: after a stale fault (the
+ * sensor is dead: braking on it is open loop), and brake_ticks (0.5 s) after an ETRACKING
+ * latch (a tracking fault may be a frozen sensor the stale rule could not decide: brake for a
+ * bounded time, then release, IEC 60204-1 stop category 1). Only reset/init unlatch.
  * After t_f: a braking tail, qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for
  * both joints, T = max_j 4 |v_j| M_jj,max / tau_max_j (the deceleration 2|v_j|/T then takes at
  * most half the torque budget at the largest inertia) but at least 1/64 s, so q_d and qd_d are continuous at t_f and

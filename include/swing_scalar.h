@@ -248,6 +248,11 @@ static inline swing_real swing_r_of_mag(swing_rmag m)
 {
     return m;
 }
+/* 1 when a and b are the same reading (bit-identical; the stale-sensor check). */
+static inline int swing_r_same(swing_real a, swing_real b)
+{
+    return a == b;
+}
 /* x clipped to +-lim (lim >= 0, lim_m = its key); NaN -> 0; *sat = 1 when changed. */
 static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag lim_m, int *sat)
 {
@@ -276,6 +281,17 @@ static inline swing_real swing_r_of_mag(swing_rmag m)
     } b;
     b.u = m;
     return b.f;
+}
+/* 1 when a and b are the same reading: the same bits (an integer compare). */
+static inline int swing_r_same(swing_real a, swing_real b)
+{
+    union {
+        float f;
+        uint32_t u;
+    } x, y;
+    x.f = a;
+    y.f = b;
+    return x.u == y.u;
 }
 static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag lim_m, int *sat)
 {
@@ -491,6 +507,11 @@ static inline swing_rmag swing_r_mag(swing_real x)
 static inline swing_real swing_r_of_mag(swing_rmag m)
 {
     return (int32_t)m; /* m <= INT32_MAX for every value the tick passes */
+}
+/* 1 when a and b are the same reading. */
+static inline int swing_r_same(swing_real a, swing_real b)
+{
+    return a == b;
 }
 /* x clipped to +-lim (lim >= 0); *sat = 1 when changed. */
 static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag lim_m, int *sat)

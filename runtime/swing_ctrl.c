@@ -383,6 +383,10 @@ int swing_ctrl_reset(swing_ctrl *ctl)
     ctl->d.faults = 0;
     ctl->d.fault_tick = 0;
     ctl->d.err_peak_rad = SWING_R_ZERO;
+    /* a key no reading can have below its limit: the first tick cannot count as unchanged */
+    ctl->s.q_last[0] = ctl->s.q_last[1] = swing_r_of_mag(0x7FFFFFFFu);
+    ctl->s.stale_n[0] = ctl->s.stale_n[1] = 0;
+    ctl->s.sto = 0;
     return SWING_STATUS_OK;
 }
 
@@ -415,6 +419,18 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
     c->err_max_m = swing_r_mag(p->err_max_rad);
     c->tau_max_m[0] = swing_r_mag(p->tau_max_Nm[0]);
     c->tau_max_m[1] = swing_r_mag(p->tau_max_Nm[1]);
+    {
+        /* stale rule: V = meas_qd_max / 64, W = round(8 err_max hz / meas_qd_max) in [2, 65535]
+         * (its own overflow flag: a W beyond the range is clipped, not refused) */
+        uint32_t ov2 = 0, w;
+        c->stale_qd_m = swing_r_mag(swing_r_muldiv(p->meas_qd_max_rad_s, 1u, 64u, &ov2));
+        w = swing_r_ceil_u32(swing_r_sub_fit(swing_r_muldiv(swing_r_div(p->err_max_rad,
+                                                                        p->meas_qd_max_rad_s,
+                                                                        &ov2), 8u * hz, 1u, &ov2),
+                                             SWING_R_LIT(0.5)), 65535u);
+        c->stale_ticks = (uint16_t)(w < 2u ? 2u : w);
+        c->brake_ticks = (uint16_t)((hz + 1u) / 2u);
+    }
     kh = swing_r_muldiv(SWING_R_ONE, hz, N, &ov); /* 1 / h */
     c->k1[0] = swing_r_muldiv(SWING_R_ONE, hz, 2u * N, &ov);
     c->k2[0] = swing_r_muldiv(kh, hz, N, &ov);
@@ -462,6 +478,33 @@ SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, con
     tau[1] = swing_r_add_fit(t2, g2c12);
 }
 
+/* The stale rule (swing_ctrl.h): per joint, the q reading unchanged while it had to move, on
+ * stale_ticks consecutive ticks. Returns SWING_CTRL_FAULT_STALE or 0. Out of line: a dozen
+ * instructions per joint, once per tick; flash matters more than the call on a Cortex-M0+. */
+SWING_CTRL_COLD uint32_t swing_ctrl_stale(swing_ctrl *ctl, const swing_real q[2],
+                                          const swing_real qd[2], const swing_real qdr[2])
+{
+    /* latched: the arm is braked or released, the reference no longer says it must move */
+    swing_rmag v = ctl->c.stale_qd_m, vr = ctl->s.latched ? swing_r_mag(swing_r_of_mag(
+                                                 0x7FFFFFFFu)) : v;
+    uint32_t w = ctl->c.stale_ticks, bad = 0;
+    int j;
+    for (j = 0; j < 2; ++j) {
+        uint32_t n = 0;
+        if (swing_r_same(q[j], ctl->s.q_last[j]) &&
+            (swing_r_mag(qd[j]) >= v || swing_r_mag(qdr[j]) >= vr)) {
+            n = ctl->s.stale_n[j] + 1u;
+            if (n >= w) {
+                bad = SWING_CTRL_FAULT_STALE;
+                n = w;
+            }
+        }
+        ctl->s.stale_n[j] = (uint16_t)n;
+        ctl->s.q_last[j] = q[j];
+    }
+    return bad;
+}
+
 int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
 {
     const swing_ctrl_const *c;
@@ -499,6 +542,7 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         bad |= SWING_CTRL_FAULT_MEAS_QD;
         qd[0] = qd[1] = SWING_R_ZERO; /* the brake law takes qd = 0 */
     }
+    bad |= swing_ctrl_stale(ctl, meas->q_rad, qd, qdr);
     for (j = 0; j < 2; ++j) {
         e[j] = swing_r_sub_fit(qr[j], q[j]);
         e[2 + j] = swing_r_sub_fit(qdr[j], qd[j]);
@@ -524,13 +568,21 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         ctl->d.faults |= bad;
     }
     if (latched) {
-        /* brake: q_d = q, qd_d = 0, qdd_d = 0 (qd is 0 already if it was not sane) */
+        /* brake: q_d = q, qd_d = 0, qdd_d = 0 (qd is 0 already if it was not sane); safe
+         * torque off once the sensor is known stale or the tracking brake has run its time */
         flags = SWING_CTRL_FLAG_SAFE;
+        if ((ctl->d.faults & SWING_CTRL_FAULT_STALE) ||
+            (latched == SWING_STATUS_ETRACKING && ticks - ctl->d.fault_tick >= c->brake_ticks))
+            ctl->s.sto = 1;
         e[0] = e[1] = qddr[0] = qddr[1] = SWING_R_ZERO;
         e[2] = swing_r_sub_fit(SWING_R_ZERO, qd[0]);
         e[3] = swing_r_sub_fit(SWING_R_ZERO, qd[1]);
     }
     swing_ctrl_law(p, c->beta2, q, qd, e, qddr, tau);
+    if (ctl->s.sto) {
+        flags |= SWING_CTRL_FLAG_STO;
+        tau[0] = tau[1] = SWING_R_ZERO;
+    }
     if (bad & SWING_CTRL_FAULT_MEAS_Q)
         tau[0] = tau[1] = SWING_R_ZERO; /* this tick's q is not sane */
     tau[0] = swing_r_clip(tau[0], p->tau_max_Nm[0], c->tau_max_m[0], &sat);

@@ -357,16 +357,76 @@ static void ctrl_should_trip_tracking_watchdog(void)
     f.p.err_max_rad = SWING_R_FROM_DOUBLE(0.1);
     rt_fixture_seal(&f);
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
-    /* the arm does not move: q_d - q grows with the trajectory until it passes 0.1 rad */
-    set_meas(&m, q, qd);
-    for (i = 0; i < 1000 && swing_ctrl_step(&ctl, &m, &cmd) >= 0; ++i)
-        ;
+    /* the arm does not move: q_d - q grows with the trajectory until it passes 0.1 rad. The
+     * reading dithers by 1e-4 rad (a live sensor on a stopped arm), so the stale rule stays
+     * quiet and the watchdog is what trips. */
+    for (i = 0; i < 1000; ++i) {
+        q[0] = q[1] = (i & 1) ? 1e-4 : 0.0;
+        set_meas(&m, q, qd);
+        if (swing_ctrl_step(&ctl, &m, &cmd) < 0)
+            break;
+    }
     CHECK_INT(cmd.status, SWING_STATUS_ETRACKING);
     CHECK(ctl.d.faults == SWING_CTRL_FAULT_TRACKING);
     CHECK(D(ctl.d.err_peak_rad) > 0.1 && D(ctl.d.err_peak_rad) < 0.11);
     CHECK(i > 100 && i < 1000);
     CHECK_INT(swing_ctrl_step(&ctl, &m, &cmd), SWING_STATUS_ETRACKING); /* latched */
     CHECK(cmd.flags & SWING_CTRL_FLAG_SAFE);
+    CHECK(!(cmd.flags & SWING_CTRL_FLAG_STO)); /* braking on the live sensor ... */
+    for (i = 2; i < (int)ctl.c.brake_ticks; ++i)
+        swing_ctrl_step(&ctl, &m, &cmd);
+    CHECK(!(cmd.flags & SWING_CTRL_FLAG_STO));
+    CHECK_INT(swing_ctrl_step(&ctl, &m, &cmd), SWING_STATUS_ETRACKING);
+    CHECK(cmd.flags & SWING_CTRL_FLAG_STO); /* ... for brake_ticks, then safe torque off */
+    CHECK(cmd.tau_Nm[0] == SWING_R_ZERO && cmd.tau_Nm[1] == SWING_R_ZERO);
+}
+
+/* A frozen reading while the reference moves: the stale rule (swing_ctrl.h) latches EFAULT
+ * with SWING_CTRL_FAULT_STALE on the W-th unchanged tick with |qd_d| >= V, exactly, and the
+ * command is zero torque (safe torque off) from that tick on. W and V from the parameters. */
+static void ctrl_should_latch_stale_sensor(void)
+{
+    static rt_fixture f;
+    static swing_ctrl ctl;
+    swing_meas m;
+    swing_cmd cmd;
+    swing_real qr[2], qdr[2];
+    double q[2] = {0.0, 0.0}, qd[2] = {0.0, 0.0};
+    uint32_t k, n = 0, expect = UINT32_MAX, w;
+    int st = 0;
+    rt_fixture_shoulder(&f, 20.0);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
+    w = (uint32_t)floor(8.0 * D(f.p.err_max_rad) * f.p.tick_hz / D(f.p.meas_qd_max_rad_s) + 0.5);
+    printf("  [%s] stale rule: W = %u ticks, V = %.4f rad/s (err_max %.3g, meas_qd_max %.3g, "
+           "%u Hz)\n", SWING_SCALAR_NAME, (unsigned)ctl.c.stale_ticks,
+           D(swing_r_of_mag(ctl.c.stale_qd_m)), D(f.p.err_max_rad), D(f.p.meas_qd_max_rad_s),
+           (unsigned)f.p.tick_hz);
+    CHECK_INT(ctl.c.stale_ticks, w < 2u ? 2u : w);
+    CHECK_NEAR(D(swing_r_of_mag(ctl.c.stale_qd_m)), D(f.p.meas_qd_max_rad_s) / 64.0, 1e-4);
+    set_meas(&m, q, qd); /* frozen at the start posture, reading zero velocity */
+    for (k = 0; k < 1000 && expect == UINT32_MAX; ++k) {
+        swing_ctrl_reference(&ctl, k, qr, qdr, NULL);
+        /* the rule as documented: unchanged (every tick but the first) and |qd_d| >= V */
+        n = (k > 0 && swing_r_mag(qdr[0]) >= ctl.c.stale_qd_m) ? n + 1u : 0u;
+        if (n >= ctl.c.stale_ticks)
+            expect = k;
+        st = swing_ctrl_step(&ctl, &m, &cmd);
+        if (expect == UINT32_MAX)
+            CHECK(st >= 0);
+    }
+    CHECK(expect != UINT32_MAX);
+    CHECK_INT(st, SWING_STATUS_EFAULT);
+    CHECK_INT(ctl.d.fault_tick, expect);
+    CHECK(ctl.d.faults == SWING_CTRL_FAULT_STALE);
+    CHECK((cmd.flags & SWING_CTRL_FLAG_STO) && (cmd.flags & SWING_CTRL_FLAG_SAFE));
+    CHECK(cmd.tau_Nm[0] == SWING_R_ZERO && cmd.tau_Nm[1] == SWING_R_ZERO);
+    q[0] = 0.3; /* the sensor comes back: still latched, still zero torque */
+    set_meas(&m, q, qd);
+    CHECK_INT(swing_ctrl_step(&ctl, &m, &cmd), SWING_STATUS_EFAULT);
+    CHECK(cmd.tau_Nm[0] == SWING_R_ZERO && cmd.tau_Nm[1] == SWING_R_ZERO);
+    CHECK_INT(swing_ctrl_reset(&ctl), SWING_STATUS_OK);
+    CHECK_INT(ctl.s.sto, 0);
+    CHECK_INT(ctl.s.stale_n[0], 0);
 }
 
 static void ctrl_reset_should_restore_initial_state(void)
@@ -498,7 +558,8 @@ static int closed_loop(const rt_fixture *f, swing_ctrl *ctl, uint32_t ticks, dou
 /* Throw: q_d, qd_d continuous at t_f; the tail ends at rest. Closed loop (double plant) with a
  * torque budget the cubic throw and the hold posture fit in (8 N m: the arm comes to rest at the hold point,
  * status DONE) and with the task's 3.5 N m (gravity at the hold posture needs more: the arm
- * sags, the watchdog latches and the brake law brings it to rest; nothing exceeds the limit). */
+ * sags, the watchdog latches, the brake law runs brake_ticks, then safe torque off; nothing
+ * exceeds the limit). */
 static void ctrl_should_brake_throw_to_rest_after_tf(void)
 {
     static rt_fixture f;
@@ -539,7 +600,18 @@ static void ctrl_should_brake_throw_to_rest_after_tf(void)
            SWING_SCALAR_NAME, (unsigned)ctl.c.tail_ticks, x[0], x[1], x[2], x[3], st,
            (unsigned)ctl.d.faults, (unsigned)ctl.d.fault_tick, peak);
     CHECK(peak <= 1.0);
-    CHECK(fabs(x[2]) < 0.05 && fabs(x[3]) < 0.05);
+    /* the brake law ran for brake_ticks after the watchdog, then safe torque off: the arm
+     * swings passively (zero torque, nothing added) */
+    CHECK_INT(st, SWING_STATUS_ETRACKING);
+    CHECK_INT(ctl.s.sto, 1);
+    {
+        swing_meas m;
+        swing_cmd cmd;
+        set_meas(&m, x, x + 2);
+        swing_ctrl_step(&ctl, &m, &cmd);
+        CHECK(cmd.tau_Nm[0] == SWING_R_ZERO && cmd.tau_Nm[1] == SWING_R_ZERO);
+        CHECK(cmd.flags & SWING_CTRL_FLAG_STO);
+    }
 }
 
 /* The clock is integers only: after 1e7 steps the phase is exactly what k / N, k % N give.
@@ -598,6 +670,7 @@ int main(void)
     RUN(ctrl_should_saturate_and_count);
     RUN(ctrl_should_latch_fault_on_nan);
     RUN(ctrl_should_trip_tracking_watchdog);
+    RUN(ctrl_should_latch_stale_sensor);
     RUN(ctrl_reset_should_restore_initial_state);
     RUN(ctrl_should_hold_final_posture_after_tf);
     RUN(ctrl_should_brake_throw_to_rest_after_tf);

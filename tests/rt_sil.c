@@ -41,6 +41,9 @@ static sil_case cases[2][N_HZ]; /* [shoulder, throw][200 Hz, 1 kHz, 10 kHz] */
 #define TOL_DTAU (SWING_R_FIXED ? 2e-2 : (IS_FLOAT ? 5e-4 : 1e-9))
 /* "at rest" after a fault: the brake law's LQR damping (Kd = 60) leaves this after 3 s. */
 #define TOL_REST_RAD_S 1e-2
+/* after safe torque off the plant is passive: its energy may only rise by the RK4 error
+ * (test_plant: 1e-12 J drift over 2 s), with margin */
+#define TOL_PASSIVE_J 1e-6
 
 static double eq_max(const sil_out *o)
 {
@@ -352,7 +355,17 @@ static void sil_disturbance_pulse_should_be_rejected_within_limits(void)
                 CHECK_INT(o.first_error_status, SWING_STATUS_ETRACKING);
                 CHECK_INT(o.n_not_safe, 0);
                 CHECK(o.safe_dtau_max_Nm <= TOL_DTAU);
-                CHECK(fabs(o.x_end[2]) < TOL_REST_RAD_S && fabs(o.x_end[3]) < TOL_REST_RAD_S);
+                /* brake on the live sensor for brake_ticks, then safe torque off: from then on
+                 * the arm is passive (no energy added), so it cannot outrun its energy */
+                printf("  %-18s %-8s %-6s  ETRACKING on tick %u, safe torque off on tick %u; "
+                       "end |qd| = %.2f %.2f rad/s (passive bound %.2f)\n", "", c->task.name,
+                       SWING_SCALAR_NAME, (unsigned)o.first_error_tick, (unsigned)o.sto_tick,
+                       fabs(o.x_end[2]), fabs(o.x_end[3]), o.qd_passive_bound);
+                CHECK_INT(o.n_sto_wrong, 0);
+                CHECK_INT(o.sto_tick, o.first_error_tick + 500u); /* brake_ticks at 1 kHz */
+                CHECK(o.E_rise_J <= TOL_PASSIVE_J);
+                CHECK(fabs(o.x_end[2]) <= o.qd_passive_bound &&
+                      fabs(o.x_end[3]) <= o.qd_passive_bound);
             }
             scn_done(c, &s, before);
         }
@@ -393,6 +406,8 @@ static void sil_bad_measurement_should_fault_within_one_tick(void)
             CHECK_INT(o.fault_tick, o.fault_at_tick);
             CHECK_INT(o.faults, bits[k]);
             CHECK_INT(o.n_not_safe, 0);
+            CHECK_INT(o.n_sto_wrong, 0); /* a bad value is no stale sensor: brake, no STO */
+            CHECK_INT(o.sto_tick, UINT32_MAX);
             CHECK(o.safe_dtau_max_Nm <= TOL_DTAU);
             CHECK_INT(o.n_nonfinite, 0);
             CHECK_INT(o.n_over_limit, 0);
@@ -402,11 +417,15 @@ static void sil_bad_measurement_should_fault_within_one_tick(void)
         }
 }
 
-/* A sensor that freezes at t_f / 2 cannot be told from a stopped arm by one reading; the
- * runtime's watchdog must latch ETRACKING no later than one tick after the stale reading is
- * err_max from the reference, then issue the safe command, never beyond the limits. (The safe
- * command is computed from the stale reading, so the real arm is not braked: docs/sil.md.) */
-static void sil_frozen_sensor_should_trip_the_watchdog(void)
+/* A sensor that freezes at t_f / 2 (q and qd repeat their last reading). The stale rule of
+ * swing_ctrl.h becomes decidable W ticks later (the harness runs its own copy of the rule on
+ * the same readings): the runtime must latch EFAULT with SWING_CTRL_FAULT_STALE within one
+ * tick of that, and from then on command zero torque (safe torque off). The arm is then
+ * passive: its energy never rises above the value at the switch-off, and 1 s after the freeze
+ * |qd| is within what a passive pendulum with that energy can reach. (Before the stale rule the
+ * watchdog tripped 122 / 245 ticks after the freeze and the brake law on the stale reading
+ * was a constant torque: link 2 spun up to 137 / 100 rad/s, docs/sil.md.) */
+static void sil_frozen_sensor_should_fault_and_release(void)
 {
     int t;
     for (t = 0; t < 2; t++) {
@@ -420,17 +439,23 @@ static void sil_frozen_sensor_should_trip_the_watchdog(void)
         s.extra_s = 1.0;
         sil_run(c, &s, &o);
         sil_print(c, &s, &o);
-        printf("  %-18s %-8s %-6s  frozen at tick %u, stale reading err_max off at tick %u, "
-               "ETRACKING on tick %u; 1 s after t_f |qd| = %.1f %.1f rad/s (unbraked)\n", "",
-               c->task.name, SWING_SCALAR_NAME, (unsigned)o.fault_at_tick,
-               (unsigned)o.track_bad_tick, (unsigned)o.first_error_tick, fabs(o.x_end[2]),
-               fabs(o.x_end[3]));
-        CHECK_INT(o.first_error_status, SWING_STATUS_ETRACKING);
-        CHECK(o.track_bad_tick != UINT32_MAX);
-        CHECK(o.first_error_tick <= o.track_bad_tick + 1u);
+        printf("  %-18s %-8s %-6s  frozen at tick %u, stale rule decidable at tick %u, EFAULT "
+               "(STALE) on tick %u, STO from tick %u; 1 s after the freeze |qd| = %.2f %.2f "
+               "rad/s (passive bound %.2f), energy rise %.1e J\n", "", c->task.name, SWING_SCALAR_NAME, (unsigned)o.fault_at_tick,
+               (unsigned)o.stale_tick, (unsigned)o.first_error_tick, (unsigned)o.sto_tick,
+               o.qd_1s[0], o.qd_1s[1], o.qd_passive_bound, o.E_rise_J);
+        CHECK_INT(o.first_error_status, SWING_STATUS_EFAULT);
+        CHECK_INT(o.faults, SWING_CTRL_FAULT_STALE);
+        CHECK(o.stale_tick != UINT32_MAX);
         CHECK(o.first_error_tick >= o.fault_at_tick);
+        CHECK(o.first_error_tick <= o.stale_tick + 1u);
+        CHECK(o.first_error_tick + 1u >= o.stale_tick);
+        CHECK_INT(o.sto_tick, o.first_error_tick);
+        CHECK_INT(o.n_sto_wrong, 0);
         CHECK_INT(o.n_not_safe, 0);
-        CHECK(o.safe_dtau_max_Nm <= TOL_DTAU);
+        CHECK(o.safe_dtau_max_Nm == 0.0); /* exactly zero torque */
+        CHECK(o.E_rise_J <= TOL_PASSIVE_J);
+        CHECK(o.qd_1s[0] <= o.qd_passive_bound && o.qd_1s[1] <= o.qd_passive_bound);
         CHECK_INT(o.n_nonfinite, 0);
         CHECK_INT(o.n_over_limit, 0);
         scn_done(c, &s, before);
@@ -482,7 +507,7 @@ int main(void)
     RUN(sil_sensing_should_stay_on_track);
     RUN(sil_disturbance_pulse_should_be_rejected_within_limits);
     RUN(sil_bad_measurement_should_fault_within_one_tick);
-    RUN(sil_frozen_sensor_should_trip_the_watchdog);
+    RUN(sil_frozen_sensor_should_fault_and_release);
     RUN(sil_stalled_ticks_should_be_absorbed);
     return TEST_SUMMARY();
 }

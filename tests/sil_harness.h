@@ -221,6 +221,15 @@ typedef struct sil_out {
     uint32_t n_nonfinite, n_over_limit, n_over_track, n_plant_fail, n_not_safe;
     uint32_t fault_at_tick;     /* controller tick at which the fault was injected */
     uint32_t track_bad_tick;    /* frozen: first tick |q_d - q_meas| > err_max (host) */
+    uint32_t stale_tick;        /* first tick the stale rule of swing_ctrl.h is decidable, by
+                                   the harness's own copy of the rule on the same readings */
+    uint32_t sto_tick;          /* first tick the runtime commanded safe torque off */
+    uint32_t n_sto_wrong;       /* ticks whose STO flag differs from the documented rule */
+    double E_sto_J;             /* plant energy when safe torque off began */
+    double E_rise_J;            /* largest E - E_sto afterwards (passive: <= 0 + RK4 error) */
+    double qd_1s[2];            /* plant |qd| 1 s after the fault was injected */
+    double qd_passive_bound;    /* sqrt(2 (E_sto - V_min) / lambda_min(M)): a passive arm
+                                   with energy E_sto cannot move faster */
 } sil_out;
 
 typedef struct sil_rng {
@@ -298,7 +307,9 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
     sil_pulse pulse;
     sil_rng rng;
     uint32_t k_plant = 0, k_ctrl = 0, stall_left = 0, fault_k;
-    int j, S, latched = 0, have_final = 0, frozen = 0, stalled_done = 0;
+    int j, S, latched = 0, have_final = 0, frozen = 0, stalled_done = 0, have_last = 0;
+    swing_real q_last[2] = {SWING_R_ZERO, SWING_R_ZERO};
+    uint32_t stale_n[2];
     double m1[2], I1[2], r1[2];
 
     memset(o, 0, sizeof(*o));
@@ -342,7 +353,9 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
     fault_k = s->fault != SIL_FAULT_NONE ? (uint32_t)floor(s->fault_t_s * hz + 0.5) : UINT32_MAX;
     o->fault_at_tick = fault_k;
     o->track_bad_tick = UINT32_MAX;
+    o->stale_tick = o->sto_tick = UINT32_MAX;
     frozen_q[0] = frozen_q[1] = frozen_qd[0] = frozen_qd[1] = 0.0;
+    stale_n[0] = stale_n[1] = 0;
 
     while (k_ctrl < N + extra) {
         double xs[4], qm[2], qdm[2], qr[2], qdr[2], qddr[2];
@@ -421,6 +434,21 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
                     m.q_rad[j] = sil_real(qm[j]);
                     m.qd_rad_s[j] = sil_real(qdm[j]);
                 }
+                /* the stale rule of swing_ctrl.h, on the readings as the runtime gets them:
+                 * q unchanged and |qd| >= V, or |qd_d| >= V while not latched (host reference) */
+                {
+                    double v = sil_d(swing_r_of_mag(ctl.c.stale_qd_m));
+                    for (j = 0; j < 2; j++) {
+                        int moving = fabs(sil_d(m.qd_rad_s[j])) >= v ||
+                                     (!latched && tracking && fabs(qdr[j]) >= v);
+                        stale_n[j] = (have_last && m.q_rad[j] == q_last[j] && moving)
+                                         ? stale_n[j] + 1u : 0u;
+                        if (stale_n[j] >= ctl.c.stale_ticks && o->stale_tick == UINT32_MAX)
+                            o->stale_tick = k_ctrl;
+                        q_last[j] = m.q_rad[j];
+                    }
+                    have_last = 1;
+                }
                 st = swing_ctrl_step(&ctl, &m, &cmd);
                 tau[0] = sil_d(cmd.tau_Nm[0]);
                 tau[1] = sil_d(cmd.tau_Nm[1]);
@@ -430,6 +458,26 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
                     o->first_error_tick = k_ctrl;
                 }
                 if (latched) {
+                    /* safe torque off (swing_ctrl.h): after a stale fault, or brake_ticks
+                     * after an ETRACKING latch */
+                    int sto = (ctl.d.faults & SWING_CTRL_FAULT_STALE) ||
+                              (o->first_error_status == SWING_STATUS_ETRACKING &&
+                               k_ctrl - o->first_error_tick >= ctl.c.brake_ticks);
+                    if (sto != !!(cmd.flags & SWING_CTRL_FLAG_STO))
+                        o->n_sto_wrong++;
+                    if (sto && o->sto_tick == UINT32_MAX) {
+                        o->sto_tick = k_ctrl;
+                        o->E_sto_J = swing_model_energy(&po.model, pl.x, pl.x + 2);
+                    }
+                }
+                if (latched && (cmd.flags & SWING_CTRL_FLAG_STO)) {
+                    td[0] = td[1] = 0.0;
+                    for (j = 0; j < 2; j++)
+                        if (fabs(td[j] - tau[j]) > o->safe_dtau_max_Nm)
+                            o->safe_dtau_max_Nm = fabs(td[j] - tau[j]);
+                    if (!(cmd.flags & SWING_CTRL_FLAG_SAFE))
+                        o->n_not_safe++;
+                } else if (latched) {
                     /* the safe command (swing_ctrl.h): brake on the sane q, else zero */
                     double qm2[2], qd_use[2], z[2] = {0.0, 0.0};
                     int q_ok = 1, qd_ok = 1;
@@ -494,6 +542,15 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
             break;
         }
         ++k_plant;
+        if (o->sto_tick != UINT32_MAX) {
+            double rise = swing_model_energy(&po.model, pl.x, pl.x + 2) - o->E_sto_J;
+            if (rise > o->E_rise_J)
+                o->E_rise_J = rise;
+        }
+        if (fault_k != UINT32_MAX && k_plant == fault_k + (uint32_t)floor(hz + 0.5)) {
+            o->qd_1s[0] = fabs(pl.x[2]);
+            o->qd_1s[1] = fabs(pl.x[3]);
+        }
         if (k_ctrl == N && !have_final && stall_left == 0) {
             have_final = 1;
             for (j = 0; j < 4; j++)
@@ -504,6 +561,20 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
                        o->err[3] * o->err[3]);
     o->effort_rel = o->effort / c->res.J - 1.0;
     memcpy(o->x_end, pl.x, sizeof(o->x_end));
+    if (o->sto_tick != UINT32_MAX) {
+        /* V_min: hanging straight down; lambda_min(M) over theta2 (M does not depend on theta1) */
+        double qdown[2] = {-0.5 * SIL_PI, 0.0}, z[2] = {0.0, 0.0}, lmin = 1e300, Mm[2][2];
+        double vmin = swing_model_energy(&po.model, qdown, z);
+        int i;
+        for (i = 0; i < 720; i++) {
+            double qq[2] = {0.0, (double)i * SIL_PI / 360.0}, tr, det;
+            swing_model_mass(&po.model, qq, Mm);
+            tr = Mm[0][0] + Mm[1][1];
+            det = Mm[0][0] * Mm[1][1] - Mm[0][1] * Mm[1][0];
+            lmin = fmin(lmin, 0.5 * tr - sqrt(fmax(0.25 * tr * tr - det, 0.0)));
+        }
+        o->qd_passive_bound = sqrt(2.0 * fmax(o->E_sto_J - vmin, 0.0) / lmin);
+    }
     o->sat_ticks = ctl.d.sat_ticks;
     o->faults = ctl.d.faults;
     o->fault_tick = ctl.d.fault_tick;
