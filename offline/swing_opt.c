@@ -145,13 +145,26 @@ void swing_opt_start_point(const swing_problem *pb, const swing_task *task, unsi
     }
     for (j = 0; j < 2; j++)
         swing_spline_fit_cubic(pb->n_ctrl, tf, pb->bc[j], P[j]);
-    if (k > 0) {
-        /* perturb the free points: amplitude cycles through 0.5, 1, 2 rad so both gentle and
-         * wide swings are sampled */
+    if (k > 0 && (k & 1)) {
+        /* odd starts: perturb the free points independently; amplitude cycles through 0.5, 1,
+         * 2 rad so both gentle and wide swings are sampled */
         const double amp = 0.5 * (double)(1 << (k % 3));
         for (j = 0; j < 2; j++)
             for (f = 2; f <= pb->n_ctrl - 3; f++)
                 P[j][f] += amp * (2.0 * uniform01(&s) - 1.0);
+    } else if (k > 0) {
+        /* even starts: smooth swings, one to three low sine modes over the motion (zero at both
+         * ends), amplitude up to 1..3 rad - the random point noise alone missed the best basins
+         * for n_ctrl >= 9 (shoulder |tau| <= 2, n = 10: J 0.505 against 0.386) */
+        const int nm = 1 + (int)(uniform01(&s) * 3.0);
+        const double amax = 1.0 + (double)(k % 3);
+        int mo;
+        for (j = 0; j < 2; j++)
+            for (mo = 1; mo <= nm; mo++) {
+                const double a = amax * (2.0 * uniform01(&s) - 1.0);
+                for (f = 0; f < pb->n_ctrl; f++)
+                    P[j][f] += a * sin(mo * 3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
+            }
     }
     swing_problem_pack(pb, P, tf, x);
 }
@@ -449,6 +462,33 @@ static void copy_out(const swing_problem *pb, const double *x, swing_opt_result 
     res->tf_s = swing_problem_expand(pb, x, res->P);
 }
 
+/* A kicked copy of a good point: t_f scaled by up to +-20 %, the control points (shape in index
+ * space) moved by one or two smooth sine modes of up to 0.6 rad. */
+static void kick_point(const swing_problem *pb, const swing_task *task, const double *xb,
+                       unsigned long seed, int k, double *x)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf;
+    uint64_t s = (uint64_t)seed * 0x9E3779B97F4A7C15ull + 0x51ED2701ull + (uint64_t)(unsigned)k;
+    const int nm = 1 + (int)(uniform01(&s) * 2.0);
+    int j, f, mo;
+    tf = swing_problem_expand(pb, xb, P);
+    tf *= exp(0.18 * (2.0 * uniform01(&s) - 1.0));
+    if (tf < task->tf_min_s)
+        tf = task->tf_min_s;
+    if (tf > task->tf_max_s)
+        tf = task->tf_max_s;
+    for (j = 0; j < 2; j++)
+        for (mo = 1; mo <= nm; mo++) {
+            const double a = 0.6 * (2.0 * uniform01(&s) - 1.0);
+            for (f = 0; f < pb->n_ctrl; f++)
+                P[j][f] += a * sin(mo * 3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
+        }
+    swing_problem_pack(pb, P, tf, x);
+}
+
+#define KICK_TOP 4   /* basin hopping: the best distinct minima of the multi-start ... */
+#define KICK_EACH 8  /* ... each kicked this many times and re-solved */
+
 /* Solve one n_ctrl (problem already set up in m->pb, free t_f); extra seeds in seeds[0..ns). */
 static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
                    double seeds[][SWING_PROBLEM_MAX_NX], int ns, swing_opt_result *res)
@@ -469,10 +509,54 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     best = multistart(pb, task, o, m, nrec, &res->stats);
     memcpy(x, m->rec[best].x, sizeof(x));
     last = m->rec[best].r;
-    res->status = m->rec[best].r.status;
-    res->iters = m->rec[best].r.iters;
+    res->stats.J_before_kicks = res->stats.J_best;
+    if (rec_ok(&m->rec[best]) && o->starts >= KICK_TOP * KICK_EACH) {
+        /* basin hopping around the best distinct minima: cheap, from good points, and it finds
+         * neighbouring better minima the random starts missed */
+        double top[KICK_TOP][SWING_PROBLEM_MAX_NX], topf[KICK_TOP];
+        swing_opt_stats st2;
+        int nt = 0, i, b2;
+        for (i = 0; i < KICK_TOP; i++)
+            topf[i] = HUGE_VAL;
+        for (k = 0; k < nrec; k++) {
+            const start_rec *r = &m->rec[k];
+            int pos, dup = 0;
+            if (!rec_ok(r))
+                continue;
+            for (i = 0; i < nt; i++)
+                if (fabs(r->r.f - topf[i]) <= 1e-6 * (1.0 + topf[i]))
+                    dup = 1;
+            if (dup)
+                continue;
+            for (pos = nt < KICK_TOP ? nt : KICK_TOP; pos > 0 && r->r.f < topf[pos - 1]; pos--)
+                if (pos < KICK_TOP) {
+                    topf[pos] = topf[pos - 1];
+                    memcpy(top[pos], top[pos - 1], sizeof(top[0]));
+                }
+            if (pos < KICK_TOP) {
+                topf[pos] = r->r.f;
+                memcpy(top[pos], r->x, sizeof(top[0]));
+                if (nt < KICK_TOP)
+                    nt++;
+            }
+        }
+        for (k = 0; k < nt * KICK_EACH; k++) {
+            kick_point(pb, task, top[k / KICK_EACH], o->seed, k, m->rec[k].x);
+            m->rec[k].seeded = 1;
+        }
+        b2 = multistart(pb, task, o, m, nt * KICK_EACH, &st2);
+        res->stats.n_kicks = nt * KICK_EACH;
+        if (rec_ok(&m->rec[b2]) && m->rec[b2].r.f < last.f) {
+            memcpy(x, m->rec[b2].x, sizeof(x));
+            last = m->rec[b2].r;
+            best = b2;
+            res->stats.J_best = last.effort;
+        }
+    }
+    res->status = last.status;
+    res->iters = last.iters;
     res->tf_free_s = x[pb->nx - 1];
-    res->J_free = m->rec[best].r.effort;
+    res->J_free = last.effort;
     res->tf_at_bound = 0;
     if (res->tf_free_s <= task->tf_min_s * (1.0 + 1e-6))
         res->tf_at_bound = -1;
@@ -519,7 +603,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     res->viol = last.viol;
     swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
     res->grid_points = pb->npts;
-    res->tau_shrink_Nm = pb->tau_shrink_Nm;
+    res->tau_shrink_Nm = pb->tau_shrink_Nm - pb->tau_shrink_base_Nm; /* what refinement added */
     copy_out(pb, x, res);
     return SWING_STATUS_OK;
 }

@@ -37,6 +37,8 @@ typedef struct swing_opt_stats {
     int n_within_1pct;           /* converged starts with J <= 1.01 J_best */
     double J_best, J_median, J_worst;  /* over converged starts */
     double t_start_median_s;     /* median wall time of one start */
+    int n_kicks;                 /* basin-hopping re-solves around the best minima */
+    double J_before_kicks;       /* J_best of the random starts alone */
 } swing_opt_stats;
 
 typedef struct swing_opt_result {
@@ -55,7 +57,7 @@ typedef struct swing_opt_result {
     double kkt, viol;
     swing_verify verify;         /* limits at every tick and SWING_OPT_VERIFY_PER_SEG per seg */
     int refine_rounds, grid_points;
-    double tau_shrink_Nm;        /* internal tightening that was needed (0 if none) */
+    double tau_shrink_Nm;        /* tightening beyond the 1e-7 tau_max solver margin (0 if none) */
     swing_opt_stats stats;
     double baseline_J, baseline_tf_s;  /* best cubic polynomial (report Fig. 3.3) */
     double time_s;               /* wall time of the whole solve */

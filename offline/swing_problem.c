@@ -94,6 +94,7 @@ int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
      * 1e-8 relative, so the verified margin against the true bound stays >= 0 */
     pb->tau_shrink_Nm = 1e-7 * (task->tau_max_Nm[0] < task->tau_max_Nm[1] ? task->tau_max_Nm[0]
                                                                           : task->tau_max_Nm[1]);
+    pb->tau_shrink_base_Nm = pb->tau_shrink_Nm;
     pb->tau_weight = task->tau_weight;
     pb->vel_mode = task->vel_mode;
     grid_default(pb, task->tau_points > 0 ? task->tau_points : 10);

@@ -36,6 +36,7 @@ typedef struct swing_problem {
     int pt_seg[SWING_PROBLEM_MAX_PTS];
     double pt_u[SWING_PROBLEM_MAX_PTS];
     double tau_shrink_Nm;        /* hard bound imposed as tau_max - tau_shrink (>= 0) */
+    double tau_shrink_base_Nm;   /* its initial value, 1e-7 tau_max (solver tolerance) */
     /* derived at init: control point j depends on free point dep_f[j] with factor dep_c[j],
      * and on h with slope dpdh[joint][j] (swing_spline_expand_dh) */
     int dep_f[SWING_SPLINE_MAX_CTRL];

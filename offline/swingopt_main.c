@@ -28,7 +28,7 @@ static void usage(FILE *f)
             "       swingopt TASK_FILE --sweep N1..N2 [options]\n"
             "  -o HEADER          generated parameter header to write (atomically)\n"
             "  --solver NAME      builtin (default) or ipopt (if built with Ipopt)\n"
-            "  --starts N         multi-start count (default: task 'starts', 64)\n"
+            "  --starts N         multi-start count (default: task 'starts', 128)\n"
             "  --seed S           multi-start seed (default: task 'seed', 1)\n"
             "  --threads T        worker threads (default 2; the result does not depend on it)\n"
             "  --n-ctrl N         override the task's control points per joint\n"
@@ -202,6 +202,9 @@ static void print_summary(FILE *o, const swing_task *task, const swing_opt_resul
     fprintf(o, "  multi-start: %d starts, %d converged, %d within 1%% of best; J median %.4g, "
                "worst %.4g\n", res->stats.starts, res->stats.n_converged,
             res->stats.n_within_1pct, res->stats.J_median, res->stats.J_worst);
+    if (res->stats.n_kicks > 0)
+        fprintf(o, "  basin hopping: %d kicked re-solves around the best minima: J %.6g -> %.6g\n",
+                res->stats.n_kicks, res->stats.J_before_kicks, res->stats.J_best);
     fprintf(o, "  limits (every tick + %d points/segment): torque margin %.3g N m (peaks %.3f, "
                "%.3f), velocity margin %.3g rad/s\n", SWING_OPT_VERIFY_PER_SEG,
             res->verify.tau_margin_Nm, res->verify.tau_peak_Nm[0], res->verify.tau_peak_Nm[1],

@@ -128,16 +128,20 @@ void swing_spline_fit_cubic(int n_ctrl, double tf_s, const double bc[4], double 
 int swing_spline_refit(int n_old, const double *p_old, int n_new, double tf_s, const double bc[4],
                        double *p_new)
 {
-    /* Least squares on the new free points: q_new(t) is affine in them (eliminated points
-     * included); sample positions on 16 points per new segment plus the knots. */
+    /* Least squares on the new free points (the boundary states stay exact): position,
+     * velocity and acceleration, the latter two scaled by h and h^2 of the new spline so the
+     * three weigh alike, on 16 points per new segment. Matching accelerations matters: the
+     * effort is a function of them, and a position-only fit of a 9-segment optimum by 8 segments
+     * had 7x its effort. Exact when the new knots refine the old ones. */
     enum { NF_MAX = SWING_SPLINE_MAX_CTRL - 4 };
     double A[NF_MAX * NF_MAX];
     double g[NF_MAX], basep[SWING_SPLINE_MAX_CTRL];
     double freev[NF_MAX];
     const int nf = n_new - 4, nseg = n_new - 3, per = 16;
-    int i, j, k, s;
+    const double h = tf_s / nseg;
+    int i, j, k, s, c;
     if (n_old < SWING_SPLINE_MIN_CTRL || n_new < SWING_SPLINE_MIN_CTRL
-        || n_old > SWING_SPLINE_MAX_CTRL || n_new > SWING_SPLINE_MAX_CTRL)
+        || n_old > SWING_SPLINE_MAX_CTRL || n_new > SWING_SPLINE_MAX_CTRL || !(tf_s > 0.0))
         return SWING_STATUS_EINVAL;
     memset(A, 0, sizeof(A));
     memset(g, 0, sizeof(g));
@@ -145,36 +149,41 @@ int swing_spline_refit(int n_old, const double *p_old, int n_new, double tf_s, c
     swing_spline_expand(n_new, tf_s, bc, freev, basep);
     for (s = 0; s < nseg; s++)
         for (k = 0; k <= per; k++) {
-            double t = (s + (double)k / per) * tf_s / nseg, target, q0 = 0.0, b[4];
-            double row[NF_MAX];
-            swing_spline_eval(n_old, p_old, tf_s, t, &target, 0, 0);
-            swing_spline_basis((double)k / per, b, 0, 0);
-            for (j = 0; j < nf; j++)
-                row[j] = 0.0;
-            for (i = 0; i < 4; i++) {
-                /* d p_idx / d free_j: identity for free points, -1/2 for the eliminated
-                 * neighbours p_1 and p_{m-1}, 1 for p_0 and p_m (see swing_spline_expand) */
-                int idx = s + i;
-                for (j = 0; j < nf; j++) {
-                    double d = 0.0;
-                    if (idx == j + 2)
-                        d = 1.0;
-                    if (j == 0 && idx == 0)
-                        d = 1.0;
-                    if (j == 0 && idx == 1)
-                        d = -0.5;
-                    if (j == nf - 1 && idx == n_new - 1)
-                        d += 1.0;
-                    if (j == nf - 1 && idx == n_new - 2)
-                        d += -0.5;
-                    row[j] += b[i] * d;
-                }
-                q0 += b[i] * basep[idx];
-            }
-            for (i = 0; i < nf; i++) {
-                g[i] += row[i] * (target - q0);
+            const double u = (double)k / per, t = (s + u) * h;
+            double tg[3], bb[3][4];
+            swing_spline_eval(n_old, p_old, tf_s, t, &tg[0], &tg[1], &tg[2]);
+            tg[1] *= h; /* dq/du */
+            tg[2] *= h * h;
+            swing_spline_basis(u, bb[0], bb[1], bb[2]);
+            for (c = 0; c < 3; c++) {
+                double row[NF_MAX], q0 = 0.0;
                 for (j = 0; j < nf; j++)
-                    A[i * nf + j] += row[i] * row[j];
+                    row[j] = 0.0;
+                for (i = 0; i < 4; i++) {
+                    /* d p_idx / d free_j: identity for free points, -1/2 for the eliminated
+                     * neighbours p_1 and p_{m-1}, 1 for p_0 and p_m (swing_spline_expand) */
+                    const int idx = s + i;
+                    for (j = 0; j < nf; j++) {
+                        double d = 0.0;
+                        if (idx == j + 2)
+                            d = 1.0;
+                        if (j == 0 && idx == 0)
+                            d = 1.0;
+                        if (j == 0 && idx == 1)
+                            d = -0.5;
+                        if (j == nf - 1 && idx == n_new - 1)
+                            d += 1.0;
+                        if (j == nf - 1 && idx == n_new - 2)
+                            d += -0.5;
+                        row[j] += bb[c][i] * d;
+                    }
+                    q0 += bb[c][i] * basep[idx];
+                }
+                for (i = 0; i < nf; i++) {
+                    g[i] += row[i] * (tg[c] - q0);
+                    for (j = 0; j < nf; j++)
+                        A[i * nf + j] += row[i] * row[j];
+                }
             }
         }
     if (swing_chol_factor(A, nf) != 0)
