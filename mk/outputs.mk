@@ -62,15 +62,15 @@ example: $(TOOL) $(call rtlib,double) $(LIBSWING)
 
 # ---- install into a temp prefix, build the example through pkg-config, uninstall ---------------
 install-test: $(TOOL) $(call rtlib,double) $(LIBSWING)
-	@set -e; command -v pkg-config >/dev/null || { echo "install-test: pkg-config not found (apt-get install pkg-config)"; exit 1; }; \
+	@set -e; command -v pkg-config >/dev/null || { echo "install-test: skipped: pkg-config not found (apt-get install pkg-config)"; exit 0; }; \
 	pre=$$(mktemp -d); work=$$(mktemp -d); trap 'rm -rf "$$pre" "$$work"' EXIT; \
 	$(MAKE) --no-print-directory install PREFIX="$$pre" SCALAR=double >/dev/null; \
 	export PKG_CONFIG_PATH="$$pre/lib/pkgconfig"; \
 	cflags=$$(pkg-config --cflags swingopt); libs=$$(pkg-config --libs swingopt); \
 	echo "  pkg-config --cflags --libs swingopt: $$cflags $$libs"; \
 	"$$pre/bin/swingopt" tasks/shoulder.task -o "$$work/swing_gen_shoulder.h" -q; \
-	$(CC) -std=c99 -pedantic -Wall -Wextra -Werror -D_POSIX_C_SOURCE=200809L -I"$$work" \
-	    examples/swing_loop.c $$cflags $$libs -o "$$work/swing_loop"; \
+	$(CC) -std=c99 -pedantic -Wall -Wextra -Werror -D_POSIX_C_SOURCE=200809L $(EXTRA_CFLAGS) \
+	    -I"$$work" examples/swing_loop.c $$cflags $$libs -o "$$work/swing_loop"; \
 	"$$work/swing_loop" > "$$work/run.log" || { cat "$$work/run.log"; echo "install-test: example failed"; exit 1; }; \
 	tail -1 "$$work/run.log"; \
 	$(MAKE) --no-print-directory uninstall PREFIX="$$pre" >/dev/null; \
