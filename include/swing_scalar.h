@@ -236,10 +236,14 @@ static inline swing_real swing_r_div6_fit(swing_real a)
     return a * SWING_R_LIT(0.16666666666666666);
 }
 /* swing_rmag: a key that orders |x| (x <= y in key order iff |x| <= |y|), cheap to compare.
- * NaN keys above every other (so "key <= limit key" is false for NaN and +-inf). float: the bit
- * pattern without its sign bit (an integer compare, no FPU status transfer); double: |x|. */
+ * NaN keys above every other (so "key <= limit key" is false for NaN and +-inf).
+ * SWING_R_MAG_NEVER is a key no finite value reaches; swing_r_unseen() a value no reading that
+ * passes the limit checks equals (the stale rule's "no previous reading").
+ * float: the bit pattern shifted left by one (drops the sign; on a Cortex-M the shift folds
+ * into the compare: one integer instruction, no FPU status transfer); double: |x|. */
 #if defined(SWING_SCALAR_DOUBLE)
 typedef double swing_rmag;
+#define SWING_R_MAG_NEVER HUGE_VAL
 static inline swing_rmag swing_r_mag(swing_real x)
 {
     return x < 0.0 ? -x : x;
@@ -247,6 +251,10 @@ static inline swing_rmag swing_r_mag(swing_real x)
 static inline swing_real swing_r_of_mag(swing_rmag m)
 {
     return m;
+}
+static inline swing_real swing_r_unseen(void)
+{
+    return (double)NAN; /* equal to nothing */
 }
 /* 1 when a and b are the same reading (bit-identical; the stale-sensor check). */
 static inline int swing_r_same(swing_real a, swing_real b)
@@ -264,6 +272,7 @@ static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag l
 }
 #else
 typedef uint32_t swing_rmag;
+#define SWING_R_MAG_NEVER 0xFFFFFFFFu /* a NaN's key */
 static inline swing_rmag swing_r_mag(swing_real x)
 {
     union {
@@ -271,16 +280,21 @@ static inline swing_rmag swing_r_mag(swing_real x)
         uint32_t u;
     } b;
     b.f = x;
-    return b.u & 0x7FFFFFFFu;
+    return b.u << 1;
 }
+/* the non-negative value of a key */
 static inline swing_real swing_r_of_mag(swing_rmag m)
 {
     union {
         float f;
         uint32_t u;
     } b;
-    b.u = m;
+    b.u = m >> 1;
     return b.f;
+}
+static inline swing_real swing_r_unseen(void)
+{
+    return swing_r_of_mag(SWING_R_MAG_NEVER); /* a NaN: refused as a reading */
 }
 /* 1 when a and b are the same reading: the same bits (an integer compare). */
 static inline int swing_r_same(swing_real a, swing_real b)
@@ -301,10 +315,10 @@ static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag l
     } b;
     (void)lim;
     b.f = x;
-    if ((b.u & 0x7FFFFFFFu) <= lim_m)
+    if ((b.u << 1) <= lim_m)
         return x;
     *sat = 1;
-    b.u = (b.u & 0x7FFFFFFFu) > 0x7F800000u ? 0u : (b.u & 0x80000000u) | lim_m;
+    b.u = (b.u << 1) > 0xFF000000u ? 0u : (b.u & 0x80000000u) | (lim_m >> 1);
     return b.f;
 }
 #endif
@@ -500,6 +514,7 @@ static inline swing_real swing_r_div6_fit(swing_real a)
 }
 /* swing_rmag (q16): |x| as uint32_t (|INT32_MIN| = 2^31 is above every valid value). */
 typedef uint32_t swing_rmag;
+#define SWING_R_MAG_NEVER 0xFFFFFFFFu
 static inline swing_rmag swing_r_mag(swing_real x)
 {
     return x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
@@ -507,6 +522,10 @@ static inline swing_rmag swing_r_mag(swing_real x)
 static inline swing_real swing_r_of_mag(swing_rmag m)
 {
     return (int32_t)m; /* m <= INT32_MAX for every value the tick passes */
+}
+static inline swing_real swing_r_unseen(void)
+{
+    return INT32_MIN; /* |x| = 2^31: beyond every limit init accepts */
 }
 /* 1 when a and b are the same reading. */
 static inline int swing_r_same(swing_real a, swing_real b)

@@ -1,9 +1,24 @@
 /* swing_ctrl.c - the runtime controller (swing_ctrl.h): init-time derivation of the segment
  * polynomials and braking tail, and the per-tick computed torque + LQR law.
  * No malloc, no stdio, bounded loops only; type-dependent arithmetic via swing_scalar.h. */
+#include <stddef.h>
 #include "swing_ctrl.h"
 
 #define SWING_CTRL_MAGIC 0x5357434Cu /* "SWCL" */
+
+/* The 20 reals of a parameter set after traj, in declaration order (model[7], K[2][4],
+ * tau_max_Nm[2], err_max_rad, meas_q_max_rad, meas_qd_max_rad_s): one block, so the checksum,
+ * the finiteness and sign checks and the range proof read them in one loop each. The typedef
+ * fails to compile if the struct ever gains padding or a field inside the block. */
+#define SWING_CTRL_NPV 20
+#define SWING_CTRL_PV_LIMITS 15 /* tau_max_Nm[0]: the first of the five positive limits */
+typedef char swing_ctrl_pv_block_is_contiguous
+    [offsetof(swing_params, meas_qd_max_rad_s) - offsetof(swing_params, model) ==
+             (SWING_CTRL_NPV - 1) * sizeof(swing_pval) ? 1 : -1];
+static const swing_pval *swing_ctrl_pv(const swing_params *p)
+{
+    return (const swing_pval *)(const void *)((const char *)p + offsetof(swing_params, model));
+}
 
 /* The tick's helpers are inlined into swing_ctrl_step (no call overhead, values stay in
  * registers); plain static inline elsewhere. */
@@ -16,7 +31,7 @@
 uint32_t swing_params_checksum(const swing_params *p)
 {
     uint32_t h = 2166136261u;
-    uint32_t n, i, j;
+    uint32_t n, i;
     h = swing_fnv1a_u32(h, p->format);
     h = swing_fnv1a_u32(h, p->n_ctrl);
     h = swing_fnv1a_u32(h, p->tick_hz);
@@ -25,16 +40,8 @@ uint32_t swing_params_checksum(const swing_params *p)
     if (p->traj)
         for (i = 0; i < 2u * n + 1u; ++i)
             h = swing_pval_fnv1a(h, p->traj[i]);
-    for (i = 0; i < 7u; ++i)
-        h = swing_pval_fnv1a(h, p->model[i]);
-    for (i = 0; i < 2u; ++i)
-        for (j = 0; j < 4u; ++j)
-            h = swing_pval_fnv1a(h, p->K[i][j]);
-    h = swing_pval_fnv1a(h, p->tau_max_Nm[0]);
-    h = swing_pval_fnv1a(h, p->tau_max_Nm[1]);
-    h = swing_pval_fnv1a(h, p->err_max_rad);
-    h = swing_pval_fnv1a(h, p->meas_q_max_rad);
-    h = swing_pval_fnv1a(h, p->meas_qd_max_rad_s);
+    for (i = 0; i < SWING_CTRL_NPV; ++i)
+        h = swing_pval_fnv1a(h, swing_ctrl_pv(p)[i]);
     return h;
 }
 
@@ -169,7 +176,7 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
 
 static int swing_ctrl_check(const swing_params *p)
 {
-    uint32_t i, j, n;
+    uint32_t i, n;
     swing_real tf, tf_exact, tol;
     uint32_t ov = 0;
     if (p->format != SWING_PARAMS_FORMAT)
@@ -182,24 +189,15 @@ static int swing_ctrl_check(const swing_params *p)
     for (i = 0; i < 2u * n + 1u; ++i)
         if (!swing_r_isfinite(p->traj[i]))
             return SWING_STATUS_ENONFINITE;
-    for (i = 0; i < 7u; ++i)
-        if (!swing_r_isfinite(p->model[i]))
+    for (i = 0; i < SWING_CTRL_NPV; ++i)
+        if (!swing_r_isfinite(swing_ctrl_pv(p)[i]))
             return SWING_STATUS_ENONFINITE;
-    for (i = 0; i < 2u; ++i)
-        for (j = 0; j < 4u; ++j)
-            if (!swing_r_isfinite(p->K[i][j]))
-                return SWING_STATUS_ENONFINITE;
-    if (!swing_r_isfinite(p->tau_max_Nm[0]) || !swing_r_isfinite(p->tau_max_Nm[1]) ||
-        !swing_r_isfinite(p->err_max_rad) || !swing_r_isfinite(p->meas_q_max_rad) ||
-        !swing_r_isfinite(p->meas_qd_max_rad_s))
-        return SWING_STATUS_ENONFINITE;
     if (p->tick_hz < 1u || p->tick_hz > SWING_CTRL_MAX_TICK_HZ || p->ticks_per_seg < 1u ||
         p->ticks_per_seg > SWING_CTRL_MAX_SEG_TICKS)
         return SWING_STATUS_ERANGE;
-    if (!(p->tau_max_Nm[0] > SWING_R_ZERO) || !(p->tau_max_Nm[1] > SWING_R_ZERO) ||
-        !(p->err_max_rad > SWING_R_ZERO) || !(p->meas_q_max_rad > SWING_R_ZERO) ||
-        !(p->meas_qd_max_rad_s > SWING_R_ZERO))
-        return SWING_STATUS_ERANGE;
+    for (i = SWING_CTRL_PV_LIMITS; i < SWING_CTRL_NPV; ++i) /* every limit > 0 */
+        if (!(swing_ctrl_pv(p)[i] > SWING_R_ZERO))
+            return SWING_STATUS_ERANGE;
     /* t_f must be the clock's exact motion time, to 1e-6 relative plus one storage step
      * (tf, tf_exact > 0: their difference cannot overflow) */
     tf = p->traj[2u * n];
@@ -302,27 +300,61 @@ static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing
  *   |q_d - q| <= Q + Qm, while tracking |e_q| <= err_max, |e_qd| <= QD + W (safe: 0 and W);
  *   |v_i| <= QDD + sum_k |K_ik| E_k = V_i (each partial sum too);
  *   |c|, |s| <= 1, |M11| <= alpha + 2 |beta|, |M12| <= delta + |beta|;
- *   |tau1| <= M11 V1 + M12 V2 + |beta| W 3W + |b1| W + |g1| + |g2|,
- *   |tau2| <= M12 V1 + delta V2 + |beta| W^2 + |b2| W + |g2|, and so every partial sum.
+ *   |tau1| <= |g1| + |g2| + M11 V1 + M12 V2 + |beta| W 3W + |b1| W,
+ *   |tau2| <= |g2| + M12 V1 + delta V2 + |beta| W W + |b2| W, and so every partial sum.
  * In bound arithmetic every value is >= 0 and monotone in its inputs, so a bound clipped at
- * the top of the q16 range stays above the limit and the set is refused. */
-/* acc + sum_k |x_k| y_k in bound arithmetic */
-SWING_CTRL_COLD swing_real swing_ctrl_bdot(const swing_real *x, const swing_real *y, int n,
-                                           swing_real acc)
-{
-    int k;
-    for (k = 0; k < n; ++k)
-        acc = swing_r_badd(acc, swing_r_bmul(swing_r_abs(x[k]), y[k]));
-    return acc;
-}
+ * the top of the q16 range stays above the limit and the set is refused.
+ * The bounds after the forms' are a straight-line program over registers (the table below,
+ * one loop: smaller than the code it replaces); every register it writes must pass. */
+#define SWING_CTRL_B_Q SWING_CTRL_NPV /* registers 0..19: |parameter block|, then: */
+#define SWING_CTRL_B_QD (SWING_CTRL_B_Q + 1)    /* reference bounds Q, QD, QDD */
+#define SWING_CTRL_B_QDD (SWING_CTRL_B_Q + 2)
+#define SWING_CTRL_B_ZERO (SWING_CTRL_B_Q + 3)
+#define SWING_CTRL_B_OUT (SWING_CTRL_B_Q + 4)   /* first register the program writes */
+#define SWING_CTRL_B_N (SWING_CTRL_B_OUT + 12)
+/* operations: d = a + b, d = d + a b, d = min(a, b); {op | d, a, b} */
+#define SWING_CTRL_B_ADD 0x00u
+#define SWING_CTRL_B_MAC 0x40u
+#define SWING_CTRL_B_MIN 0x80u
+static const uint8_t swing_ctrl_bprog[][3] = {
+#define B_(op, d, a, b) {SWING_CTRL_B_##op | (SWING_CTRL_B_OUT + (d)), (a), (b)}
+#define R_(k) (SWING_CTRL_B_OUT + (k)) /* 0 |q_d - q|, 1 E_q, 2 E_qd, 3 2W, 4 3W, 5 V1, 6 V2, */
+#define AL 0                           /* 7 2|beta|, 8 M11, 9 M12, 10 |beta| W, 11 tau1, */
+#define BE 1                           /* 12 tau2 (registers 0..6 of the block: |model|, */
+#define DE 2                           /* 7..14 |K| row-major, 15..19 the limits) */
+#define ERR 17
+#define QM 18
+#define W 19
+#define ZR SWING_CTRL_B_ZERO
+    B_(ADD, 0, SWING_CTRL_B_Q, QM),     B_(MIN, 1, R_(0), ERR),    B_(ADD, 2, SWING_CTRL_B_QD, W),
+    B_(ADD, 3, W, W),                   B_(ADD, 4, R_(3), W),
+    B_(ADD, 5, SWING_CTRL_B_QDD, ZR),   B_(MAC, 5, 7, R_(1)),      B_(MAC, 5, 8, R_(1)),
+    B_(MAC, 5, 9, R_(2)),               B_(MAC, 5, 10, R_(2)),
+    B_(ADD, 6, SWING_CTRL_B_QDD, ZR),   B_(MAC, 6, 11, R_(1)),     B_(MAC, 6, 12, R_(1)),
+    B_(MAC, 6, 13, R_(2)),              B_(MAC, 6, 14, R_(2)),
+    B_(ADD, 7, BE, BE),                 B_(ADD, 8, AL, R_(7)),     B_(ADD, 9, DE, BE),
+    B_(ADD, 10, ZR, ZR),                B_(MAC, 10, BE, W),
+    B_(ADD, 11, 3, 4),                  B_(MAC, 11, R_(8), R_(5)), B_(MAC, 11, R_(9), R_(6)),
+    B_(MAC, 11, R_(10), R_(4)),         B_(MAC, 11, 5, W),
+    B_(ADD, 12, 4, ZR),                 B_(MAC, 12, R_(9), R_(5)), B_(MAC, 12, DE, R_(6)),
+    B_(MAC, 12, R_(10), W),             B_(MAC, 12, 6, W),
+#undef B_
+#undef R_
+#undef AL
+#undef BE
+#undef DE
+#undef ERR
+#undef QM
+#undef W
+#undef ZR
+};
 
 static int swing_ctrl_range_ok(const swing_ctrl_const *c)
 {
     const swing_params *p = c->p;
-    const swing_pval *m = p->model; /* alpha beta delta g1 g2 b1 b2 */
     swing_real bd[4] = {SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO};
-    swing_real w = p->meas_qd_max_rad_s, e[4], x[9], y[4];
-    swing_real be = swing_r_abs(m[1]);
+    swing_real rg[SWING_CTRL_B_N - SWING_CTRL_NPV]; /* registers from SWING_CTRL_B_Q on */
+    const swing_pval *pv = swing_ctrl_pv(p);
     uint32_t s;
     int i;
     for (s = 0; s < 2u * c->n_ctrl; ++s)
@@ -339,34 +371,23 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
         if (swing_r_abs(c->hold_q_rad[i]) > bd[0]) /* the hold form: base only */
             bd[0] = swing_r_abs(c->hold_q_rad[i]);
     }
-    /* x: Q + Qm, E_qd, 3W, V1, V2, M11, M12, tau1, tau2: each must be <= the limit */
-    e[0] = e[1] = x[0] = swing_r_badd(bd[0], p->meas_q_max_rad); /* |q_d - q| */
-    if (p->err_max_rad < e[0])
-        e[0] = e[1] = p->err_max_rad;
-    e[2] = e[3] = x[1] = swing_r_badd(bd[1], w);
-    x[2] = swing_r_badd(swing_r_badd(w, w), w);
-    x[3] = swing_ctrl_bdot(p->K[0], e, 4, bd[2]);
-    x[4] = swing_ctrl_bdot(p->K[1], e, 4, bd[2]);
-    x[5] = swing_r_badd(swing_r_abs(m[0]), swing_r_badd(be, be));
-    x[6] = swing_r_badd(swing_r_abs(m[2]), be);
-    /* tau1 <= M11 V1 + M12 V2 + |beta| W 3W + |b1| W + |g1| + |g2| */
-    y[0] = x[5];
-    y[1] = x[6];
-    y[2] = swing_r_bmul(be, w);
-    y[3] = m[5];
-    e[0] = x[3];
-    e[1] = x[4];
-    e[2] = x[2];
-    e[3] = w;
-    x[7] = swing_ctrl_bdot(y, e, 4, swing_r_badd(swing_r_abs(m[3]), swing_r_abs(m[4])));
-    /* tau2 <= M12 V1 + delta V2 + |beta| W W + |b2| W + |g2| */
-    y[0] = x[6];
-    y[1] = m[2];
-    y[3] = m[6];
-    e[2] = w;
-    x[8] = swing_ctrl_bdot(y, e, 4, swing_r_abs(m[4]));
-    for (i = 0; i < 9; ++i)
-        if (!(x[i] <= SWING_R_TICK_MAX))
+    for (i = 0; i < 3; ++i)
+        rg[i] = bd[i];
+    rg[SWING_CTRL_B_ZERO - SWING_CTRL_NPV] = SWING_R_ZERO;
+    for (s = 0; s < sizeof swing_ctrl_bprog / sizeof swing_ctrl_bprog[0]; ++s) {
+        const uint8_t *o = swing_ctrl_bprog[s];
+        swing_real *d = &rg[(o[0] & 0x3Fu) - SWING_CTRL_NPV];
+        swing_real x = o[1] < SWING_CTRL_NPV ? swing_r_abs(pv[o[1]]) : rg[o[1] - SWING_CTRL_NPV];
+        swing_real y = o[2] < SWING_CTRL_NPV ? swing_r_abs(pv[o[2]]) : rg[o[2] - SWING_CTRL_NPV];
+        if (o[0] & SWING_CTRL_B_MAC)
+            *d = swing_r_badd(*d, swing_r_bmul(x, y));
+        else if (o[0] & SWING_CTRL_B_MIN)
+            *d = y < x ? y : x;
+        else
+            *d = swing_r_badd(x, y);
+    }
+    for (i = SWING_CTRL_B_OUT - SWING_CTRL_NPV; i < SWING_CTRL_B_N - SWING_CTRL_NPV; ++i)
+        if (!(rg[i] <= SWING_R_TICK_MAX))
             return 0;
     return bd[3] <= SWING_R_TICK_MAX;
 }
@@ -384,7 +405,7 @@ int swing_ctrl_reset(swing_ctrl *ctl)
     ctl->d.fault_tick = 0;
     ctl->d.err_peak_rad = SWING_R_ZERO;
     /* a key no reading can have below its limit: the first tick cannot count as unchanged */
-    ctl->s.q_last[0] = ctl->s.q_last[1] = swing_r_of_mag(0x7FFFFFFFu);
+    ctl->s.q_last[0] = ctl->s.q_last[1] = swing_r_unseen();
     ctl->s.stale_n[0] = ctl->s.stale_n[1] = 0;
     ctl->s.sto = 0;
     return SWING_STATUS_OK;
@@ -443,9 +464,12 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
 
 /* tau = M(q) v + C(q, qd) qd + B qd + G(q), v = qdd_ref + K e (eq. 2.10, A.6). Ranges: see
  * swing_ctrl_range_ok. */
-SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, const swing_real q[2],
-                                  const swing_real qd[2], const swing_real e[4],
-                                  const swing_real qdd_ref[2], swing_real tau[2])
+/* The joint values come as scalars, not arrays: inlined, they stay in registers, and no
+ * array crosses a call (cppcheck's cross-function analysis misread the former qd[2]). */
+SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, swing_real q0,
+                                    swing_real q1, swing_real qd0, swing_real qd1,
+                                    const swing_real e[4], const swing_real qdd_ref[2],
+                                    swing_real tau[2])
 {
     const swing_pval *m = p->model; /* alpha beta delta g1 g2 b1 b2 */
     swing_real v[2], s1, c1, s2, c2, c12, m11, m12, bs2, t1, t2, g2c12;
@@ -457,8 +481,8 @@ SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, con
         a = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][2], e[2]));
         v[i] = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][3], e[3]));
     }
-    swing_r_sincos(q[0], &s1, &c1);
-    swing_r_sincos(q[1], &s2, &c2);
+    swing_r_sincos(q0, &s1, &c1);
+    swing_r_sincos(q1, &s2, &c2);
     c12 = swing_r_sub_fit(swing_r_mul_fit(c1, c2), swing_r_mul_fit(s1, s2));
     m12 = swing_r_add_fit(m[2], swing_r_mul_fit(m[1], c2));
     m11 = swing_r_add_fit(m[0], swing_r_mul_fit(beta2, c2));
@@ -466,29 +490,34 @@ SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, con
     g2c12 = swing_r_mul_fit(m[4], c12);
     /* joint 1: M11 v1 + M12 v2 - beta s2 qd2 (2 qd1 + qd2) + b1 qd1 + g1 c1 + g2 c12 */
     t1 = swing_r_add_fit(swing_r_mul_fit(m11, v[0]), swing_r_mul_fit(m12, v[1]));
-    t1 = swing_r_sub_fit(t1, swing_r_mul_fit(swing_r_mul_fit(bs2, qd[1]),
-                                             swing_r_add_fit(swing_r_scale_fit(qd[0], 2), qd[1])));
-    t1 = swing_r_add_fit(t1, swing_r_mul_fit(m[5], qd[0]));
+    t1 = swing_r_sub_fit(t1, swing_r_mul_fit(swing_r_mul_fit(bs2, qd1),
+                                             swing_r_add_fit(swing_r_scale_fit(qd0, 2), qd1)));
+    t1 = swing_r_add_fit(t1, swing_r_mul_fit(m[5], qd0));
     t1 = swing_r_add_fit(t1, swing_r_add_fit(swing_r_mul_fit(m[3], c1), g2c12));
     /* joint 2: M12 v1 + delta v2 + beta s2 qd1^2 + b2 qd2 + g2 c12 */
     t2 = swing_r_add_fit(swing_r_mul_fit(m12, v[0]), swing_r_mul_fit(m[2], v[1]));
-    t2 = swing_r_add_fit(t2, swing_r_mul_fit(swing_r_mul_fit(bs2, qd[0]), qd[0]));
-    t2 = swing_r_add_fit(t2, swing_r_mul_fit(m[6], qd[1]));
+    t2 = swing_r_add_fit(t2, swing_r_mul_fit(swing_r_mul_fit(bs2, qd0), qd0));
+    t2 = swing_r_add_fit(t2, swing_r_mul_fit(m[6], qd1));
     tau[0] = t1;
     tau[1] = swing_r_add_fit(t2, g2c12);
 }
 
 /* The stale rule (swing_ctrl.h): per joint, the q reading unchanged while it had to move, on
- * stale_ticks consecutive ticks. Returns SWING_CTRL_FAULT_STALE or 0. Out of line: a dozen
- * instructions per joint, once per tick; flash matters more than the call on a Cortex-M0+. */
-SWING_CTRL_COLD uint32_t swing_ctrl_stale(swing_ctrl *ctl, const swing_real q[2],
-                                          const swing_real qd[2], const swing_real qdr[2])
+ * stale_ticks consecutive ticks. Returns SWING_CTRL_FAULT_STALE or 0. Called only on a tick
+ * whose reading repeats on some joint (rare while the arm moves): on every other tick both
+ * counts are 0 and the step stores the readings itself, which is what this would do. */
+SWING_CTRL_COLD uint32_t swing_ctrl_stale(swing_ctrl *ctl, const swing_real q[2], swing_real qd0,
+                                          swing_real qd1, swing_real qdr0, swing_real qdr1)
 {
     /* latched: the arm is braked or released, the reference no longer says it must move */
-    swing_rmag v = ctl->c.stale_qd_m, vr = ctl->s.latched ? swing_r_mag(swing_r_of_mag(
-                                                 0x7FFFFFFFu)) : v;
+    swing_rmag v = ctl->c.stale_qd_m, vr = ctl->s.latched ? SWING_R_MAG_NEVER : v;
+    swing_real qd[2], qdr[2];
     uint32_t w = ctl->c.stale_ticks, bad = 0;
     int j;
+    qd[0] = qd0;
+    qd[1] = qd1;
+    qdr[0] = qdr0;
+    qdr[1] = qdr1;
     for (j = 0; j < 2; ++j) {
         uint32_t n = 0;
         if (swing_r_same(q[j], ctl->s.q_last[j]) &&
@@ -542,7 +571,14 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         bad |= SWING_CTRL_FAULT_MEAS_QD;
         qd[0] = qd[1] = SWING_R_ZERO; /* the brake law takes qd = 0 */
     }
-    bad |= swing_ctrl_stale(ctl, meas->q_rad, qd, qdr);
+    if (swing_r_same(meas->q_rad[0], ctl->s.q_last[0]) ||
+        swing_r_same(meas->q_rad[1], ctl->s.q_last[1])) {
+        bad |= swing_ctrl_stale(ctl, meas->q_rad, qd[0], qd[1], qdr[0], qdr[1]);
+    } else {
+        ctl->s.q_last[0] = meas->q_rad[0];
+        ctl->s.q_last[1] = meas->q_rad[1];
+        ctl->s.stale_n[0] = ctl->s.stale_n[1] = 0;
+    }
     for (j = 0; j < 2; ++j) {
         e[j] = swing_r_sub_fit(qr[j], q[j]);
         e[2 + j] = swing_r_sub_fit(qdr[j], qd[j]);
@@ -578,7 +614,7 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         e[2] = swing_r_sub_fit(SWING_R_ZERO, qd[0]);
         e[3] = swing_r_sub_fit(SWING_R_ZERO, qd[1]);
     }
-    swing_ctrl_law(p, c->beta2, q, qd, e, qddr, tau);
+    swing_ctrl_law(p, c->beta2, q[0], q[1], qd[0], qd[1], e, qddr, tau);
     if (ctl->s.sto) {
         flags |= SWING_CTRL_FLAG_STO;
         tau[0] = tau[1] = SWING_R_ZERO;
