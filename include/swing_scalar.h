@@ -133,6 +133,10 @@ SWING_SCALAR_INLINE void swing_r_sincos(swing_real x, swing_real *s, swing_real 
 #define SWING_R_ZERO SWING_R_LIT(0.0)
 #define SWING_R_ONE SWING_R_LIT(1.0)
 #define SWING_R_FIXED 0 /* 1 in the q16 build: no NaN/inf, saturating arithmetic */
+/* A tick helper the tick calls twice (once per joint): inlined where its arithmetic is a few
+ * instructions (float, double); one out-of-line copy in q16, where it is mostly calls to the
+ * product helpers anyway (saves flash on a Cortex-M0+ for ~10 instructions of call). */
+#define SWING_SCALAR_TICK2 SWING_SCALAR_INLINE
 /* Host/test conversions (double arithmetic: never used by the runtime itself). */
 #define SWING_R_TO_DOUBLE(x) ((double)(x))
 #define SWING_R_FROM_DOUBLE(x) ((swing_real)(x))
@@ -332,6 +336,11 @@ typedef uint32_t swing_uinv; /* ceil(2^32 / N), N <= 65535: r * inv < 2^32 for r
 #define SWING_R_ONE ((int32_t)65536)
 #define SWING_Q16_MAX INT32_MAX
 #define SWING_R_FIXED 1
+#if defined(__GNUC__)
+#define SWING_SCALAR_TICK2 static __attribute__((noinline)) /* see the float build's */
+#else
+#define SWING_SCALAR_TICK2 static
+#endif
 /* Host/test conversions (double arithmetic: never used by the runtime itself). */
 #define SWING_R_TO_DOUBLE(x) ((double)(x) / 65536.0)
 #define SWING_R_FROM_DOUBLE(x) SWING_PVAL(x)

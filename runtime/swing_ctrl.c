@@ -57,19 +57,19 @@ SWING_CTRL_TICK void swing_ctrl_form_points(swing_ctrl_form *f, const swing_pval
     f->cd = swing_r_sub_fit(P[2], P[0]);
 }
 
-/* Evaluate a form at u (see swing_ctrl_form). */
-SWING_CTRL_TICK void swing_ctrl_form_eval(const swing_ctrl_form *f, swing_real u, swing_real k1,
-                                          swing_real k2, swing_real *q, swing_real *qd,
-                                          swing_real *qdd)
+/* Evaluate joint j's form of a piece at u (see swing_ctrl_form): ref = {q, qd, qdd}. */
+SWING_SCALAR_TICK2 void swing_ctrl_form_eval(const swing_ctrl_piece *pc, int j, swing_real u,
+                                             swing_real ref[3])
 {
+    const swing_ctrl_form *f = &pc->form[j];
     swing_real a = f->a, b = f->b, cd = f->cd, c0 = f->c0, base = f->base;
     swing_real au = swing_r_mulu(a, u, 0);
     swing_real y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 3)), u, 0);
     swing_real yd = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 2)), u, 0);
     y = swing_r_mulu(swing_r_add_fit(y, swing_r_scale_fit(cd, 3)), u, 0);
-    *q = swing_r_add_fit(base, swing_r_div6_fit(swing_r_add_fit(y, c0)));
-    *qd = swing_r_mul_fit(swing_r_add_fit(yd, cd), k1);
-    *qdd = swing_r_mul_fit(swing_r_add_fit(au, b), k2);
+    ref[0] = swing_r_add_fit(base, swing_r_div6_fit(swing_r_add_fit(y, c0)));
+    ref[1] = swing_r_mul_fit(swing_r_add_fit(yd, cd), pc->k1);
+    ref[2] = swing_r_mul_fit(swing_r_add_fit(au, b), pc->k2);
 }
 
 /* Out-of-line copies for init and segment entry (one body each instead of one per caller). */
@@ -124,11 +124,11 @@ static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_c
 
 /* Desired state at tick r of a piece. */
 SWING_CTRL_TICK void swing_ctrl_piece_eval(const swing_ctrl_piece *pc, uint32_t r,
-                                           swing_real q[2], swing_real qd[2], swing_real qdd[2])
+                                           swing_real ref[2][3])
 {
-    swing_real u = swing_u_at(r, pc->uinv), k1 = pc->k1, k2 = pc->k2;
-    swing_ctrl_form_eval(&pc->form[0], u, k1, k2, &q[0], &qd[0], &qdd[0]);
-    swing_ctrl_form_eval(&pc->form[1], u, k1, k2, &q[1], &qd[1], &qdd[1]);
+    swing_real u = swing_u_at(r, pc->uinv);
+    swing_ctrl_form_eval(pc, 0, u, ref[0]);
+    swing_ctrl_form_eval(pc, 1, u, ref[1]);
 }
 
 /* Put the clock at the start of segment seg. */
@@ -144,7 +144,7 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
 {
     const swing_ctrl_const *c;
     swing_ctrl_piece pc;
-    swing_real q[2], qd[2], qdd[2];
+    swing_real ref[2][3];
     uint32_t seg, r;
     int j;
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC)
@@ -162,14 +162,14 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
         }
     }
     swing_ctrl_piece_at(c, seg, &pc);
-    swing_ctrl_piece_eval(&pc, r, q, qd, qdd);
+    swing_ctrl_piece_eval(&pc, r, ref);
     for (j = 0; j < 2; ++j) {
         if (q_rad)
-            q_rad[j] = q[j];
+            q_rad[j] = ref[j][0];
         if (qd_rad_s)
-            qd_rad_s[j] = qd[j];
+            qd_rad_s[j] = ref[j][1];
         if (qdd_rad_s2)
-            qdd_rad_s2[j] = qdd[j];
+            qdd_rad_s2[j] = ref[j][2];
     }
     return seg >= c->n_seg ? SWING_STATUS_DONE : SWING_STATUS_OK;
 }
@@ -534,15 +534,37 @@ SWING_CTRL_COLD uint32_t swing_ctrl_stale(swing_ctrl *ctl, const swing_real q[2]
     return bad;
 }
 
+/* A latched fault or a fault this tick (bad: SWING_CTRL_FAULT_* bits): latch the first one,
+ * collect the bits, apply the safe-torque-off rule. Returns the latched status. Out of line:
+ * never on a healthy tick. */
+SWING_CTRL_COLD int32_t swing_ctrl_latch(swing_ctrl *ctl, uint32_t bad, uint32_t ticks)
+{
+    int32_t latched = ctl->s.latched;
+    if (bad) {
+        if (latched == 0) {
+            latched = (bad & SWING_CTRL_FAULT_TRACKING) ? SWING_STATUS_ETRACKING
+                                                        : SWING_STATUS_EFAULT;
+            ctl->s.latched = latched;
+            ctl->d.fault_tick = ticks;
+        }
+        ctl->d.faults |= bad;
+    }
+    /* safe torque off once the sensor is known stale or the tracking brake has run its time */
+    if ((ctl->d.faults & SWING_CTRL_FAULT_STALE) ||
+        (latched == SWING_STATUS_ETRACKING && ticks - ctl->d.fault_tick >= ctl->c.brake_ticks))
+        ctl->s.sto = 1;
+    return latched;
+}
+
 int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
 {
     const swing_ctrl_const *c;
     const swing_params *p;
-    swing_real qr[2], qdr[2], qddr[2], e[4], tau[2], q[2], qd[2];
-    swing_rmag peak_m, ea_m;
+    swing_real ref[2][3], qddr[2], e[4], tau[2], q[2], qd[2];
+    swing_rmag ea0, ea1;
     uint32_t flags = 0, bad = 0, seg, ticks;
     int32_t latched;
-    int done, st, j, sat = 0;
+    int done, st, sat = 0;
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC || !meas || !cmd) {
         if (cmd) {
             cmd->tau_Nm[0] = cmd->tau_Nm[1] = SWING_R_ZERO;
@@ -557,7 +579,7 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
     latched = ctl->s.latched;
     ticks = ctl->d.ticks;
     done = seg >= c->n_seg;
-    swing_ctrl_piece_eval(&ctl->s.cur, ctl->s.r, qr, qdr, qddr);
+    swing_ctrl_piece_eval(&ctl->s.cur, ctl->s.r, ref);
     q[0] = meas->q_rad[0];
     q[1] = meas->q_rad[1];
     qd[0] = meas->qd_rad_s[0];
@@ -573,43 +595,33 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
     }
     if (swing_r_same(meas->q_rad[0], ctl->s.q_last[0]) ||
         swing_r_same(meas->q_rad[1], ctl->s.q_last[1])) {
-        bad |= swing_ctrl_stale(ctl, meas->q_rad, qd[0], qd[1], qdr[0], qdr[1]);
+        bad |= swing_ctrl_stale(ctl, meas->q_rad, qd[0], qd[1], ref[0][1], ref[1][1]);
     } else {
         ctl->s.q_last[0] = meas->q_rad[0];
         ctl->s.q_last[1] = meas->q_rad[1];
         ctl->s.stale_n[0] = ctl->s.stale_n[1] = 0;
     }
-    for (j = 0; j < 2; ++j) {
-        e[j] = swing_r_sub_fit(qr[j], q[j]);
-        e[2 + j] = swing_r_sub_fit(qdr[j], qd[j]);
+    e[0] = swing_r_sub_fit(ref[0][0], q[0]);
+    e[1] = swing_r_sub_fit(ref[1][0], q[1]);
+    e[2] = swing_r_sub_fit(ref[0][1], qd[0]);
+    e[3] = swing_r_sub_fit(ref[1][1], qd[1]);
+    qddr[0] = ref[0][2];
+    qddr[1] = ref[1][2];
+    if ((bad | (uint32_t)latched) == 0) {
+        /* the watchdog; the peak so far is <= err_max (it stops at the first fault) */
+        ea0 = swing_r_mag(e[0]);
+        ea1 = swing_r_mag(e[1]);
+        if (ea1 > ea0)
+            ea0 = ea1;
+        if (ea0 > swing_r_mag(ctl->d.err_peak_rad))
+            ctl->d.err_peak_rad = swing_r_of_mag(ea0);
+        if (ea0 > c->err_max_m)
+            bad = SWING_CTRL_FAULT_TRACKING;
     }
-    if (bad == 0 && latched == 0) {
-        peak_m = swing_r_mag(ctl->d.err_peak_rad);
-        for (j = 0; j < 2; ++j) {
-            ea_m = swing_r_mag(e[j]);
-            if (ea_m > peak_m)
-                peak_m = ea_m;
-            if (!(ea_m <= c->err_max_m))
-                bad = SWING_CTRL_FAULT_TRACKING;
-        }
-        ctl->d.err_peak_rad = swing_r_of_mag(peak_m);
-    }
-    if (bad) {
-        if (latched == 0) {
-            latched = (bad & SWING_CTRL_FAULT_TRACKING) ? SWING_STATUS_ETRACKING
-                                                        : SWING_STATUS_EFAULT;
-            ctl->s.latched = latched;
-            ctl->d.fault_tick = ticks;
-        }
-        ctl->d.faults |= bad;
-    }
-    if (latched) {
-        /* brake: q_d = q, qd_d = 0, qdd_d = 0 (qd is 0 already if it was not sane); safe
-         * torque off once the sensor is known stale or the tracking brake has run its time */
+    if (bad | (uint32_t)latched) {
+        /* brake: q_d = q, qd_d = 0, qdd_d = 0 (qd is 0 already if it was not sane) */
+        latched = swing_ctrl_latch(ctl, bad, ticks);
         flags = SWING_CTRL_FLAG_SAFE;
-        if ((ctl->d.faults & SWING_CTRL_FAULT_STALE) ||
-            (latched == SWING_STATUS_ETRACKING && ticks - ctl->d.fault_tick >= c->brake_ticks))
-            ctl->s.sto = 1;
         e[0] = e[1] = qddr[0] = qddr[1] = SWING_R_ZERO;
         e[2] = swing_r_sub_fit(SWING_R_ZERO, qd[0]);
         e[3] = swing_r_sub_fit(SWING_R_ZERO, qd[1]);
