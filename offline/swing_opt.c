@@ -175,12 +175,14 @@ typedef struct start_rec {
     double x[SWING_PROBLEM_MAX_NX];
     swing_sqp_result r;
     double t_s;
-    int seeded;               /* a continuation seed: already near-optimal, no soft phase */
+    int seeded;               /* 0: soft phase first (hard bounds); 1: a seed or kick, solved
+                                 directly; 2: the torque-regularised round, pre-phase on m->pre */
 } start_rec;
 
 typedef struct opt_mem {
     swing_problem *pb;
     swing_problem *soft[MAX_THREADS]; /* per-thread copy for the soft-penalty phase */
+    swing_problem *pre;       /* the torque-regularised pre-phase problem (read-only, shared) */
     start_rec *rec;           /* starts + extra seeds */
     char *sqpw[MAX_THREADS];
     size_t sqpw_bytes;
@@ -216,7 +218,7 @@ size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts)
 {
     const size_t pbb = (sizeof(swing_problem) + 63) / 64 * 64;
     const size_t recb = (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS) + 63) / 64 * 64;
-    return pbb + recb + (size_t)nthreads(opts) * (pbb + sqp_bytes_max(task));
+    return 2 * pbb + recb + (size_t)nthreads(opts) * (pbb + sqp_bytes_max(task));
 }
 
 static void carve(const swing_task *task, const swing_opt_opts *opts, void *work, opt_mem *m)
@@ -224,6 +226,8 @@ static void carve(const swing_task *task, const swing_opt_opts *opts, void *work
     char *p = (char *)work;
     int t;
     m->pb = (swing_problem *)p;
+    p += (sizeof(swing_problem) + 63) / 64 * 64;
+    m->pre = (swing_problem *)p;
     p += (sizeof(swing_problem) + 63) / 64 * 64;
     m->rec = (start_rec *)p;
     p += (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS) + 63) / 64 * 64;
@@ -289,9 +293,15 @@ static void *ms_worker(void *arg)
     for (k = jb->tid; k < jb->nrec; k += jb->nthr) {
         start_rec *rc = &jb->mem->rec[k];
         double t0 = now_s();
-        if (rc->seeded)
+        if (rc->seeded == 1)
             run_solver(jb->pb, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
-        else
+        else if (rc->seeded == 2) {
+            int it0;
+            run_solver(jb->mem->pre, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
+            it0 = rc->r.iters;
+            run_solver(jb->pb, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
+            rc->r.iters += it0;
+        } else
             solve_start(jb->pb, jb->mem->soft[jb->tid], rc->x, jb->opts, &rc->r,
                         jb->mem->sqpw[jb->tid]);
         rc->t_s = now_s() - t0;
@@ -486,6 +496,7 @@ static void kick_point(const swing_problem *pb, const swing_task *task, const do
     swing_problem_pack(pb, P, tf, x);
 }
 
+#define REG_MIN_STARTS 8 /* the torque-regularised round needs starts >= 2 x this */
 #define KICK_TOP 4   /* basin hopping: the best distinct minima of the multi-start ... */
 #define KICK_EACH 8  /* ... each kicked this many times and re-solved */
 
@@ -550,6 +561,37 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             memcpy(x, m->rec[b2].x, sizeof(x));
             last = m->rec[b2].r;
             best = b2;
+            res->stats.J_best = last.effort;
+        }
+    }
+    if (rec_ok(&m->rec[best]) && o->starts >= 2 * REG_MIN_STARTS) {
+        /* torque-regularised round: fresh starts whose pre-phase penalises torque above 1.2x the
+         * best's peak (soft, W = SOFT_WEIGHT), then the real problem. Low-torque motions have
+         * low effort, and without a bound most starts wander off to big swings (shoulder
+         * unconstrained n = 11: median start J 3.7, best 0.31 found by 1 start in 500). */
+        swing_verify v;
+        swing_opt_stats st3;
+        const int nreg = o->starts / 2;
+        int b3, j;
+        swing_problem_verify(pb, x, 0, SWING_OPT_VERIFY_PER_SEG, &v);
+        *m->pre = *pb;
+        m->pre->tau_mode = SWING_TAU_SOFT;
+        m->pre->tau_weight = SOFT_WEIGHT;
+        for (j = 0; j < 2; j++) {
+            double tv = 1.2 * v.tau_peak_Nm[j];
+            if (pb->tau_mode == SWING_TAU_HARD && tv > pb->tau_max_Nm[j] - pb->tau_shrink_Nm)
+                tv = pb->tau_max_Nm[j] - pb->tau_shrink_Nm;
+            m->pre->tau_max_Nm[j] = tv > 1e-6 ? tv : 1e-6;
+        }
+        for (k = 0; k < nreg; k++) {
+            swing_opt_start_point(pb, task, o->seed, o->starts + k, m->rec[k].x);
+            m->rec[k].seeded = 2;
+        }
+        b3 = multistart(pb, task, o, m, nreg, &st3);
+        res->stats.n_regularised = nreg;
+        if (rec_ok(&m->rec[b3]) && m->rec[b3].r.f < last.f) {
+            memcpy(x, m->rec[b3].x, sizeof(x));
+            last = m->rec[b3].r;
             res->stats.J_best = last.effort;
         }
     }

@@ -38,6 +38,7 @@ typedef struct swing_opt_stats {
     double J_best, J_median, J_worst;  /* over converged starts */
     double t_start_median_s;     /* median wall time of one start */
     int n_kicks;                 /* basin-hopping re-solves around the best minima */
+    int n_regularised;           /* starts of the torque-regularised round */
     double J_before_kicks;       /* J_best of the random starts alone */
 } swing_opt_stats;
 
