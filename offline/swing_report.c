@@ -1,6 +1,6 @@
 /* swing_report.c - JSON summary, CSV time series and SVG figures of a run (swing_report.h).
  * Hand-written JSON (reals "%.17g", non-finite as null), CSV with units in the column names,
- * SVG drawn with a few plotting helpers below; every file goes through afile_* (atomic). */
+ * SVG drawn with a few plotting helpers below; every file goes through swing_afile (atomic). */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -12,86 +12,13 @@
 #include "swing_ctrl.h"
 #include "swing_model.h"
 #include "swing_plant.h"
+#include "swing_afile.h"
 #include "swing_report.h"
 #include "swing_spline.h"
 #include "swing_sqp.h"
 #include "swing_status.h"
 
-#define REPORT_MAX_PATH 4096
 #define SVG_MAX_POLY 800          /* points per polyline: a figure stays small and smooth */
-
-static void set_msg(char *msg, size_t cap, const char *fmt, const char *a, const char *b)
-{
-    if (msg && cap)
-        snprintf(msg, cap, fmt, a, b);
-}
-
-/* ---- atomic files ------------------------------------------------------------------------------ */
-
-typedef struct afile {
-    FILE *f;
-    const char *path;
-    char tmp[REPORT_MAX_PATH + 16];
-} afile;
-
-static int afile_open(afile *a, const char *path, char *msg, size_t cap)
-{
-    size_t len;
-    int fd;
-    a->f = 0;
-    a->path = path;
-    if (!path || !*path) {
-        set_msg(msg, cap, "no output path given%s%s", "", "");
-        return SWING_STATUS_EINVAL;
-    }
-    len = strlen(path);
-    if (len >= REPORT_MAX_PATH) {
-        set_msg(msg, cap, "%s: path too long%s", path, "");
-        return SWING_STATUS_EIO;
-    }
-    memcpy(a->tmp, path, len);
-    memcpy(a->tmp + len, ".tmpXXXXXX", 11);
-    fd = mkstemp(a->tmp);
-    if (fd < 0) {
-        set_msg(msg, cap, "cannot write '%s': cannot create a temporary file beside it: %s",
-                path, strerror(errno));
-        return SWING_STATUS_EIO;
-    }
-    (void)fchmod(fd, 0644);
-    a->f = fdopen(fd, "w");
-    if (!a->f) {
-        int e = errno;
-        close(fd);
-        unlink(a->tmp);
-        set_msg(msg, cap, "cannot write '%s': %s", path, strerror(e));
-        return SWING_STATUS_EIO;
-    }
-    return SWING_STATUS_OK;
-}
-
-/* Flush, fsync, close and rename over the target; on any failure the temp file is removed and
- * the target left as it was. */
-static int afile_commit(afile *a, char *msg, size_t cap)
-{
-    int err = 0;
-    if (ferror(a->f))
-        err = EIO;
-    if (!err && fflush(a->f) != 0)
-        err = errno;
-    if (!err && fsync(fileno(a->f)) != 0)
-        err = errno;
-    if (fclose(a->f) != 0 && !err)
-        err = errno;
-    a->f = 0;
-    if (!err && rename(a->tmp, a->path) != 0)
-        err = errno;
-    if (err) {
-        unlink(a->tmp);
-        set_msg(msg, cap, "cannot write '%s' (left unchanged): %s", a->path, strerror(err));
-        return SWING_STATUS_EIO;
-    }
-    return SWING_STATUS_OK;
-}
 
 /* ---- trajectory and closed loop ---------------------------------------------------------------- */
 
@@ -391,13 +318,13 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
 {
     const swing_opt_result *r;
     const swing_task *t;
-    afile a;
+    swing_afile a;
     jw w;
     int st, j;
 
     if (!run || !run->task || !run->res || !run->opts)
         return SWING_STATUS_EINVAL;
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     r = run->res;
@@ -478,7 +405,7 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
     jw_close(&w, ']');
     jw_close(&w, '}');
     fputc('\n', a.f);
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 int swing_report_write_sweep_json(const char *path, const char *tool_version,
@@ -486,12 +413,12 @@ int swing_report_write_sweep_json(const char *path, const char *tool_version,
                                   const swing_report_sweep_row *rows, int n, char *msg,
                                   size_t msg_cap)
 {
-    afile a;
+    swing_afile a;
     jw w;
     int st, i;
     if (!task || !opts || (!rows && n > 0) || n < 0)
         return SWING_STATUS_EINVAL;
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     memset(&w, 0, sizeof(w));
@@ -524,7 +451,7 @@ int swing_report_write_sweep_json(const char *path, const char *tool_version,
     jw_close(&w, ']');
     jw_close(&w, '}');
     fputc('\n', a.f);
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 /* ---- CSV ------------------------------------------------------------------------------------------ */
@@ -541,11 +468,11 @@ static void csv_num(FILE *f, double v, int last)
 int swing_report_write_traj_csv(const char *path, const swing_report_traj_pt *pts, int n,
                                 char *msg, size_t msg_cap)
 {
-    afile a;
+    swing_afile a;
     int st, k;
     if (!pts || n < 1)
         return SWING_STATUS_EINVAL;
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     fputs("t_s,q1_rad,q2_rad,qd1_rad_s,qd2_rad_s,qdd1_rad_s2,qdd2_rad_s2,tau1_Nm,tau2_Nm\n", a.f);
@@ -561,17 +488,17 @@ int swing_report_write_traj_csv(const char *path, const swing_report_traj_pt *pt
         csv_num(a.f, p->tau_Nm[0], 0);
         csv_num(a.f, p->tau_Nm[1], 1);
     }
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 int swing_report_write_sil_csv(const char *path, const swing_report_sil_pt *pts, int n,
                                char *msg, size_t msg_cap)
 {
-    afile a;
+    swing_afile a;
     int st, k;
     if (!pts || n < 1)
         return SWING_STATUS_EINVAL;
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     fputs("t_s,q1_des_rad,q2_des_rad,qd1_des_rad_s,qd2_des_rad_s,q1_rad,q2_rad,qd1_rad_s,"
@@ -593,17 +520,17 @@ int swing_report_write_sil_csv(const char *path, const swing_report_sil_pt *pts,
         csv_num(a.f, p->err_rad[1], 0);
         fprintf(a.f, "%s\n", swing_status_str(p->status));
     }
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 int swing_report_write_sweep_csv(const char *path, const swing_report_sweep_row *rows, int n,
                                  char *msg, size_t msg_cap)
 {
-    afile a;
+    swing_afile a;
     int st, i;
     if (!rows || n < 1)
         return SWING_STATUS_EINVAL;
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     fputs("n_ctrl,J_N2m2s,tf_s,tf_free_s,tf_at_bound,solve_time_s,iterations,kkt,"
@@ -623,7 +550,7 @@ int swing_report_write_sweep_csv(const char *path, const swing_report_sweep_row 
         csv_num(a.f, r->qd_margin_rad_s, 0);
         fprintf(a.f, "%s,%d\n", swing_sqp_status_str(r->status), r->ok);
     }
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 /* ---- SVG plotting helpers ------------------------------------------------------------------------- */
@@ -979,12 +906,12 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
     svg_panel p;
     char title[160];
     double lo, hi;
-    afile a;
+    swing_afile a;
     int st, j, nleg;
 
     if (!task || !pts || n < 2)
         return SWING_STATUS_EINVAL;
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     svg_begin(a.f, W, TOP + 3 * PH + 2 * GAP + 55);
@@ -1057,7 +984,7 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
                    2.0, 0);
     svg_legend(a.f, PX + PW - 6, TOP + 2 * (PH + GAP) + 6, leg, nleg);
     svg_end(a.f);
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 int swing_report_svg_baseline(const char *path, const swing_task *task,
@@ -1069,7 +996,7 @@ int swing_report_svg_baseline(const char *path, const swing_task *task,
     char title[160], lab[3][96];
     legend_item leg[3];
     svg_panel p;
-    afile a;
+    swing_afile a;
     int st, k;
 
     if (!task || !res)
@@ -1089,7 +1016,7 @@ int swing_report_svg_baseline(const char *path, const swing_task *task,
         range_add(&lo, &hi, J[k]);
     }
     range_add(&lo, &hi, res->J);
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     svg_begin(a.f, W, H);
@@ -1115,7 +1042,7 @@ int swing_report_svg_baseline(const char *path, const swing_task *task,
              100.0 * (1.0 - res->J / res->baseline_J));
     svg_text(a.f, PX + PW / 2, H - 18, "middle", 12, 0, 0, title);
     svg_end(a.f);
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 /* Blend from a light to a dark blue: frame k of n. */
@@ -1137,12 +1064,12 @@ int swing_report_svg_arm(const char *path, const swing_task *task,
     char col[16], col1[16], title[160];
     legend_item leg[3];
     svg_panel p;
-    afile a;
+    swing_afile a;
     int st, k, m, ne;
 
     if (!task || !pts || n < 2)
         return SWING_STATUS_EINVAL;
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     /* equal scales: a square plot area, the range centred on the workspace actually used */
@@ -1219,7 +1146,7 @@ int swing_report_svg_arm(const char *path, const swing_task *task,
     leg[2] = (legend_item){C_J2, "4,3", 0, "end-effector path"};
     svg_legend(a.f, PX + plot - 6, PY + 6, leg, 3);
     svg_end(a.f);
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 int swing_report_svg_sil(const char *path, const swing_task *task, const swing_report_sil_pt *pts,
@@ -1233,7 +1160,7 @@ int swing_report_svg_sil(const char *path, const swing_task *task, const swing_r
     svg_panel p;
     char title[160];
     double lo, hi;
-    afile a;
+    swing_afile a;
     int st, j, k, ne, step, fault_k = -1;
     char fault_lab[48];
 
@@ -1244,7 +1171,7 @@ int swing_report_svg_sil(const char *path, const swing_task *task, const swing_r
             fault_k = k;
     if (fault_k >= 0)
         snprintf(fault_lab, sizeof(fault_lab), "fault: %s", swing_status_str(pts[fault_k].status));
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     svg_begin(a.f, W, TOP + 3 * PH + 2 * GAP + 55);
@@ -1324,7 +1251,7 @@ int swing_report_svg_sil(const char *path, const swing_task *task, const swing_r
     leg[2] = (legend_item){C_LIM, DASH_LIM, 0, "actuator limit"};
     svg_legend(a.f, PX + PW - 6, TOP + 2 * (PH + GAP) + 6, leg, 3);
     svg_end(a.f);
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }
 
 int swing_report_svg_sweep(const char *path, const swing_task *task,
@@ -1337,7 +1264,7 @@ int swing_report_svg_sweep(const char *path, const swing_task *task,
     char title[160], lab[96];
     legend_item leg[4];
     svg_panel p;
-    afile a;
+    swing_afile a;
     int st, i, m = 0;
 
     if (!task || !rows || n < 1)
@@ -1351,7 +1278,7 @@ int swing_report_svg_sweep(const char *path, const swing_task *task,
     }
     if (isfinite(baseline_J))
         range_add(&lo, &hi, baseline_J);
-    st = afile_open(&a, path, msg, msg_cap);
+    st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
     svg_begin(a.f, W, TOP + 2 * PH + GAP + 55);
@@ -1388,5 +1315,5 @@ int swing_report_svg_sweep(const char *path, const swing_task *task,
     for (i = 0; i < m; i++)
         svg_marker(a.f, sx(&p, x[i]), sy(&p, ts[i]), 1, C_J2);
     svg_end(a.f);
-    return afile_commit(&a, msg, msg_cap);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
 }

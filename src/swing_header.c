@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "swing_afile.h"
 #include "swing_header.h"
 #include "swing_model.h"
 #include "swing_status.h"
@@ -443,97 +444,34 @@ int swing_header_render(const swing_header_input *in, char *buf, size_t cap, siz
 
 /* ---- atomic write ------------------------------------------------------------------------------ */
 
-/* Best effort: make the rename itself durable. */
-static void sync_dir_of(const char *path)
-{
-    char dir[HDR_MAX_PATH];
-    const char *slash = strrchr(path, '/');
-    int fd;
-    if (!slash) {
-        strcpy(dir, ".");
-    } else if (slash == path) {
-        strcpy(dir, "/");
-    } else {
-        size_t n = (size_t)(slash - path);
-        memcpy(dir, path, n);
-        dir[n] = '\0';
-    }
-    fd = open(dir, O_RDONLY);
-    if (fd >= 0) {
-        (void)fsync(fd);
-        close(fd);
-    }
-}
-
 int swing_header_write(const char *path, const swing_header_input *in, char *msg,
                        size_t msg_cap)
 {
-    char tmp[HDR_MAX_PATH + 16];
     uint32_t sums[3];
-    size_t plen;
+    swing_afile af;
     sink s;
-    FILE *fp;
-    int fd, rc, saved;
+    int rc;
 
     if (!path || !in || !*path) {
         set_msg(msg, msg_cap, "no output path given");
         return SWING_STATUS_EINVAL;
     }
-    plen = strlen(path);
-    if (plen >= HDR_MAX_PATH) {
+    if (strlen(path) >= HDR_MAX_PATH) {
         set_msg(msg, msg_cap, "output path longer than %d bytes", HDR_MAX_PATH - 1);
         return SWING_STATUS_EIO;
     }
     rc = swing_header_checksums(in, sums, msg, msg_cap);   /* validate before touching files */
     if (rc)
         return rc;
-
-    memcpy(tmp, path, plen);
-    memcpy(tmp + plen, ".tmpXXXXXX", 11);
-    fd = mkstemp(tmp);
-    if (fd < 0) {
-        set_msg(msg, msg_cap, "cannot write '%s': cannot create a temporary file beside it: %s",
-                path, strerror(errno));
-        return SWING_STATUS_EIO;
-    }
-    (void)fchmod(fd, 0644);   /* mkstemp makes 0600; a header is meant to be read */
-    fp = fdopen(fd, "w");
-    if (!fp) {
-        saved = errno;
-        close(fd);
-        unlink(tmp);
-        set_msg(msg, msg_cap, "cannot write '%s': %s", path, strerror(saved));
-        return SWING_STATUS_EIO;
-    }
+    rc = swing_afile_open(&af, path, msg, msg_cap);
+    if (rc)
+        return rc;
     memset(&s, 0, sizeof s);
-    s.fp = fp;
+    s.fp = af.f;
     render(in, sums, &s);
-    if (!s.io_failed && fflush(fp) != 0) {
-        s.io_failed = 1;
-        s.io_errno = errno;
-    }
-    if (!s.io_failed && fsync(fileno(fp)) != 0) {
-        s.io_failed = 1;
-        s.io_errno = errno;
-    }
-    if (fclose(fp) != 0 && !s.io_failed) {
-        s.io_failed = 1;
-        s.io_errno = errno;
-    }
-    if (s.io_failed) {
-        unlink(tmp);
-        set_msg(msg, msg_cap, "cannot write '%s' (left unchanged): %s", path,
-                strerror(s.io_errno));
-        return SWING_STATUS_EIO;
-    }
-    if (rename(tmp, path) != 0) {
-        saved = errno;
-        unlink(tmp);
-        set_msg(msg, msg_cap, "cannot replace '%s' (left unchanged): %s", path,
-                strerror(saved));
-        return SWING_STATUS_EIO;
-    }
-    sync_dir_of(path);
+    rc = swing_afile_commit(&af, s.io_failed ? (s.io_errno ? s.io_errno : EIO) : 0, msg, msg_cap);
+    if (rc)
+        return rc;
     set_msg(msg, msg_cap, "wrote %s (%lu bytes)", path, (unsigned long)s.len);
     return SWING_STATUS_OK;
 }
