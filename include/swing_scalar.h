@@ -106,12 +106,15 @@ typedef float swing_uinv;
  * are n mod 4), the quadrant is a swap and two sign flips: no branch, no float-to-int
  * conversion. Error <= 2e-7 + |x| * 1e-7 for |x| <= 1000 (tests/rt_scalar.c measures it); the
  * runtime only passes angles bounded by meas_q_max_rad (|x| < 2^21 keeps n exact). */
+static const float swing_r_quarter[4][2] = {{1.0f, 0.0f}, {0.0f, 1.0f}, {-1.0f, 0.0f},
+                                            {0.0f, -1.0f}}; /* (cos, sin)(n pi/2) */
 SWING_SCALAR_INLINE void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
 {
     union {
         float f;
         uint32_t u;
-    } t, ss, cc;
+    } t;
+    const float *rq;
     float nf, r, z, sr, cr;
     t.f = x * 0.636619772f + 12582912.0f;
     nf = t.f - 12582912.0f;
@@ -120,13 +123,12 @@ SWING_SCALAR_INLINE void swing_r_sincos(swing_real x, swing_real *s, swing_real 
     sr = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
     cr = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z
          - 0.5f * z + 1.0f;
-    /* quadrant n: (s, c) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr) */
-    ss.f = (t.u & 1u) ? cr : sr;
-    cc.f = (t.u & 1u) ? sr : cr;
-    ss.u ^= (t.u & 2u) << 30;
-    cc.u ^= ((t.u + 1u) & 2u) << 30;
-    *s = ss.f;
-    *c = cc.f;
+    /* quadrant n: (s, c) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr), i.e. a rotation by
+     * (cos, sin)(n pi/2): products by 0 and +-1 and sums with 0 are exact, and one table
+     * load pair replaces the select-and-flip integer code (fewer instructions on the M4F) */
+    rq = swing_r_quarter[t.u & 3u];
+    *s = sr * rq[0] + cr * rq[1];
+    *c = cr * rq[0] - sr * rq[1];
 }
 #endif
 

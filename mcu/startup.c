@@ -58,7 +58,7 @@ uint32_t rt_plat_counts_per_kinsn(void)
     t0 = SYST_CVR;
     __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n bne 1b" : "+l"(n) : : "cc");
     t1 = SYST_CVR;
-    return (t0 - t1) / 8u;
+    return ((t0 - t1) & 0xFFFFFFu) / 8u; /* SysTick counts down, 24 bits: may wrap */
 }
 
 void *memcpy(void *d, const void *s, size_t n);

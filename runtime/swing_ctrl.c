@@ -57,19 +57,19 @@ SWING_CTRL_TICK void swing_ctrl_form_points(swing_ctrl_form *f, const swing_pval
     f->cd = swing_r_sub_fit(P[2], P[0]);
 }
 
-/* Evaluate joint j's form of a piece at u (see swing_ctrl_form): ref = {q, qd, qdd}. */
-SWING_SCALAR_TICK2 void swing_ctrl_form_eval(const swing_ctrl_piece *pc, int j, swing_real u,
-                                             swing_real ref[3])
+/* Evaluate a form at u (see swing_ctrl_form): ref = {q, qd, qdd}. At u = 1 (init: the end of
+ * a piece) the products by u are exact, so that is the tick's value there bit for bit. */
+SWING_SCALAR_TICK2 void swing_ctrl_form_eval(const swing_ctrl_form *f, swing_real u,
+                                             swing_real k1, swing_real k2, swing_real ref[3])
 {
-    const swing_ctrl_form *f = &pc->form[j];
     swing_real a = f->a, b = f->b, cd = f->cd, c0 = f->c0, base = f->base;
     swing_real au = swing_r_mulu(a, u, 0);
     swing_real y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 3)), u, 0);
     swing_real yd = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 2)), u, 0);
     y = swing_r_mulu(swing_r_add_fit(y, swing_r_scale_fit(cd, 3)), u, 0);
     ref[0] = swing_r_add_fit(base, swing_r_div6_fit(swing_r_add_fit(y, c0)));
-    ref[1] = swing_r_mul_fit(swing_r_add_fit(yd, cd), pc->k1);
-    ref[2] = swing_r_mul_fit(swing_r_add_fit(au, b), pc->k2);
+    ref[1] = swing_r_mul_fit(swing_r_add_fit(yd, cd), k1);
+    ref[2] = swing_r_mul_fit(swing_r_add_fit(au, b), k2);
 }
 
 /* Out-of-line copies for init and segment entry (one body each instead of one per caller). */
@@ -82,18 +82,6 @@ SWING_CTRL_COLD void swing_ctrl_form_at(swing_ctrl_form *f, const swing_pval *P)
 {
     swing_ctrl_form_points(f, P);
 }
-/* A form at u = 1 (the evaluation of swing_ctrl_form_eval there: the products by u = 1 are
- * exact, so this is the tick's value bit for bit). */
-SWING_CTRL_COLD void swing_ctrl_form_end(const swing_ctrl_form *f, swing_real k1, swing_real *q,
-                                         swing_real *qd)
-{
-    swing_real b3 = swing_r_scale_fit(f->b, 3);
-    *q = swing_r_add_fit(f->base, swing_r_div6_fit(swing_r_add_fit(
-             swing_r_add_fit(swing_r_add_fit(f->a, b3), swing_r_scale_fit(f->cd, 3)), f->c0)));
-    *qd = swing_r_mul_fit(swing_r_add_fit(swing_r_add_fit(f->a, swing_r_scale_fit(f->b, 2)),
-                                          f->cd), k1);
-}
-
 /* The piece for segment seg (< n_seg spline, n_seg tail, beyond: the final hold). */
 static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_ctrl_piece *pc)
 {
@@ -127,8 +115,8 @@ SWING_CTRL_TICK void swing_ctrl_piece_eval(const swing_ctrl_piece *pc, uint32_t 
                                            swing_real ref[2][3])
 {
     swing_real u = swing_u_at(r, pc->uinv);
-    swing_ctrl_form_eval(pc, 0, u, ref[0]);
-    swing_ctrl_form_eval(pc, 1, u, ref[1]);
+    swing_ctrl_form_eval(&pc->form[0], u, pc->k1, pc->k2, ref[0]);
+    swing_ctrl_form_eval(&pc->form[1], u, pc->k1, pc->k2, ref[1]);
 }
 
 /* Put the clock at the start of segment seg. */
@@ -230,22 +218,24 @@ static int swing_ctrl_check(const swing_params *p)
 static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
 {
     const swing_params *p = c->p;
-    swing_ctrl_form f[2];
-    swing_real qf[2], vf[2], mjj[2], kh;
+    swing_ctrl_form f;
+    swing_real ref[3], kh;
     uint32_t hz = p->tick_hz, nt = (hz + 63u) / 64u; /* T >= 1/64 s: 1/T^2 <= 4096 fits q16 */
     int j;
     for (j = 0; j < 2; ++j) {
-        swing_ctrl_form_at(&f[j], p->traj + (uint32_t)j * c->n_ctrl + (c->n_seg - 1u));
-        swing_ctrl_form_end(&f[j], c->k1[0], &qf[j], &vf[j]);
-    }
-    mjj[0] = swing_r_badd(p->model[0], swing_r_badd(swing_r_abs(p->model[1]),
-                                                    swing_r_abs(p->model[1])));
-    mjj[1] = p->model[2];
-    for (j = 0; j < 2; ++j) {
-        swing_real t_s = swing_r_div(swing_r_muldiv(swing_r_bmul(swing_r_abs(vf[j]), mjj[j]),
-                                                    4u, 1u, ov),
-                                     p->tau_max_Nm[j], ov);
-        uint32_t n = swing_r_ceil_u32(swing_r_muldiv(t_s, hz, 1u, ov), SWING_CTRL_MAX_SEG_TICKS);
+        swing_ctrl_form *tl = &c->tail[j];
+        /* M_jj,max: alpha + 2 |beta| for joint 1, delta for joint 2 */
+        swing_real mjj = j ? p->model[2] : swing_r_badd(p->model[0], swing_r_badd(
+                                               swing_r_abs(p->model[1]), swing_r_abs(p->model[1])));
+        swing_real t_s;
+        uint32_t n;
+        swing_ctrl_form_at(&f, p->traj + (uint32_t)j * c->n_ctrl + (c->n_seg - 1u));
+        swing_ctrl_form_eval(&f, SWING_R_ONE, c->k1[0], SWING_R_ZERO, ref); /* at t_f */
+        tl->base = ref[0]; /* q(t_f) */
+        tl->a = ref[1];    /* v = qd(t_f) until T is known */
+        t_s = swing_r_div(swing_r_muldiv(swing_r_bmul(swing_r_abs(ref[1]), mjj), 4u, 1u, ov),
+                          p->tau_max_Nm[j], ov);
+        n = swing_r_ceil_u32(swing_r_muldiv(t_s, hz, 1u, ov), SWING_CTRL_MAX_SEG_TICKS);
         if (n > nt)
             nt = n;
     }
@@ -256,40 +246,37 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
     c->k2[1] = swing_r_muldiv(kh, hz, nt, ov);
     for (j = 0; j < 2; ++j) {
         swing_ctrl_form *tl = &c->tail[j];
-        swing_real vt2 = swing_r_muldiv(vf[j], 2u * nt, hz, ov); /* 2 v T */
-        swing_real qd_end;
-        tl->base = qf[j];
+        swing_real vt2 = swing_r_muldiv(tl->a, 2u * nt, hz, ov); /* 2 v T */
         tl->c0 = SWING_R_ZERO;
         tl->a = vt2;
         tl->b = swing_r_sub_fit(SWING_R_ZERO, vt2); /* |vt2| <= INT32_MAX */
         tl->cd = vt2;
         /* the hold point is exactly where the tail evaluates at u = 1 */
-        swing_ctrl_form_end(tl, c->k1[1], &c->hold_q_rad[j], &qd_end);
+        swing_ctrl_form_eval(tl, SWING_R_ONE, SWING_R_ZERO, SWING_R_ZERO, ref);
+        c->hold_q_rad[j] = ref[0];
     }
 }
 
-/* Largest |x| of a form's q, qd, qdd over u in [0, 1] (triangle inequality on each Horner step;
- * every partial sum of the evaluation is bounded by the same sums). bd[3] also takes every
- * partial sum. Bound arithmetic (swing_r_badd/bmul: plain in float, clipped in q16). */
+/* Largest |x| of a form's q, qd, qdd over u in [0, 1] into bd[0..2] (triangle inequality on
+ * each Horner step). Every partial sum of the evaluation is <= s6 <= the |q| bound, so the
+ * range proof's check of Q + Qm covers them. Bound arithmetic (swing_r_badd/bmul: plain in
+ * float, clipped in q16). */
 static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing_real k2,
-                                  swing_real bd[4])
+                                  swing_real bd[3])
 {
     swing_real a = swing_r_abs(f->a), b = swing_r_abs(f->b), cd = swing_r_abs(f->cd);
-    swing_real b3 = swing_r_badd(swing_r_badd(b, b), b), cd3 = swing_r_badd(swing_r_badd(cd, cd), cd);
+    swing_real b2 = swing_r_badd(b, b);
+    swing_real b3 = swing_r_badd(b2, b), cd3 = swing_r_badd(swing_r_badd(cd, cd), cd);
     swing_real s6 = swing_r_badd(swing_r_badd(swing_r_badd(a, b3), swing_r_badd(b3, b3)),
                                  swing_r_badd(swing_r_abs(f->c0), cd3));
-    swing_real x[4];
+    swing_real x[3];
     int i;
     x[0] = swing_r_badd(swing_r_abs(f->base), s6); /* >= |base| + s6 / 6 */
-    x[1] = swing_r_bmul(swing_r_badd(swing_r_badd(a, swing_r_badd(b, b)), cd), k1);
+    x[1] = swing_r_bmul(swing_r_badd(swing_r_badd(a, b2), cd), k1);
     x[2] = swing_r_bmul(swing_r_badd(a, b), k2);
-    x[3] = s6;
-    for (i = 0; i < 4; ++i) {
+    for (i = 0; i < 3; ++i)
         if (x[i] > bd[i])
             bd[i] = x[i];
-        if (x[i] > bd[3])
-            bd[3] = x[i];
-    }
 }
 
 /* The range proof behind the tick's unsaturated arithmetic (swing_scalar.h, "tick
@@ -352,7 +339,7 @@ static const uint8_t swing_ctrl_bprog[][3] = {
 static int swing_ctrl_range_ok(const swing_ctrl_const *c)
 {
     const swing_params *p = c->p;
-    swing_real bd[4] = {SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO};
+    swing_real bd[3] = {SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO};
     swing_real rg[SWING_CTRL_B_N - SWING_CTRL_NPV]; /* registers from SWING_CTRL_B_Q on */
     const swing_pval *pv = swing_ctrl_pv(p);
     uint32_t s;
@@ -388,8 +375,8 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
     }
     for (i = SWING_CTRL_B_OUT - SWING_CTRL_NPV; i < SWING_CTRL_B_N - SWING_CTRL_NPV; ++i)
         if (!(rg[i] <= SWING_R_TICK_MAX))
-            return 0;
-    return bd[3] <= SWING_R_TICK_MAX;
+            return 0; /* Q, QD, QDD themselves: Q + Qm, QD + W and V_i pass only if they do */
+    return 1;
 }
 
 int swing_ctrl_reset(swing_ctrl *ctl)
