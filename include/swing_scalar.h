@@ -339,9 +339,9 @@ typedef uint32_t swing_uinv; /* ceil(2^32 / N), N <= 65535: r * inv < 2^32 for r
 #define SWING_Q16_MAX INT32_MAX
 #define SWING_R_FIXED 1
 #if defined(__GNUC__)
-#define SWING_SCALAR_TICK2 static __attribute__((noinline)) /* see the float build's */
+#define SWING_SCALAR_TICK2 static __attribute__((noinline, unused)) /* see the float build's */
 #else
-#define SWING_SCALAR_TICK2 static
+#define SWING_SCALAR_TICK2 static inline
 #endif
 /* Host/test conversions (double arithmetic: never used by the runtime itself). */
 #define SWING_R_TO_DOUBLE(x) ((double)(x) / 65536.0)
@@ -544,7 +544,7 @@ static inline int swing_r_same(swing_real a, swing_real b)
     return a == b;
 }
 /* x clipped to +-lim (lim >= 0); *sat = 1 when changed. */
-static inline swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag lim_m, int *sat)
+SWING_SCALAR_TICK2 swing_real swing_r_clip(swing_real x, swing_real lim, swing_rmag lim_m, int *sat)
 {
     (void)lim_m;
     if (x > lim) {

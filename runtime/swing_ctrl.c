@@ -551,7 +551,7 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
     swing_rmag ea0, ea1;
     uint32_t flags = 0, bad = 0, seg, ticks;
     int32_t latched;
-    int done, st, sat = 0;
+    int done, st, sat = 0, off = 0;
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC || !meas || !cmd) {
         if (cmd) {
             cmd->tau_Nm[0] = cmd->tau_Nm[1] = SWING_R_ZERO;
@@ -609,17 +609,17 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         /* brake: q_d = q, qd_d = 0, qdd_d = 0 (qd is 0 already if it was not sane) */
         latched = swing_ctrl_latch(ctl, bad, ticks);
         flags = SWING_CTRL_FLAG_SAFE;
+        if (ctl->s.sto)
+            flags |= SWING_CTRL_FLAG_STO;
+        /* zero torque: safe torque off, or this tick's q is not sane */
+        off = ctl->s.sto || (bad & SWING_CTRL_FAULT_MEAS_Q);
         e[0] = e[1] = qddr[0] = qddr[1] = SWING_R_ZERO;
         e[2] = swing_r_sub_fit(SWING_R_ZERO, qd[0]);
         e[3] = swing_r_sub_fit(SWING_R_ZERO, qd[1]);
     }
     swing_ctrl_law(p, c->beta2, q[0], q[1], qd[0], qd[1], e, qddr, tau);
-    if (ctl->s.sto) {
-        flags |= SWING_CTRL_FLAG_STO;
+    if (off)
         tau[0] = tau[1] = SWING_R_ZERO;
-    }
-    if (bad & SWING_CTRL_FAULT_MEAS_Q)
-        tau[0] = tau[1] = SWING_R_ZERO; /* this tick's q is not sane */
     tau[0] = swing_r_clip(tau[0], p->tau_max_Nm[0], c->tau_max_m[0], &sat);
     tau[1] = swing_r_clip(tau[1], p->tau_max_Nm[1], c->tau_max_m[1], &sat);
     if (sat) {
