@@ -103,7 +103,7 @@ typedef float swing_uinv;
  * quadrant n = round(2x/pi) with pi/2 = 1.5703125 (n * it is exact for |n| < 2^16) + the rest
  * rounded to float (its error 3e-11 |n| is far below the bound), Cephes sinf/cosf polynomials).
  * n comes from adding 1.5 2^23 (the sum is rounded to an integer, ties to even; its low bits
- * are n mod 4), the quadrant is a swap and two sign flips: no branch, no float-to-int
+ * are n mod 4), the quadrant is an exact rotation by a 4-entry table: no branch, no float-to-int
  * conversion. Error <= 2e-7 + |x| * 1e-7 for |x| <= 1000 (tests/rt_scalar.c measures it); the
  * runtime only passes angles bounded by meas_q_max_rad (|x| < 2^21 keeps n exact). */
 static const float swing_r_quarter[4][2] = {{1.0f, 0.0f}, {0.0f, 1.0f}, {-1.0f, 0.0f},
