@@ -239,14 +239,14 @@ int swing_sqp_solve(const swing_problem *pb, double *x, const swing_sqp_opts *op
     double lb[SWING_PROBLEM_MAX_NX], ub[SWING_PROBLEM_MAX_NX], delta = 1.0;
     double nu = 100.0, f, phi, kkt = HUGE_VAL, best_viol = HUGE_VAL;
     sqp_mem mm;
-    int it, i, j, ls, status = SWING_SQP_ITERLIMIT, last_gain = 0;
-    const int gn = opts->hessian == SWING_SQP_HESS_GN; /* else H comes from lagrangian_hessian */
+    int it, i, j, ls, gn, status = SWING_SQP_ITERLIMIT, last_gain = 0;
 
     memset(res, 0, sizeof(*res));
     if (!work || !x || !opts) {
         res->status = SWING_SQP_NUMERIC;
         return SWING_SQP_NUMERIC;
     }
+    gn = opts->hessian == SWING_SQP_HESS_GN; /* else H comes from lagrangian_hessian */
     layout(pb, work, &mm);
     for (i = 0; i < nc; i++)
         mm.lamc[i] = 0.0;
