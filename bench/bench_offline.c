@@ -265,7 +265,7 @@ int main(int argc, char **argv)
     const int nb = swing_opt_have_ipopt() ? 2 : 1;
     double t_begin = now_s(), bJ[2], btf[2];
     memset(&bo, 0, sizeof(bo));
-    bo.starts = 128; /* the task default */
+    bo.starts = 96; /* the task default */
     bo.pairs = 8;
     bo.target_pairs = 32;
     bo.threads = 2;

@@ -28,7 +28,7 @@ static void usage(FILE *f)
             "       swingopt TASK_FILE --sweep N1..N2 [options]\n"
             "  -o HEADER          generated parameter header to write (atomically)\n"
             "  --solver NAME      builtin (default) or ipopt (if built with Ipopt)\n"
-            "  --starts N         multi-start count (default: task 'starts', 128)\n"
+            "  --starts N         multi-start count (default: task 'starts', 96)\n"
             "  --seed S           multi-start seed (default: task 'seed', 1)\n"
             "  --threads T        worker threads (default 2; the result does not depend on it)\n"
             "  --n-ctrl N         override the task's control points per joint\n"

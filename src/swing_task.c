@@ -723,7 +723,7 @@ void swing_task_defaults(swing_task *task)
     task->tau_sat_Nm[0] = 100.0;
     task->tau_sat_Nm[1] = 100.0;
     task->watchdog_rad = 0.5;
-    task->starts = 128;
+    task->starts = 96;
     task->seed = 1;
 }
 

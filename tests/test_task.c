@@ -110,7 +110,7 @@ static void omitted_keys_should_take_documented_defaults(void)
     CHECK_INT(t.tick_hz, 1000);
     CHECK_NEAR(t.tau_sat_Nm[0], 100.0, TOL_EXACT);
     CHECK_NEAR(t.watchdog_rad, 0.5, TOL_EXACT);
-    CHECK_INT(t.starts, 128);
+    CHECK_INT(t.starts, 96);
     CHECK_INT(t.seed, 1);
 }
 
