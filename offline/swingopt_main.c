@@ -196,7 +196,7 @@ static void print_summary(FILE *o, const swing_task *task, const swing_opt_resul
             res->tf_s, res->ticks_per_seg, task->tick_hz);
     fprintf(o, "  free-t_f optimum %.6g s: %s (bounds %g..%g s)\n", res->tf_free_s,
             bound_str(res->tf_at_bound), task->tf_min_s, task->tf_max_s);
-    fprintf(o, "  best start: %d SQP iterations, KKT %.2g; solve time %.3f s (median start "
+    fprintf(o, "  best start: %d iterations, KKT %.2g; solve time %.3f s (median start "
                "%.2f ms)\n", res->iters, res->kkt, res->time_s,
             1e3 * res->stats.t_start_median_s);
     fprintf(o, "  multi-start: %d starts, %d converged, %d within 1%% of best; J median %.4g, "
