@@ -62,7 +62,7 @@ int swing_lqr_care(int n, int m, const double *A, const double *B, const double 
     double Z[NN * NN], Zi[NN * NN], S[SWING_LQR_MAX_N * SWING_LQR_MAX_N];
     double LU[NN * NN], Mls[SWING_LQR_MAX_N * SWING_LQR_MAX_N];
     double Rl[SWING_LQR_MAX_N * SWING_LQR_MAX_N], Ri[SWING_LQR_MAX_M * SWING_LQR_MAX_M];
-    double T[SWING_LQR_MAX_M * SWING_LQR_MAX_N];
+    double T[SWING_LQR_MAX_M * SWING_LQR_MAX_N], Bt[SWING_LQR_MAX_M * SWING_LQR_MAX_N];
     int piv[NN] = {0}, N = 2 * n, i, j, k, it;
     if (n < 1 || n > SWING_LQR_MAX_N || m < 1 || m > SWING_LQR_MAX_M)
         return SWING_STATUS_EINVAL;
@@ -127,13 +127,10 @@ int swing_lqr_care(int n, int m, const double *A, const double *B, const double 
     /* K = R^-1 B' P (eq. 1.13) */
     if (swing_mat_inverse(R, m, Ri) != 0)
         return SWING_STATUS_ENUMERIC;
-    for (i = 0; i < m; i++)
-        for (j = 0; j < n; j++) {
-            double s = 0.0;
-            for (k = 0; k < n; k++)
-                s += B[k * m + i] * P[k * n + j];
-            T[i * n + j] = s;
-        }
+    for (i = 0; i < n; i++)
+        for (j = 0; j < m; j++)
+            Bt[j * n + i] = B[i * m + j];
+    matmul(m, n, n, Bt, P, T);
     matmul(m, m, n, Ri, T, K);
     for (i = 0; i < m * n; i++)
         if (!isfinite(K[i]))
