@@ -12,6 +12,12 @@ QEMU_ARM ?= qemu-system-arm
 HAVE_ARM  := $(shell command -v $(ARM_CC) >/dev/null 2>&1 && echo yes)
 HAVE_QEMU := $(shell command -v $(QEMU_ARM) >/dev/null 2>&1 && echo yes)
 HAVE_VG   := $(shell command -v valgrind >/dev/null 2>&1 && echo yes)
+HAVE_PY   := $(shell command -v python3 >/dev/null 2>&1 && echo yes)
+# the size, stack and compare reports are python3 scripts (mcu/report.py)
+ifneq ($(HAVE_PY),yes)
+HAVE_ARM  :=
+ARM_CC_MISSING_WHY := python3 not found (mcu/report.py)
+endif
 MCU       := $(B)/mcu
 ICOUNT_SHIFT ?= 10
 
@@ -73,7 +79,7 @@ mcu: $(MCU)/m4f/rt_image.elf $(MCU)/m0p/rt_image.elf
 	@echo "q16 M0+ runtime: no __aeabi_f*/__aeabi_d* soft-float helpers, no libm; no malloc/stdio in either build"
 else
 mcu:
-	@echo "skipped: $(ARM_CC) not found"
+	@echo "skipped: $(if $(ARM_CC_MISSING_WHY),$(ARM_CC_MISSING_WHY),$(ARM_CC) not found)"
 endif
 
 ifeq ($(HAVE_ARM)$(HAVE_QEMU),yesyes)
@@ -87,7 +93,7 @@ mcu-test: mcu $(MCU)/host-float/rt_image $(MCU)/host-q16/rt_image
 	done
 else
 mcu-test:
-	@if [ "$(HAVE_ARM)" != yes ]; then echo "skipped: $(ARM_CC) not found"; \
+	@if [ "$(HAVE_ARM)" != yes ]; then echo "skipped: $(if $(ARM_CC_MISSING_WHY),$(ARM_CC_MISSING_WHY),$(ARM_CC) not found)"; \
 	else echo "skipped: $(QEMU_ARM) not found"; fi
 endif
 TEST_EXTRA += mcu-test
