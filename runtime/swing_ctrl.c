@@ -298,7 +298,7 @@ static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing
 #define SWING_CTRL_B_QDD (SWING_CTRL_B_Q + 2)
 #define SWING_CTRL_B_ZERO (SWING_CTRL_B_Q + 3)
 #define SWING_CTRL_B_OUT (SWING_CTRL_B_Q + 4)   /* first register the program writes */
-#define SWING_CTRL_B_N (SWING_CTRL_B_OUT + 12)
+#define SWING_CTRL_B_N (SWING_CTRL_B_OUT + 13) /* the program writes R_(0) .. R_(12) */
 /* operations: d = a + b, d = d + a b, d = min(a, b); {op | d, a, b} */
 #define SWING_CTRL_B_ADD 0x00u
 #define SWING_CTRL_B_MAC 0x40u
