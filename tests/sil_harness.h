@@ -472,11 +472,6 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
                 }
                 if (latched && (cmd.flags & SWING_CTRL_FLAG_STO)) {
                     td[0] = td[1] = 0.0;
-                    for (j = 0; j < 2; j++)
-                        if (fabs(td[j] - tau[j]) > o->safe_dtau_max_Nm)
-                            o->safe_dtau_max_Nm = fabs(td[j] - tau[j]);
-                    if (!(cmd.flags & SWING_CTRL_FLAG_SAFE))
-                        o->n_not_safe++;
                 } else if (latched) {
                     /* the safe command (swing_ctrl.h): brake on the sane q, else zero */
                     double qm2[2], qd_use[2], z[2] = {0.0, 0.0};
@@ -497,6 +492,8 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
                     } else {
                         td[0] = td[1] = 0.0;
                     }
+                }
+                if (latched) { /* STO or brake: this tick's command must be the safe one */
                     for (j = 0; j < 2; j++)
                         if (fabs(td[j] - tau[j]) > o->safe_dtau_max_Nm)
                             o->safe_dtau_max_Nm = fabs(td[j] - tau[j]);
