@@ -28,6 +28,12 @@
 #error "define exactly one of SWING_SCALAR_DOUBLE, SWING_SCALAR_FLOAT, SWING_SCALAR_Q16"
 #endif
 
+/* SWING_SCALAR_ID: this build's storage as a number the preprocessor can compare (a generated
+ * header's #if/#error guard on the storages it supports: issue 10). */
+#define SWING_SCALAR_ID_DOUBLE 1
+#define SWING_SCALAR_ID_FLOAT 2
+#define SWING_SCALAR_ID_Q16 3
+
 /* swing_pval: how a generated parameter is stored (const, may live in flash).
  * SWING_PVAL(x) turns a real literal into that storage at compile time (a constant
  * expression: no run-time float operation even in the q16 build).
@@ -37,17 +43,20 @@ typedef double swing_pval;
 #define SWING_PVAL(x) (x)
 #define SWING_PVAL_CHECKSUM(d, f, q) (d)
 #define SWING_SCALAR_NAME "double"
+#define SWING_SCALAR_ID SWING_SCALAR_ID_DOUBLE
 #elif defined(SWING_SCALAR_FLOAT)
 typedef float swing_pval;
 #define SWING_PVAL(x) ((float)(x))
 #define SWING_PVAL_CHECKSUM(d, f, q) (f)
 #define SWING_SCALAR_NAME "float"
+#define SWING_SCALAR_ID SWING_SCALAR_ID_FLOAT
 #else
 /* Q16.16 in int32_t, rounded half away from zero; range +-32767.99998, step 1.5e-5. */
 typedef int32_t swing_pval;
 #define SWING_PVAL(x) ((int32_t)((x) * 65536.0 + ((x) >= 0 ? 0.5 : -0.5)))
 #define SWING_PVAL_CHECKSUM(d, f, q) (q)
 #define SWING_SCALAR_NAME "q16"
+#define SWING_SCALAR_ID SWING_SCALAR_ID_Q16
 #endif
 
 /* ---- Arithmetic for the runtime -------------------------------------------------------------
