@@ -1,6 +1,6 @@
-/* swing_report.h - what a run leaves besides the header: a JSON summary, CSV time series (the
- * optimised trajectory, a simulated closed loop) and SVG figures, in plain C without a plotting
- * library. Every file is written atomically: temp file beside it, fsync, rename (as the header). */
+/* swing_report.h - what a run leaves besides the header, as data: the optimised trajectory
+ * sampled, the closed-loop run (the double runtime controller against the RK4 plant), the sweep
+ * rows. Written out by swing_report_json.h, swing_report_csv.h and swing_report_svg.h. */
 #ifndef SWING_REPORT_H
 #define SWING_REPORT_H
 
@@ -86,38 +86,5 @@ int swing_report_sil_len(const swing_header_input *hin, int *n_out);
  * Returns OK, or the swing_ctrl_init status. */
 int swing_report_sil(const swing_header_input *hin, const swing_task *task, int n,
                      swing_report_sil_pt *pts, swing_report_sil_sum *sum);
-
-/* Writers: each returns OK, or EIO (msg says which file and why; the file is left as it was),
- * or EINVAL for bad arguments. */
-int swing_report_write_json(const char *path, const swing_report_run *run, char *msg,
-                            size_t msg_cap);
-int swing_report_write_traj_csv(const char *path, const swing_report_traj_pt *pts, int n,
-                                char *msg, size_t msg_cap);
-int swing_report_write_sil_csv(const char *path, const swing_report_sil_pt *pts, int n,
-                               char *msg, size_t msg_cap);
-int swing_report_write_sweep_json(const char *path, const char *tool_version,
-                                  const swing_task *task, const swing_opt_opts *opts,
-                                  const swing_report_sweep_row *rows, int n, char *msg,
-                                  size_t msg_cap);
-int swing_report_write_sweep_csv(const char *path, const swing_report_sweep_row *rows, int n,
-                                 char *msg, size_t msg_cap);
-
-/* SVG figures. traj: joint angles, velocities (with +-qd_max) and torques (with +-tau_max)
- * against time. baseline: the cubic polynomial's J(t_f) (report Fig. 3.3) with its minimum and
- * the optimised (t_f, J*) marked. arm: stop-motion of the arm in the x-y plane (report Fig. B.2
- * style), x1 = l1 cos th1, y1 = l1 sin th1, x2 = x1 + l2 cos(th1 + th2), y2 = y1 + l2 sin(...).
- * sil: desired vs actual angles, tracking error, commanded torque with limits. sweep: J* and
- * solve time against n_ctrl. */
-int swing_report_svg_traj(const char *path, const swing_task *task,
-                          const swing_report_traj_pt *pts, int n, char *msg, size_t msg_cap);
-int swing_report_svg_baseline(const char *path, const swing_task *task,
-                              const swing_opt_result *res, char *msg, size_t msg_cap);
-int swing_report_svg_arm(const char *path, const swing_task *task,
-                         const swing_report_traj_pt *pts, int n, char *msg, size_t msg_cap);
-int swing_report_svg_sil(const char *path, const swing_task *task, const swing_report_sil_pt *pts,
-                         int n, double tf_s, char *msg, size_t msg_cap);
-int swing_report_svg_sweep(const char *path, const swing_task *task,
-                           const swing_report_sweep_row *rows, int n, double baseline_J,
-                           char *msg, size_t msg_cap);
 
 #endif

@@ -13,6 +13,9 @@
 #include "swing_lqr.h"
 #include "swing_opt.h"
 #include "swing_report.h"
+#include "swing_report_csv.h"
+#include "swing_report_json.h"
+#include "swing_report_svg.h"
 #include "swing_status.h"
 #include "swing_task.h"
 
