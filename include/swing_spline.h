@@ -28,6 +28,46 @@ void swing_spline_eval(int n_ctrl, const double *p, double tf_s, double t_s,
 void swing_spline_expand(int n_ctrl, double tf_s, const double bc[4], const double *free_pts,
                          double *p);
 
+/* General boundary conditions (the report's eq. 2.5-2.8 generalised): at each end of a joint's
+ * spline, each of q, qd, qdd is fixed or free. With h = t_f/(m-2), the end functionals of the
+ * three end points (a, b, c) = (p_0, p_1, p_2) at the start, (p_m, p_{m-1}, p_{m-2}) at the end, are
+ *   a + 4b + c = 6 q,   c - a = +-2 h qd (+ start, - end),   a - 2b + c = h^2 qdd,
+ * and every fixed value eliminates one point, outermost first: k fixed values eliminate
+ * a (k >= 1), b (k >= 2), c (k = 3); the remaining points are free decision variables.
+ * An eliminated point is p = e0 + sum_k c_k p_{f_k} + e1 h + e2 h^2 (e2 != 0 only with a
+ * fixed non-zero qdd). Mask SWING_BC_Q | SWING_BC_QD is eq. 2.5-2.8 (swing_spline_expand). */
+#define SWING_BC_Q 1u
+#define SWING_BC_QD 2u
+#define SWING_BC_QDD 4u
+#define SWING_BC_DEFAULT (SWING_BC_Q | SWING_BC_QD)
+
+typedef struct swing_spline_bc {
+    unsigned fixed[2];       /* [0] start, [1] end: SWING_BC_* of the fixed quantities */
+    double val[2][3];        /* q [rad], qd [rad/s], qdd [rad/s^2] per end (fixed ones used) */
+} swing_spline_bc;
+
+typedef struct swing_spline_dep {
+    int n;                   /* number of free points it depends on (0..2); -1: point is free */
+    int f[2];                /* their point indices */
+    double c[2];             /* and coefficients */
+    double e0, e1, e2;       /* constant, h and h^2 terms */
+} swing_spline_dep;
+
+/* A default bc (q, qd fixed at both ends) from {theta0, omega0, thetaf, omegaf}. */
+void swing_spline_bc_from4(const double bc4[4], swing_spline_bc *bc);
+
+/* Free points of a joint: p_lo..p_hi (hi - lo + 1 of them, may be 0). Returns
+ * SWING_STATUS_EINVAL when the two ends' eliminations collide (too few points). */
+int swing_spline_bc_layout(int n_ctrl, const swing_spline_bc *bc, int *lo, int *hi);
+
+/* How each of the n_ctrl points follows from the free ones (dep[j].n = -1 for a free point). */
+void swing_spline_bc_deps(int n_ctrl, const swing_spline_bc *bc, swing_spline_dep *dep);
+
+/* All n_ctrl points from the free ones p_lo..p_hi (free_pts[0] is p_lo). For the default mask
+ * this is swing_spline_expand, bit for bit. */
+void swing_spline_expand_bc(int n_ctrl, double tf_s, const swing_spline_bc *bc,
+                            const double *free_pts, double *p);
+
 /* Derivative of the eliminated points with respect to h (they are affine in h):
  * dp_dh[0..n_ctrl-1], zero for the free points. */
 void swing_spline_expand_dh(int n_ctrl, const double bc[4], double *dp_dh);

@@ -37,6 +37,15 @@ typedef struct swing_task {
     int tick_hz;              /* control tick rate [Hz] */
     double tau_sat_Nm[2];     /* runtime actuator clip (default: tau_max if bounded, else 100) */
     double watchdog_rad;      /* runtime tracking-error bound */
+    /* General boundary conditions (swing_spline.h SWING_BC_*), used when bc_custom != 0: per
+     * joint j and end e (0: t = 0, 1: t = t_f) the fixed quantities; fixed q, qd values come
+     * from q0 / qf, fixed qdd values from bc_qdd [rad/s^2]; q0 / qf also start the free ones.
+     * Free values may be boxed: bc_lo[j][e][k] <= value k (q, qd, qdd) <= bc_hi[j][e][k]
+     * (-inf / +inf: no bound). bc_custom = 0: q and qd fixed at both ends (eq. 2.5-2.8). */
+    int bc_custom;
+    unsigned bc_fixed[2][2];
+    double bc_qdd[2][2];
+    double bc_lo[2][2][3], bc_hi[2][2][3];
     int starts;               /* multi-start count */
     unsigned long seed;       /* multi-start seed */
 } swing_task;

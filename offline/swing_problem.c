@@ -31,19 +31,6 @@ void swing_gauss_legendre(int n, double *u, double *w)
     }
 }
 
-/* Control point idx of a joint depends on exactly one free point: which one, with what factor
- * (swing_spline_expand: p_0 = p_2 - 2 h w0, p_1 = 1.5 th0 - p_2/2 + h w0/2, mirrored at t_f). */
-static int point_dep(int n_ctrl, int idx, double *coef)
-{
-    const int m = n_ctrl - 1;
-    if (idx == 0) { *coef = 1.0; return 0; }
-    if (idx == 1) { *coef = -0.5; return 0; }
-    if (idx == m) { *coef = 1.0; return m - 4; }
-    if (idx == m - 1) { *coef = -0.5; return m - 4; }
-    *coef = 1.0;
-    return idx - 2;
-}
-
 static void grid_default(swing_problem *pb, int per_seg)
 {
     int s, k;
@@ -61,6 +48,74 @@ static void grid_default(swing_problem *pb, int per_seg)
     }
 }
 
+/* x layout, point dependencies and the box rows from pb->bcs (and the boxes already set). */
+static int layout(swing_problem *pb)
+{
+    int j, i;
+    pb->has_h2 = 0;
+    for (j = 0; j < 2; j++) {
+        if (swing_spline_bc_layout(pb->n_ctrl, &pb->bcs[j], &pb->lo[j], &pb->hi[j])
+            != SWING_STATUS_OK)
+            return SWING_STATUS_EINVAL;
+        pb->nfree[j] = pb->hi[j] - pb->lo[j] + 1;
+        swing_spline_bc_deps(pb->n_ctrl, &pb->bcs[j], pb->dep[j]);
+        for (i = 0; i < pb->n_ctrl; i++) {
+            pb->dpdh[j][i] = pb->dep[j][i].n >= 0 ? pb->dep[j][i].e1 : 0.0;
+            pb->d2pdh2[j][i] = pb->dep[j][i].n >= 0 ? 2.0 * pb->dep[j][i].e2 : 0.0;
+            if (pb->d2pdh2[j][i] != 0.0)
+                pb->has_h2 = 1;
+        }
+    }
+    pb->xoff[0] = 0;
+    pb->xoff[1] = pb->nfree[0];
+    pb->itf = pb->nfree[0] + pb->nfree[1];
+    pb->nx = pb->itf + (pb->tf_free ? 1 : 0);
+    return SWING_STATUS_OK;
+}
+
+int swing_problem_set_bc(swing_problem *pb, int j, int e, unsigned fixed, const double val[3],
+                         const double lo[3], const double hi[3])
+{
+    int k, b, n;
+    if (j < 0 || j > 1 || e < 0 || e > 1 || (fixed & ~7u))
+        return SWING_STATUS_EINVAL;
+    pb->bcs[j].fixed[e] = fixed;
+    for (k = 0; k < 3; k++)
+        pb->bcs[j].val[e][k] = val[k];
+    pb->bc[j][2 * e] = val[0];
+    pb->bc[j][2 * e + 1] = val[1];
+    /* drop this end's old boxes, then add the new ones on free values */
+    for (b = 0, n = 0; b < pb->nbox; b++)
+        if (!(pb->box_j[b] == j && pb->box_e[b] == e)) {
+            pb->box_j[n] = pb->box_j[b];
+            pb->box_e[n] = pb->box_e[b];
+            pb->box_k[n] = pb->box_k[b];
+            pb->box_sign[n] = pb->box_sign[b];
+            pb->box_bound[n] = pb->box_bound[b];
+            n++;
+        }
+    pb->nbox = n;
+    for (k = 0; k < 3; k++) {
+        int side;
+        if (fixed & (1u << k))
+            continue;
+        for (side = 0; side < 2; side++) {
+            const double bnd = side ? (hi ? hi[k] : HUGE_VAL) : (lo ? lo[k] : -HUGE_VAL);
+            if (!isfinite(bnd))
+                continue;
+            if (pb->nbox >= SWING_PROBLEM_MAX_BOX)
+                return SWING_STATUS_EINVAL;
+            pb->box_j[pb->nbox] = j;
+            pb->box_e[pb->nbox] = e;
+            pb->box_k[pb->nbox] = k;
+            pb->box_sign[pb->nbox] = side ? 1.0 : -1.0;
+            pb->box_bound[pb->nbox] = bnd;
+            pb->nbox++;
+        }
+    }
+    return layout(pb);
+}
+
 int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
 {
     int j;
@@ -72,9 +127,7 @@ int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
     pb->model = task->model;
     pb->n_ctrl = n_ctrl;
     pb->nseg = n_ctrl - 3;
-    pb->nf = n_ctrl - 4;
     pb->tf_free = 1;
-    pb->nx = 2 * pb->nf + 1;
     for (j = 0; j < 2; j++) {
         pb->bc[j][0] = task->q0[j];
         pb->bc[j][1] = task->q0[2 + j];
@@ -98,33 +151,41 @@ int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
     pb->tau_weight = task->tau_weight;
     pb->vel_mode = task->vel_mode;
     grid_default(pb, task->tau_points > 0 ? task->tau_points : 10);
-    for (j = 0; j < n_ctrl; j++)
-        pb->dep_f[j] = point_dep(n_ctrl, j, &pb->dep_c[j]);
-    for (j = 0; j < 2; j++)
-        swing_spline_expand_dh(n_ctrl, pb->bc[j], pb->dpdh[j]);
-    return SWING_STATUS_OK;
+    for (j = 0; j < 2; j++) {
+        swing_spline_bc_from4(pb->bc[j], &pb->bcs[j]);
+        if (task->bc_custom) {
+            int e;
+            for (e = 0; e < 2; e++) {
+                const double val[3] = {pb->bc[j][2 * e], pb->bc[j][2 * e + 1], task->bc_qdd[j][e]};
+                if (swing_problem_set_bc(pb, j, e, task->bc_fixed[j][e], val, task->bc_lo[j][e],
+                                         task->bc_hi[j][e]) != SWING_STATUS_OK)
+                    return SWING_STATUS_EINVAL;
+            }
+        }
+    }
+    return layout(pb);
 }
 
 void swing_problem_fix_tf(swing_problem *pb, double tf_s)
 {
     pb->tf_free = 0;
     pb->tf_fixed_s = tf_s;
-    pb->nx = 2 * pb->nf;
+    pb->nx = pb->itf;
 }
 
 void swing_problem_free_tf(swing_problem *pb)
 {
     pb->tf_free = 1;
-    pb->nx = 2 * pb->nf + 1;
+    pb->nx = pb->itf + 1;
 }
 
 double swing_problem_expand(const swing_problem *pb, const double *x,
                             double P[2][SWING_SPLINE_MAX_CTRL])
 {
-    const double tf = pb->tf_free ? x[2 * pb->nf] : pb->tf_fixed_s;
+    const double tf = pb->tf_free ? x[pb->itf] : pb->tf_fixed_s;
     int j;
     for (j = 0; j < 2; j++)
-        swing_spline_expand(pb->n_ctrl, tf, pb->bc[j], x + j * pb->nf, P[j]);
+        swing_spline_expand_bc(pb->n_ctrl, tf, &pb->bcs[j], x + pb->xoff[j], P[j]);
     return tf;
 }
 
@@ -133,10 +194,10 @@ void swing_problem_pack(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CT
 {
     int j, f;
     for (j = 0; j < 2; j++)
-        for (f = 0; f < pb->nf; f++)
-            x[j * pb->nf + f] = P[j][f + 2];
+        for (f = 0; f < pb->nfree[j]; f++)
+            x[pb->xoff[j] + f] = P[j][f + pb->lo[j]];
     if (pb->tf_free)
-        x[2 * pb->nf] = tf_s;
+        x[pb->itf] = tf_s;
 }
 
 /* Local sparse derivative bookkeeping for one evaluation point. */
@@ -145,41 +206,62 @@ typedef struct local_map {
     int gi[MAXL];
 } local_map;
 
+/* Local index of free point (joint j, point idx), appended if new; j0 = first local entry of
+ * joint j. For the default bcs the entries come in increasing point order, as before. */
+static int local_index(const swing_problem *pb, local_map *lm, int j0, int j, int idx)
+{
+    const int g = pb->xoff[j] + idx - pb->lo[j];
+    int l;
+    for (l = lm->L - 1; l >= j0; l--)
+        if (lm->gi[l] == g)
+            return l;
+    lm->gi[lm->L] = g;
+    return lm->L++;
+}
+
 /* z = {q1,q2,qd1,qd2,qdd1,qdd2} at (segment s, u) and dz/dx in local coordinates dz[6][MAXL].
- * Local index 0 is t_f (if free); then each joint's distinct free points in order (the
- * dependence of p_{s+a} on free points is non-decreasing in a, see point_dep). */
+ * Local index 0 is t_f (if free); then each joint's distinct free points. A control point is
+ * linear in the free points and e1 h + e2 h^2 in h (swing_spline_dep); hz (may be NULL)
+ * receives d2q/dh2 (sum of basis times 2 e2) per value, for point_eval_d2. */
 static void point_eval(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
                        int s, double u, double z[6], double dz[6][MAXL], local_map *lm)
 {
     const double h = tf / pb->nseg, ih = 1.0 / h, dh_dtf = 1.0 / pb->nseg;
     double b[4], db[4], ddb[4];
-    int j, a;
+    int j, a, k;
     swing_spline_basis(u, b, db, ddb);
     if (dz) {
         lm->L = 0;
         memset(dz, 0, sizeof(double) * 6 * MAXL);
         if (pb->tf_free)
-            lm->gi[lm->L++] = 2 * pb->nf;
+            lm->gi[lm->L++] = pb->itf;
     }
     for (j = 0; j < 2; j++) {
         double q = 0, v = 0, acc = 0, qh = 0, vh = 0, ah = 0;
-        int last = -1, l = -1;
+        const int j0 = dz ? lm->L : 0;
         for (a = 0; a < 4; a++) {
             const double p = P[j][s + a];
             q += b[a] * p;
             v += db[a] * p;
             acc += ddb[a] * p;
             if (dz) {
-                const int f = pb->dep_f[s + a];
-                const double coef = pb->dep_c[s + a], dh = pb->dpdh[j][s + a];
-                if (f != last) {
-                    last = f;
-                    l = lm->L++;
-                    lm->gi[l] = j * pb->nf + f;
+                const swing_spline_dep *d = &pb->dep[j][s + a];
+                double dh = pb->dpdh[j][s + a];
+                if (pb->d2pdh2[j][s + a] != 0.0)
+                    dh += pb->d2pdh2[j][s + a] * h;   /* d/dh (e1 h + e2 h^2) */
+                if (d->n < 0) {
+                    const int l = local_index(pb, lm, j0, j, s + a);
+                    dz[j][l] += b[a];
+                    dz[2 + j][l] += db[a] * ih;
+                    dz[4 + j][l] += ddb[a] * ih * ih;
                 }
-                dz[j][l] += b[a] * coef;
-                dz[2 + j][l] += db[a] * coef * ih;
-                dz[4 + j][l] += ddb[a] * coef * ih * ih;
+                for (k = 0; k < d->n; k++) {
+                    const int l = local_index(pb, lm, j0, j, d->f[k]);
+                    const double coef = d->c[k];
+                    dz[j][l] += b[a] * coef;
+                    dz[2 + j][l] += db[a] * coef * ih;
+                    dz[4 + j][l] += ddb[a] * coef * ih * ih;
+                }
                 qh += b[a] * dh;
                 vh += db[a] * dh;
                 ah += ddb[a] * dh;
@@ -278,9 +360,20 @@ double swing_problem_objective(const swing_problem *pb, const double *x, double 
     return J + Jsoft;
 }
 
+/* Add w d p_idx / dx (joint j) into the row. */
+static void point_jac(const swing_problem *pb, int j, int idx, double w, double *row)
+{
+    const swing_spline_dep *d = &pb->dep[j][idx];
+    int k;
+    if (d->n < 0)
+        row[pb->xoff[j] + idx - pb->lo[j]] += 1.0 * w;
+    for (k = 0; k < d->n; k++)
+        row[pb->xoff[j] + d->f[k] - pb->lo[j]] += d->c[k] * w;
+}
+
 int swing_problem_ncon(const swing_problem *pb)
 {
-    int n = 0;
+    int n = pb->nbox;
     if (pb->tau_mode == SWING_TAU_HARD)
         n += 4 * pb->npts;
     if (pb->vel_mode == SWING_VEL_HULL)
@@ -338,40 +431,53 @@ void swing_problem_constraints(const swing_problem *pb, const double *x, double 
         for (j = 0; j < 2; j++) {
             const double vm = pb->qd_max_rad_s[j], sc = 1.0 / (vm * href);
             double dpdh[SWING_SPLINE_MAX_CTRL];
-            swing_spline_expand_dh(pb->n_ctrl, pb->bc[j], dpdh);
+            for (i = 0; i < pb->n_ctrl; i++) {
+                dpdh[i] = pb->dpdh[j][i];
+                if (pb->d2pdh2[j][i] != 0.0)
+                    dpdh[i] += pb->d2pdh2[j][i] * h;
+            }
             for (i = 0; i + 1 < pb->n_ctrl; i++) {
                 const double d = P[j][i + 1] - P[j][i];
                 c[row] = (d - vm * h) * sc;
                 c[row + 1] = (-d - vm * h) * sc;
                 if (Jc) {
-                    double c1, c0;
-                    int f1 = point_dep(pb->n_ctrl, i + 1, &c1), f0 = point_dep(pb->n_ctrl, i, &c0);
-                    Jc[row * nx + j * pb->nf + f1] += c1 * sc;
-                    Jc[row * nx + j * pb->nf + f0] -= c0 * sc;
-                    Jc[(row + 1) * nx + j * pb->nf + f1] -= c1 * sc;
-                    Jc[(row + 1) * nx + j * pb->nf + f0] += c0 * sc;
+                    point_jac(pb, j, i + 1, sc, Jc + row * nx);
+                    point_jac(pb, j, i, -sc, Jc + row * nx);
+                    point_jac(pb, j, i + 1, -sc, Jc + (row + 1) * nx);
+                    point_jac(pb, j, i, sc, Jc + (row + 1) * nx);
                     if (pb->tf_free) {
                         const double dd = (dpdh[i + 1] - dpdh[i]) / pb->nseg;
-                        Jc[row * nx + 2 * pb->nf] = (dd - vm / pb->nseg) * sc;
-                        Jc[(row + 1) * nx + 2 * pb->nf] = (-dd - vm / pb->nseg) * sc;
+                        Jc[row * nx + pb->itf] = (dd - vm / pb->nseg) * sc;
+                        Jc[(row + 1) * nx + pb->itf] = (-dd - vm / pb->nseg) * sc;
                     }
                 }
                 row += 2;
             }
         }
     }
+    for (k = 0; k < pb->nbox; k++, row++) {
+        /* box on a free end value: sign (value - bound) <= 0 */
+        double z[6], dz[6][MAXL];
+        local_map lm;
+        const int e = pb->box_e[k], iz = 2 * pb->box_k[k] + pb->box_j[k];
+        point_eval(pb, P, tf, e ? pb->nseg - 1 : 0, e ? 1.0 : 0.0, z, Jc ? dz : 0, &lm);
+        c[row] = pb->box_sign[k] * (z[iz] - pb->box_bound[k]);
+        if (Jc)
+            for (l = 0; l < lm.L; l++)
+                Jc[row * nx + lm.gi[l]] = pb->box_sign[k] * dz[iz][l];
+    }
 }
 
 void swing_problem_bounds(const swing_problem *pb, double *lb, double *ub)
 {
     int i;
-    for (i = 0; i < 2 * pb->nf; i++) {
+    for (i = 0; i < pb->itf; i++) {
         lb[i] = -pb->pt_bound_rad;
         ub[i] = pb->pt_bound_rad;
     }
     if (pb->tf_free) {
-        lb[2 * pb->nf] = pb->tf_min_s;
-        ub[2 * pb->nf] = pb->tf_max_s;
+        lb[pb->itf] = pb->tf_min_s;
+        ub[pb->itf] = pb->tf_max_s;
     }
 }
 
@@ -454,8 +560,24 @@ static void point_eval_d2(const swing_problem *pb, double tf, int s, double u, c
             vh += db[a] * pb->dpdh[j][s + a];
             ah += ddb[a] * pb->dpdh[j][s + a];
         }
-        d2tt[2 + j] = 2.0 * (z[2 + j] - vh) * ih * ih * k2;
-        d2tt[4 + j] = (6.0 * z[4 + j] * ih * ih - 4.0 * ah * ih * ih * ih) * k2;
+        if (pb->has_h2) {
+            /* points e1 h + e2 h^2: slopes e1 + 2 e2 h, curvature 2 e2 (d2pdh2) */
+            double qhh = 0.0, vhh = 0.0, ahh = 0.0;
+            for (a = 0; a < 4; a++) {
+                const double c2 = pb->d2pdh2[j][s + a];
+                vh += db[a] * c2 * h;
+                ah += ddb[a] * c2 * h;
+                qhh += b[a] * c2;
+                vhh += db[a] * c2;
+                ahh += ddb[a] * c2;
+            }
+            d2tt[j] = qhh * k2;
+            d2tt[2 + j] = (vhh * ih + 2.0 * (z[2 + j] - vh) * ih * ih) * k2;
+            d2tt[4 + j] = (ahh * ih * ih + 6.0 * z[4 + j] * ih * ih - 4.0 * ah * ih * ih * ih) * k2;
+        } else {
+            d2tt[2 + j] = 2.0 * (z[2 + j] - vh) * ih * ih * k2;
+            d2tt[4 + j] = (6.0 * z[4 + j] * ih * ih - 4.0 * ah * ih * ih * ih) * k2;
+        }
         for (l = 1; l < L; l++) {
             d2tx[2 + j][l] = -dz[2 + j][l] * ih * k1;
             d2tx[4 + j][l] = -2.0 * dz[4 + j][l] * ih * k1;
@@ -485,7 +607,9 @@ static void tau_hess(double S[6][6], const double T[6], double dz[6][MAXL], int 
             Ht[l][m] = v;
         }
     if (tff) {
-        for (a = 2; a < 6; a++) {
+        for (a = 0; a < 6; a++) {
+            if (a < 2 && d2tt[a] == 0.0)
+                continue;   /* q is affine in h unless a fixed qdd is non-zero */
             Ht[0][0] += T[a] * d2tt[a];
             for (l = 1; l < L; l++)
                 Ht[l][0] += T[a] * d2tx[a][l];
@@ -565,9 +689,7 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
     {
         const int tau_rows = pb->tau_mode == SWING_TAU_HARD ? 4 : 0;
         const int vel_rows = pb->vel_mode == SWING_VEL_POINTWISE ? 4 : 0;
-        if (tau_rows + vel_rows == 0)
-            return;
-        for (k = 0; k < pb->npts; k++, row += tau_rows + vel_rows) {
+        for (k = 0; k < pb->npts && tau_rows + vel_rows > 0; k++, row += tau_rows + vel_rows) {
             double z[6], dz[6][MAXL], tau[2], dtau[2][MAXL], Jq[2][2], Jv[2][2], Ja[2][2];
             double S[2][6][6], T[6], d2tt[6], d2tx[6][MAXL], Ht[MAXL][MAXL], Hl[MAXL][MAXL];
             local_map lm;
@@ -610,6 +732,35 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                     }
                 }
             scatter(H, nx, &lm, Hl);
+        }
+        row = pb->npts * (tau_rows + vel_rows);
+        if (pb->vel_mode == SWING_VEL_HULL) {
+            /* hull rows are linear in (x, t_f) unless a point has an h^2 term (fixed qdd) */
+            const double href = pb->tf_fixed_s / pb->nseg, k2 = 1.0 / ((double)pb->nseg * pb->nseg);
+            int j;
+            for (j = 0; j < 2; j++) {
+                const double sc = 1.0 / (pb->qd_max_rad_s[j] * href);
+                for (i = 0; i + 1 < pb->n_ctrl; i++, row += 2)
+                    if (tff && pb->has_h2) {
+                        const double dd = (pb->d2pdh2[j][i + 1] - pb->d2pdh2[j][i]) * k2 * sc;
+                        H[pb->itf * nx + pb->itf] += (lam[row] - lam[row + 1]) * dd;
+                    }
+            }
+        }
+        for (k = 0; k < pb->nbox; k++, row++) {
+            double z[6], dz[6][MAXL], d2tt[6], d2tx[6][MAXL];
+            local_map lm;
+            const int e = pb->box_e[k], iz = 2 * pb->box_k[k] + pb->box_j[k];
+            const double w = lam[row] * pb->box_sign[k];
+            if (!tff || !(lam[row] > thresh))
+                continue;   /* the box rows are linear in the points: curvature only via t_f */
+            point_eval(pb, P, tf, e ? pb->nseg - 1 : 0, e ? 1.0 : 0.0, z, dz, &lm);
+            point_eval_d2(pb, tf, e ? pb->nseg - 1 : 0, e ? 1.0 : 0.0, z, dz, lm.L, d2tt, d2tx);
+            H[pb->itf * nx + pb->itf] += w * d2tt[iz];
+            for (l = 1; l < lm.L; l++) {
+                H[lm.gi[l] * nx + pb->itf] += w * d2tx[iz][l];
+                H[pb->itf * nx + lm.gi[l]] += w * d2tx[iz][l];
+            }
         }
     }
 }

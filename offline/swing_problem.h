@@ -1,6 +1,8 @@
 /* swing_problem.h - the optimisation problem of report section 2.5 in the decision vector
  * x = [free points of joint 1 (p_2..p_{m-2}), free points of joint 2, t_f (if free)]:
- * boundary conditions (eq. 2.5-2.8) are eliminated exactly (swing_spline_expand).
+ * boundary conditions (eq. 2.5-2.8) are eliminated exactly (swing_spline_expand); more
+ * generally q, qd, qdd at each end of each joint are fixed (eliminated) or free (their points
+ * stay in x), optionally boxed (swing_spline_bc, swing_problem_set_bc).
  * Objective: effort J = 1/2 int |tau|^2 dt (eq. 2.1), tau from inverse dynamics along the
  * spline (exact model, q = q_d: computed torque tracks perfectly), Gauss-Legendre quadrature
  * per segment; plus the soft torque penalty of eq. 2.17-2.18 when selected.
@@ -16,14 +18,19 @@
 #define SWING_PROBLEM_MAX_QUAD 24
 #define SWING_PROBLEM_MAX_PTS 4096      /* torque-grid points (segment, u) */
 #define SWING_PROBLEM_MAX_NX (2 * (SWING_SPLINE_MAX_CTRL - 4) + 1)
+#define SWING_PROBLEM_MAX_BOX 24       /* 2 ends x 2 joints x 3 values x 2 sides */
 #define SWING_PROBLEM_DEFAULT_QUAD 10   /* J converged to < 1e-9 relative (tests/test_problem.c) */
 
 typedef struct swing_problem {
     swing_model model;
-    int n_ctrl, nseg, nf, nx;    /* nf = n_ctrl - 4 free points per joint */
-    int tf_free;                 /* 1: x[2 nf] is t_f; 0: t_f fixed at tf_fixed_s */
+    int n_ctrl, nseg, nx;
+    /* decision vector: joint j's free points p_lo[j]..p_hi[j] (nfree[j] of them) at
+     * x[xoff[j]..], then t_f at x[itf] when free. Default bcs: p_2..p_{m-2}, as eq. 2.5-2.8. */
+    int lo[2], hi[2], nfree[2], xoff[2], itf;
+    int tf_free;                 /* 1: x[itf] is t_f; 0: t_f fixed at tf_fixed_s */
     double tf_fixed_s;
-    double bc[2][4];             /* per joint: theta0, omega0, thetaf, omegaf */
+    double bc[2][4];             /* per joint: theta0, omega0, thetaf, omegaf (fixed or guess) */
+    swing_spline_bc bcs[2];      /* per joint: which end quantities are fixed, their values */
     double tf_min_s, tf_max_s;
     double pt_bound_rad;         /* |free point| <= this (keeps search bounded) */
     int nquad;
@@ -37,16 +44,30 @@ typedef struct swing_problem {
     double pt_u[SWING_PROBLEM_MAX_PTS];
     double tau_shrink_Nm;        /* hard bound imposed as tau_max - tau_shrink (>= 0) */
     double tau_shrink_base_Nm;   /* its initial value, 1e-7 tau_max (solver tolerance) */
-    /* derived at init: control point j depends on free point dep_f[j] with factor dep_c[j],
-     * and on h with slope dpdh[joint][j] (swing_spline_expand_dh) */
-    int dep_f[SWING_SPLINE_MAX_CTRL];
-    double dep_c[SWING_SPLINE_MAX_CTRL];
+    /* boxes on free end values: rows sign (value - bound) <= 0, value k (q, qd, qdd) of joint
+     * box_j at end box_e (0: t = 0, 1: t_f); after the grid and hull rows */
+    int nbox;
+    int box_j[SWING_PROBLEM_MAX_BOX], box_e[SWING_PROBLEM_MAX_BOX], box_k[SWING_PROBLEM_MAX_BOX];
+    double box_sign[SWING_PROBLEM_MAX_BOX], box_bound[SWING_PROBLEM_MAX_BOX];
+    /* derived by swing_problem_set_bc: how each control point follows from the free ones
+     * (swing_spline_bc_deps), its slope in h (dpdh = e1) and 2 e2 (d2pdh2) */
+    swing_spline_dep dep[2][SWING_SPLINE_MAX_CTRL];
     double dpdh[2][SWING_SPLINE_MAX_CTRL];
+    double d2pdh2[2][SWING_SPLINE_MAX_CTRL];
+    int has_h2;                  /* some d2pdh2 != 0 (a fixed non-zero qdd) */
 } swing_problem;
 
 /* Set up from a task with its n_ctrl (n_ctrl may be overridden: pass 0 to use the task's).
  * Torque grid: task->tau_points per segment. Returns OK or EINVAL. */
 int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl);
+
+/* Boundary conditions of joint j at end e (0: t = 0, 1: t = t_f): fixed = SWING_BC_* mask,
+ * val = q, qd, qdd (fixed values; the others start free ones: bc[][]); lo/hi (may be NULL)
+ * box the free values (-inf/+inf: none; a box on a fixed value is ignored). Re-lays out x (t_f
+ * stays free or fixed). Returns EINVAL when the ends collide (too few points) or too many boxes.
+ * Smooth ends (issue 13, qdd = 0 at an end): fixed |= SWING_BC_QDD with val[2] = 0. */
+int swing_problem_set_bc(swing_problem *pb, int j, int e, unsigned fixed, const double val[3],
+                         const double lo[3], const double hi[3]);
 
 /* Fix t_f (removes it from x) or free it again. */
 void swing_problem_fix_tf(swing_problem *pb, double tf_s);
@@ -65,7 +86,7 @@ void swing_problem_pack(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CT
 double swing_problem_objective(const swing_problem *pb, const double *x, double *grad, double *H,
                                double *effort_out);
 
-/* Number of inequality rows c(x) <= 0 (torque grid rows, velocity rows). */
+/* Number of inequality rows c(x) <= 0 (torque grid rows, velocity rows, end-value boxes). */
 int swing_problem_ncon(const swing_problem *pb);
 /* c[ncon] and its Jacobian Jc[ncon*nx] (row-major, may be NULL). Rows are scaled by the bound
  * (c = tau/tau_max - 1 etc.), so c is a relative violation. */

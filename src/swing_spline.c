@@ -192,3 +192,128 @@ int swing_spline_refit(int n_old, const double *p_old, int n_new, double tf_s, c
     swing_spline_expand(n_new, tf_s, bc, g, p_new);
     return SWING_STATUS_OK;
 }
+
+/* ---- general boundary conditions (swing_spline.h) -------------------------------------------- */
+
+static int popcount3(unsigned m)
+{
+    return (int)((m & 1u) + ((m >> 1) & 1u) + ((m >> 2) & 1u));
+}
+
+void swing_spline_bc_from4(const double bc4[4], swing_spline_bc *bc)
+{
+    memset(bc, 0, sizeof(*bc));
+    bc->fixed[0] = bc->fixed[1] = SWING_BC_DEFAULT;
+    bc->val[0][0] = bc4[0];
+    bc->val[0][1] = bc4[1];
+    bc->val[1][0] = bc4[2];
+    bc->val[1][1] = bc4[3];
+}
+
+int swing_spline_bc_layout(int n_ctrl, const swing_spline_bc *bc, int *lo, int *hi)
+{
+    const int m = n_ctrl - 1;
+    *lo = popcount3(bc->fixed[0] & 7u);
+    *hi = m - popcount3(bc->fixed[1] & 7u);
+    /* the start's eliminated points must not reach the end's three, and vice versa */
+    if (n_ctrl < SWING_SPLINE_MIN_CTRL || n_ctrl > SWING_SPLINE_MAX_CTRL || *lo - 1 >= m - 2
+        || *hi + 1 <= 2)
+        return SWING_STATUS_EINVAL;
+    return SWING_STATUS_OK;
+}
+
+/* One end: outer point a, then b, c (indices ia, ib, ic); s = +1 at the start, -1 at the end
+ * (c - a = 2 s h qd). Terms in q, V = s h qd, A = h^2 qdd go to e0, e1 (per h), e2 (per h^2). */
+static void end_deps(unsigned fixed, const double val[3], double s, int ia, int ib, int ic,
+                     swing_spline_dep *dep)
+{
+    const double q = val[0], V = s * val[1], A = val[2];
+    swing_spline_dep *a = dep + ia, *b = dep + ib, *c = dep + ic;
+#define SET0(d, E0, E1, E2) ((d)->n = 0, (d)->e0 = (E0), (d)->e1 = (E1), (d)->e2 = (E2))
+    switch (fixed & 7u) {
+    case SWING_BC_Q | SWING_BC_QD | SWING_BC_QDD:
+        SET0(a, q, -V, A / 3.0);
+        SET0(b, q, 0.0, -A / 6.0);
+        SET0(c, q, V, A / 3.0);
+        break;
+    case SWING_BC_Q | SWING_BC_QD:      /* eq. 2.5/2.6 (2.7/2.8 mirrored), c free */
+        SET0(a, 0.0, -2.0 * V, 0.0);
+        a->n = 1, a->f[0] = ic, a->c[0] = 1.0;
+        SET0(b, 1.5 * q, 0.5 * V, 0.0);
+        b->n = 1, b->f[0] = ic, b->c[0] = -0.5;
+        break;
+    case SWING_BC_Q | SWING_BC_QDD:
+        SET0(a, 2.0 * q, 0.0, 2.0 * A / 3.0);
+        a->n = 1, a->f[0] = ic, a->c[0] = -1.0;
+        SET0(b, q, 0.0, -A / 6.0);
+        break;
+    case SWING_BC_QD | SWING_BC_QDD:
+        SET0(a, 0.0, -2.0 * V, 0.0);
+        a->n = 1, a->f[0] = ic, a->c[0] = 1.0;
+        SET0(b, 0.0, -V, -A / 2.0);
+        b->n = 1, b->f[0] = ic, b->c[0] = 1.0;
+        break;
+    case SWING_BC_Q:
+        SET0(a, 6.0 * q, 0.0, 0.0);
+        a->n = 2, a->f[0] = ib, a->c[0] = -4.0, a->f[1] = ic, a->c[1] = -1.0;
+        break;
+    case SWING_BC_QD:
+        SET0(a, 0.0, -2.0 * V, 0.0);
+        a->n = 1, a->f[0] = ic, a->c[0] = 1.0;
+        break;
+    case SWING_BC_QDD:
+        SET0(a, 0.0, 0.0, A);
+        a->n = 2, a->f[0] = ib, a->c[0] = 2.0, a->f[1] = ic, a->c[1] = -1.0;
+        break;
+    default:
+        break;
+    }
+#undef SET0
+}
+
+void swing_spline_bc_deps(int n_ctrl, const swing_spline_bc *bc, swing_spline_dep *dep)
+{
+    const int m = n_ctrl - 1;
+    int j;
+    for (j = 0; j < n_ctrl; j++) {
+        memset(dep + j, 0, sizeof(*dep));
+        dep[j].n = -1;
+    }
+    end_deps(bc->fixed[0], bc->val[0], 1.0, 0, 1, 2, dep);
+    end_deps(bc->fixed[1], bc->val[1], -1.0, m, m - 1, m - 2, dep);
+}
+
+/* p = e0 + sum c_k p_{f_k} + e1 h + e2 h^2, in this order (for the default mask the same
+ * rounding as swing_spline_expand: the scalings by 2 and 1/2 are exact). */
+static double dep_value(const swing_spline_dep *d, const double *p, double h)
+{
+    double v = d->e0;
+    int k;
+    for (k = 0; k < d->n; k++)
+        v += d->c[k] * p[d->f[k]];
+    v += d->e1 * h;
+    if (d->e2 != 0.0)
+        v += d->e2 * h * h;
+    return v;
+}
+
+void swing_spline_expand_bc(int n_ctrl, double tf_s, const swing_spline_bc *bc,
+                            const double *free_pts, double *p)
+{
+    swing_spline_dep dep[SWING_SPLINE_MAX_CTRL];
+    const double h = tf_s / (n_ctrl - 3);
+    int lo, hi, j;
+    if (bc->fixed[0] == SWING_BC_DEFAULT && bc->fixed[1] == SWING_BC_DEFAULT) {
+        const double bc4[4] = {bc->val[0][0], bc->val[0][1], bc->val[1][0], bc->val[1][1]};
+        swing_spline_expand(n_ctrl, tf_s, bc4, free_pts, p);
+        return;
+    }
+    if (swing_spline_bc_layout(n_ctrl, bc, &lo, &hi) != SWING_STATUS_OK)
+        return;
+    swing_spline_bc_deps(n_ctrl, bc, dep);
+    for (j = lo; j <= hi; j++)
+        p[j] = free_pts[j - lo];
+    for (j = 0; j < n_ctrl; j++)
+        if (dep[j].n >= 0)
+            p[j] = dep_value(dep + j, p, h);
+}

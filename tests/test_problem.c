@@ -31,6 +31,45 @@ static void make_task(swing_task *t, int throw_task)
     t->qd_max_rad_s[0] = t->qd_max_rad_s[1] = 5.0;
 }
 
+
+/* General boundary conditions for the derivative tests: cfg 0 default; 1 smooth ends (qdd = 0
+ * fixed at both ends, issue 13); 2 a stop (start q, qd, qdd fixed, qdd non-zero; end at rest
+ * with a boxed free posture); 3 a free release (end q, qd free, boxed); 4 mixed per joint
+ * (start q only / qdd only, end qd only / nothing). Boxes are set so some rows are active. */
+#define N_BC_CFG 5
+static void set_bc_cfg(swing_problem *pb, int cfg)
+{
+    const double inf = HUGE_VAL;
+    int j;
+    for (j = 0; j < 2; j++) {
+        const double s0[3] = {pb->bc[j][0], pb->bc[j][1], 0.0}, sf[3] = {pb->bc[j][2], pb->bc[j][3], 0.0};
+        const double a0[3] = {pb->bc[j][0], -1.5 + j, 4.0 - 7.0 * j};
+        const double lo[3] = {-0.3, -2.0, -inf}, hi[3] = {0.2, 1.0, inf};
+        switch (cfg) {
+        case 1:
+            CHECK_INT(swing_problem_set_bc(pb, j, 0, 7u, s0, 0, 0), SWING_STATUS_OK);
+            CHECK_INT(swing_problem_set_bc(pb, j, 1, 7u, sf, 0, 0), SWING_STATUS_OK);
+            break;
+        case 2:
+            CHECK_INT(swing_problem_set_bc(pb, j, 0, 7u, a0, 0, 0), SWING_STATUS_OK);
+            CHECK_INT(swing_problem_set_bc(pb, j, 1, SWING_BC_QD | SWING_BC_QDD, sf, lo, hi),
+                      SWING_STATUS_OK);
+            break;
+        case 3:
+            CHECK_INT(swing_problem_set_bc(pb, j, 1, 0u, sf, lo, hi), SWING_STATUS_OK);
+            break;
+        case 4:
+            CHECK_INT(swing_problem_set_bc(pb, j, 0, j ? SWING_BC_QDD : SWING_BC_Q, a0, lo, hi),
+                      SWING_STATUS_OK);
+            CHECK_INT(swing_problem_set_bc(pb, j, 1, j ? 0u : SWING_BC_QD, sf, lo, hi),
+                      SWING_STATUS_OK);
+            break;
+        default:
+            break;
+        }
+    }
+}
+
 static void test_x(const swing_problem *pb, double *x)
 {
     int i;
@@ -65,13 +104,15 @@ static void effort_gradient_should_match_central_differences(void)
     swing_task t;
     swing_problem pb;
     double x[SWING_PROBLEM_MAX_NX], g[SWING_PROBLEM_MAX_NX];
-    int tk, i, fixed;
+    int tk, i, fixed, cfg;
+    for (cfg = 0; cfg < N_BC_CFG; cfg++)
     for (tk = 0; tk < 2; tk++)
         for (fixed = 0; fixed < 2; fixed++) {
             make_task(&t, tk);
             t.tau_mode = SWING_TAU_SOFT;
             t.tau_max_Nm[0] = 1.0; /* so the soft penalty is active somewhere */
             swing_problem_init(&pb, &t, 9);
+            set_bc_cfg(&pb, cfg);
             if (fixed)
                 swing_problem_fix_tf(&pb, 1.7);
             test_x(&pb, x);
@@ -95,11 +136,13 @@ static void constraint_jacobian_should_match_central_differences(void)
     swing_task t;
     swing_problem pb;
     double x[SWING_PROBLEM_MAX_NX];
-    int vm, i, r, n;
+    int vm, i, r, n, cfg;
+    for (cfg = 0; cfg < N_BC_CFG; cfg++)
     for (vm = 1; vm <= 2; vm++) {
         make_task(&t, 1);
         t.vel_mode = (swing_vel_mode)vm;
         swing_problem_init(&pb, &t, 7);
+        set_bc_cfg(&pb, cfg);
         test_x(&pb, x);
         n = swing_problem_ncon(&pb);
         CHECK(n > 0 && n * pb.nx <= 4096 * 20);
@@ -143,14 +186,16 @@ static void lagrangian_hessian_should_match_differences_of_the_gradient(void)
     swing_task t;
     swing_problem pb;
     double x[SWING_PROBLEM_MAX_NX], H[SWING_PROBLEM_MAX_NX * SWING_PROBLEM_MAX_NX];
-    int mode, i, j, r, n;
-    for (mode = 0; mode < 4; mode++) {
+    int mode, i, j, r, n, cfg;
+    for (cfg = 0; cfg < N_BC_CFG; cfg++)
+    for (mode = 0; mode < 6; mode++) {
         make_task(&t, mode & 1);
-        t.vel_mode = SWING_VEL_POINTWISE;
+        t.vel_mode = mode >= 4 ? SWING_VEL_HULL : SWING_VEL_POINTWISE;
         t.tau_max_Nm[0] = 1.0;
-        if (mode >= 2)
+        if (mode == 2 || mode == 3)
             t.tau_mode = SWING_TAU_SOFT;
         swing_problem_init(&pb, &t, 8);
+        set_bc_cfg(&pb, cfg);
         test_x(&pb, x);
         n = swing_problem_ncon(&pb);
         for (r = 0; r < n; r++)
@@ -177,8 +222,85 @@ static void lagrangian_hessian_should_match_differences_of_the_gradient(void)
     }
 }
 
+/* The generalised ends hold: fixed values exactly, and the task path (bc_custom) matches
+ * swing_problem_set_bc; the default mask is swing_spline_expand bit for bit. */
+static void general_boundary_conditions_should_hold_exactly(void)
+{
+    swing_task t;
+    swing_problem pb;
+    double x[SWING_PROBLEM_MAX_NX], P[2][SWING_SPLINE_MAX_CTRL], P4[SWING_SPLINE_MAX_CTRL];
+    unsigned m0, m1;
+    int j, n, e, k, nbad = 0, nok = 0;
+    for (n = 5; n <= 9; n++)
+        for (m0 = 0; m0 < 8; m0++)
+            for (m1 = 0; m1 < 8; m1++) {
+                const double v0[3] = {0.4, -1.1, 2.5}, v1[3] = {-0.7, 3.0, -6.0};
+                double tf, z[2][6];
+                int rc = 0;
+                make_task(&t, 1);
+                swing_problem_init(&pb, &t, n);
+                for (j = 0; j < 2; j++) {
+                    rc |= swing_problem_set_bc(&pb, j, 0, m0, v0, 0, 0);
+                    rc |= swing_problem_set_bc(&pb, j, 1, m1, v1, 0, 0);
+                }
+                if (rc) {   /* only when the two ends' eliminations collide */
+                    CHECK(n <= 6);
+                    nbad++;
+                    continue;
+                }
+                nok++;
+                test_x(&pb, x);
+                tf = swing_problem_expand(&pb, x, P);
+                swing_problem_state(&pb, x, 0.0, z[0], 0);
+                swing_problem_state(&pb, x, tf, z[1], 0);
+                for (e = 0; e < 2; e++)
+                    for (k = 0; k < 3; k++)
+                        if ((e ? m1 : m0) & (1u << k))
+                            for (j = 0; j < 2; j++)
+                                CHECK_NEAR(z[e][2 * k + j], (e ? v1 : v0)[k], 1e-9);
+                CHECK_INT(pb.nx, pb.nfree[0] + pb.nfree[1] + 1);
+            }
+    printf("  %d mask pairs x n laid out, %d refused (ends collide)\n", nok, nbad);
+    /* default: the general expansion is the old one, bit for bit */
+    make_task(&t, 1);
+    swing_problem_init(&pb, &t, 9);
+    test_x(&pb, x);
+    swing_problem_expand(&pb, x, P);
+    for (j = 0; j < 2; j++) {
+        swing_spline_expand(9, x[pb.itf], pb.bc[j], x + j * 5, P4);
+        CHECK(memcmp(P4, P[j], 9 * sizeof(double)) == 0);
+    }
+    /* the task keys reach the problem: bc_custom with smooth ends == set_bc */
+    {
+        swing_problem pb2;
+        double c1[256], c2[256];
+        make_task(&t, 0);
+        t.bc_custom = 1;
+        for (j = 0; j < 2; j++)
+            for (e = 0; e < 2; e++) {
+                t.bc_fixed[j][e] = 7u;
+                for (k = 0; k < 3; k++) {
+                    t.bc_lo[j][e][k] = -HUGE_VAL;
+                    t.bc_hi[j][e][k] = HUGE_VAL;
+                }
+            }
+        CHECK_INT(swing_problem_init(&pb, &t, 8), SWING_STATUS_OK);
+        t.bc_custom = 0;
+        swing_problem_init(&pb2, &t, 8);
+        set_bc_cfg(&pb2, 1);
+        CHECK_INT(pb.nx, pb2.nx);
+        CHECK_INT(pb.nx, 2 * (8 - 6) + 1);
+        test_x(&pb, x);
+        CHECK(swing_problem_ncon(&pb) <= 256);
+        swing_problem_constraints(&pb, x, c1, 0);
+        swing_problem_constraints(&pb2, x, c2, 0);
+        CHECK(memcmp(c1, c2, sizeof(double) * (size_t)swing_problem_ncon(&pb)) == 0);
+    }
+}
+
 int main(void)
 {
+    RUN(general_boundary_conditions_should_hold_exactly);
     RUN(effort_quadrature_should_converge);
     RUN(effort_gradient_should_match_central_differences);
     RUN(constraint_jacobian_should_match_central_differences);
