@@ -24,10 +24,10 @@
 #define QUALITY_TARGET 1.001
 
 enum { LIM_FREE = 0, LIM_TAU = 1, LIM_TAU_HULL = 2, NLIM = 3 };
-enum { BK_BUILTIN = 0, BK_IPOPT = 1, NBK = 2 };
+enum { BK_BUILTIN = 0, BK_IPOPT = 1, BK_LBFGS = 2, NBK = 3 };
 static const char *task_names[2] = {"shoulder", "throw"};
 static const double task_tau_max[2] = {2.0, 3.5};
-static const char *bk_names[NBK] = {"builtin", "ipopt"};
+static const char *bk_names[NBK] = {"builtin", "ipopt", "ipopt-lbfgs"};
 
 /* One backend's figures for one cell. */
 typedef struct bk_fig {
@@ -159,7 +159,7 @@ static void run_pairs(const swing_task *t, int npairs, cell *c)
     swing_sqp_opts so;
     swing_sqp_result r;
     void *w;
-    int k, b, nb = swing_opt_have_ipopt() ? 2 : 1;
+    int k, b, nb = swing_opt_have_ipopt() ? NBK : 1;
     if (npairs > MAX_PAIRS)
         npairs = MAX_PAIRS;
     if (swing_problem_init(&pb_pairs, t, 0) != SWING_STATUS_OK)
@@ -177,13 +177,15 @@ static void run_pairs(const swing_task *t, int npairs, cell *c)
     for (k = 0; k < npairs; k++) {
         swing_opt_start_point(&pb_pairs, t, t->seed, k, x0);
         for (b = 0; b < nb; b++) {
-            const int bb = (k % 2) ? nb - 1 - b : b;
+            const int bb = (b + k) % nb; /* rotate the order: each backend sees the same load */
             double t0;
             memcpy(x, x0, sizeof(x));
             t0 = now_s();
 #ifdef SWING_HAVE_IPOPT
             if (bb == BK_IPOPT)
-                swing_ipopt_solve(&pb_pairs, x, &so, &r);
+                swing_ipopt_solve_hess(&pb_pairs, x, &so, SWING_IPOPT_EXACT, &r);
+            else if (bb == BK_LBFGS)
+                swing_ipopt_solve_hess(&pb_pairs, x, &so, SWING_IPOPT_LBFGS, &r);
             else
 #endif
                 swing_sqp_solve(&pb_pairs, x, &so, &r, w);
@@ -262,7 +264,7 @@ int main(int argc, char **argv)
     static cell cells[2 * NLIM * (N_MAX - N_MIN + 2)];
     bench_opts bo;
     int nc = 0, i, j, b, tk, lim, n, nest_viol = 0, nest_checked = 0;
-    const int nb = swing_opt_have_ipopt() ? 2 : 1;
+    const int nb = swing_opt_have_ipopt() ? NBK : 1;
     double t_begin = now_s(), bJ[2], btf[2];
     memset(&bo, 0, sizeof(bo));
     bo.starts = 96; /* the task default */
@@ -368,7 +370,9 @@ int main(int argc, char **argv)
         "\"J header\" = the delivered trajectory after t_f snapping and any grid refinement "
         "the dense verification needed. J/best = J grid against the best known (issue "
         "reference, any figure of this run, nested smaller splines). Backends: %s.\n\n",
-        bo.starts, bo.threads, SWING_OPT_VERIFY_PER_SEG, nb > 1 ? "builtin, ipopt" : "builtin");
+        bo.starts, bo.threads, SWING_OPT_VERIFY_PER_SEG, nb > 1 ? "builtin, ipopt (exact "
+        "Hessian, sparse Jacobian and Hessian), ipopt-lbfgs (Ipopt's limited-memory Hessian, "
+        "single starts only)" : "builtin");
     out("| task | limits | n | backend | J grid | J/best | J header | t_f [s] | t_f bound "
         "| tau margin [N m] | qd margin [rad/s] | 1 start [ms] | multi-start [s] "
         "| conv / within 1%% | reference |\n");
@@ -380,7 +384,7 @@ int main(int argc, char **argv)
             char J[32] = "-", Jh[32] = "-", rel[32] = "-", tf[32] = "-", bnd[32] = "-", tm[32] = "-";
             char qm[32] = "-", one[48] = "-", ms[32] = "-", cw[32] = "-", ref[80] = "";
             if (f->have_pairs) {
-                if (b == BK_IPOPT && c->bk[0].pair_median_s > 0.0)
+                if (b != BK_BUILTIN && c->bk[0].pair_median_s > 0.0)
                     snprintf(one, sizeof(one), "%.2f (%.0fx)", 1e3 * f->pair_median_s,
                              f->pair_median_s / c->bk[0].pair_median_s);
                 else
@@ -466,12 +470,17 @@ int main(int argc, char **argv)
                     "(target <= 0.5 s): %s\n", c->bk[0].starts, c->bk[0].ms_time_s,
                     c->bk[0].ms_time_s <= 0.5 ? "met" : "NOT met");
             if (nb > 1) {
-                out("- builtin vs Ipopt on the same %d starts: median %.2f ms vs %.2f ms = %.1fx, "
-                    "total %.3f s vs %.3f s = %.1fx (target >= 5x): %s\n", bo.target_pairs,
+                out("- builtin vs Ipopt (exact Hessian) on the same %d starts: median %.2f ms vs %.2f ms = %.1fx, "
+                    "total %.3f s vs %.3f s = %.1fx (target >= 20x, exact-Hessian Ipopt): %s\n", bo.target_pairs,
                     1e3 * c->bk[0].pair_median_s, 1e3 * c->bk[1].pair_median_s,
                     c->bk[1].pair_median_s / c->bk[0].pair_median_s, c->bk[0].pair_total_s,
                     c->bk[1].pair_total_s, c->bk[1].pair_total_s / c->bk[0].pair_total_s,
-                    c->bk[1].pair_median_s >= 5.0 * c->bk[0].pair_median_s ? "met" : "NOT met");
+                    c->bk[1].pair_median_s >= 20.0 * c->bk[0].pair_median_s ? "met" : "NOT met");
+                out("- builtin vs Ipopt with L-BFGS (the previous backend) on the same %d starts: "
+                    "median %.2f ms vs %.2f ms = %.1fx, total %.1fx\n", bo.target_pairs,
+                    1e3 * c->bk[0].pair_median_s, 1e3 * c->bk[2].pair_median_s,
+                    c->bk[2].pair_median_s / c->bk[0].pair_median_s,
+                    c->bk[2].pair_total_s / c->bk[0].pair_total_s);
                 if (c->bk[1].have_ms == 1)
                     out("- default multi-start, same cell: Ipopt %.3f s = %.1fx the builtin\n",
                         c->bk[1].ms_time_s, c->bk[1].ms_time_s / c->bk[0].ms_time_s);

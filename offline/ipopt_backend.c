@@ -1,6 +1,10 @@
 /* ipopt_backend.c - the optional Ipopt backend (swing_ipopt.h): the problem of swing_problem.h
- * handed to Ipopt's C interface with its exact gradient and dense exact constraint Jacobian, a
- * limited-memory (L-BFGS) Hessian, and the result mapped onto the built-in solver's contract. */
+ * handed to Ipopt's C interface with its exact gradient, the exact constraint Jacobian and the
+ * exact Lagrangian Hessian (swing_problem_hessian) in sparse triplet form, or a limited-memory
+ * (L-BFGS) Hessian on request, and the result mapped onto the built-in solver's contract.
+ * Sparsity: the union of the nonzeros at the start and at two perturbed points (a structural
+ * nonzero of these smooth rows is never exactly zero at all three), so the patterns follow
+ * whatever rows swing_problem builds without a second copy of its layout here. */
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -29,6 +33,10 @@ typedef struct ipopt_ctx {
     double *Jc;        /* [nc * nx] row-major */
     int c_ok, jc_ok;
     int iters, f_evals;
+    int nj, nh;        /* sparse Jacobian / lower-triangle Hessian entries */
+    int *jr, *jc;      /* [nj] row, column of each Jacobian entry */
+    int *hr, *hc;      /* [nh] row >= column of each Hessian entry */
+    double *H, *H0, *lam1; /* [nx * nx] dense Hessians, [nc] scaled multipliers */
 } ipopt_ctx;
 
 static void unlock_for_eval(void)
@@ -102,38 +110,117 @@ static Bool cb_eval_g(Index n, Number *x, Bool new_x, Index m, Number *g, UserDa
     return ok ? TRUE : FALSE;
 }
 
-/* Dense pattern: element k = i * nx + j is row i, column j (C indexing). */
+/* Sparse pattern: entry k is (jr[k], jc[k]) of the row-major dense Jc. */
 static Bool cb_eval_jac_g(Index n, Number *x, Bool new_x, Index m, Index nele, Index *iRow,
                           Index *jCol, Number *values, UserDataPtr ud)
 {
     ipopt_ctx *cx = (ipopt_ctx *)ud;
-    int ok, i, j;
+    int ok, k;
     (void)new_x;
+    (void)m;
     if (!values) {
-        for (i = 0; i < m; i++)
-            for (j = 0; j < n; j++) {
-                iRow[i * n + j] = i;
-                jCol[i * n + j] = j;
-            }
+        for (k = 0; k < nele; k++) {
+            iRow[k] = cx->jr[k];
+            jCol[k] = cx->jc[k];
+        }
         return TRUE;
     }
     if (nele == 0)
         return TRUE;
     unlock_for_eval();
     ok = ctx_constraints(cx, x, 1);
-    memcpy(values, cx->Jc, sizeof(double) * (size_t)nele);
+    for (k = 0; k < nele; k++)
+        values[k] = cx->Jc[cx->jr[k] * n + cx->jc[k]];
     relock_after_eval();
     return ok ? TRUE : FALSE;
 }
 
-/* Never called with hessian_approximation = limited-memory. */
+/* obj_factor grad^2 f + sum lambda_i grad^2 c_i, lower triangle on the sparse pattern.
+ * swing_problem_hessian gives grad^2 f + sum lam_i grad^2 c_i: with obj_factor > 0 it is called
+ * with lambda / obj_factor and scaled; with obj_factor = 0 (Ipopt's restoration phase) the
+ * objective part is subtracted. Rows with a zero multiplier are skipped (they add nothing). */
 static Bool cb_eval_h(Index n, Number *x, Bool new_x, Number obj_factor, Index m, Number *lambda,
                       Bool new_lambda, Index nele, Index *iRow, Index *jCol, Number *values,
                       UserDataPtr ud)
 {
-    (void)n; (void)x; (void)new_x; (void)obj_factor; (void)m; (void)lambda;
-    (void)new_lambda; (void)nele; (void)iRow; (void)jCol; (void)values; (void)ud;
-    return FALSE;
+    ipopt_ctx *cx = (ipopt_ctx *)ud;
+    int k, i, ok = 1;
+    (void)new_x;
+    (void)new_lambda;
+    if (!values) {
+        for (k = 0; k < nele; k++) {
+            iRow[k] = cx->hr[k];
+            jCol[k] = cx->hc[k];
+        }
+        return TRUE;
+    }
+    unlock_for_eval();
+    if (obj_factor > 0.0) {
+        for (i = 0; i < m; i++)
+            cx->lam1[i] = lambda[i] / obj_factor;
+        swing_problem_hessian(cx->pb, x, m ? cx->lam1 : 0, 0.0, cx->H);
+        for (k = 0; k < nele; k++)
+            values[k] = obj_factor * cx->H[cx->hr[k] * n + cx->hc[k]];
+    } else {
+        swing_problem_hessian(cx->pb, x, m ? lambda : 0, 0.0, cx->H);
+        swing_problem_hessian(cx->pb, x, 0, 0.0, cx->H0);
+        for (k = 0; k < nele; k++)
+            values[k] = cx->H[cx->hr[k] * n + cx->hc[k]] - cx->H0[cx->hr[k] * n + cx->hc[k]];
+    }
+    ok = all_finite(nele, values);
+    relock_after_eval();
+    return ok ? TRUE : FALSE;
+}
+
+/* The sparse patterns: union of the nonzeros of Jc and of the full Lagrangian Hessian (all
+ * multipliers 1) at x0 and at two points moved by deterministic pseudo-random steps inside the
+ * box. Fills cx->nj, jr, jc, nh, hr, hc; mask is nc * nx + nx * nx bytes of scratch. */
+static void find_patterns(ipopt_ctx *cx, const double *x0, const double *xl, const double *xu,
+                          double *xt, unsigned char *mask)
+{
+    const int nx = cx->nx, nc = cx->nc;
+    unsigned long long s = 0x9E3779B97F4A7C15ull;
+    int t, i, j;
+    memset(mask, 0, (size_t)nc * (size_t)nx + (size_t)nx * (size_t)nx);
+    for (i = 0; i < nc; i++)
+        cx->lam1[i] = 1.0;
+    for (t = 0; t < 3; t++) {
+        for (j = 0; j < nx; j++) {
+            double v = x0[j];
+            if (t > 0) {
+                s = s * 6364136223846793005ull + 1442695040888963407ull;
+                v += (0.05 + 0.1 * (double)(s >> 11) * (1.0 / 9007199254740992.0))
+                     * (t == 1 ? 1.0 : -1.0) * (fabs(v) + 0.3);
+            }
+            xt[j] = v < xl[j] ? xl[j] : (v > xu[j] ? xu[j] : v);
+        }
+        cx->c_ok = 0;
+        if (nc) {
+            ctx_constraints(cx, xt, 1);
+            for (i = 0; i < nc * nx; i++)
+                if (cx->Jc[i] != 0.0 || !isfinite(cx->Jc[i]))
+                    mask[i] = 1;
+        }
+        swing_problem_hessian(cx->pb, xt, nc ? cx->lam1 : 0, -1.0, cx->H);
+        for (i = 0; i < nx; i++)
+            for (j = 0; j <= i; j++)
+                if (cx->H[i * nx + j] != 0.0 || !isfinite(cx->H[i * nx + j]))
+                    mask[nc * nx + i * nx + j] = 1;
+    }
+    cx->c_ok = 0;
+    cx->nj = cx->nh = 0;
+    for (i = 0; i < nc; i++)
+        for (j = 0; j < nx; j++)
+            if (mask[i * nx + j]) {
+                cx->jr[cx->nj] = i;
+                cx->jc[cx->nj++] = j;
+            }
+    for (i = 0; i < nx; i++)
+        for (j = 0; j <= i; j++)
+            if (mask[nc * nx + i * nx + j]) {
+                cx->hr[cx->nh] = i;
+                cx->hc[cx->nh++] = j;
+            }
 }
 
 static Bool cb_intermediate(Index alg_mod, Index iter_count, Number obj_value, Number inf_pr,
@@ -162,12 +249,16 @@ static int map_status(int app_status)
     }
 }
 
-/* Buffers: x_L, x_U, zL, zU, grad [nx each]; g_L, g_U, g, lam [nc each]; the cache. */
-static double *alloc_buffers(int nx, int nc, double **p)
+/* Buffers: x_L, x_U, zL, zU, grad [nx each]; g_L, g_U, g, lam [nc each]; the cache; the
+ * Hessians and the pattern arrays. */
+static double *alloc_buffers(int nx, int nc, double **p, ipopt_ctx *cx, unsigned char **mask)
 {
-    const size_t nd = (size_t)nx * 6 + (size_t)nc * 5 + (size_t)nc * (size_t)nx + 1;
-    double *base = (double *)malloc(nd * sizeof(double)), *q = base;
-    int k;
+    const size_t nd = (size_t)nx * 7 + (size_t)nc * 6 + (size_t)nc * (size_t)nx
+                      + 2 * (size_t)nx * (size_t)nx + 1;
+    const size_t ni = 2 * (size_t)nc * (size_t)nx + (size_t)nx * (size_t)(nx + 1) + 1;
+    const size_t nm = (size_t)nc * (size_t)nx + (size_t)nx * (size_t)nx + 1;
+    double *base = (double *)malloc(nd * sizeof(double) + ni * sizeof(int) + nm), *q = base;
+    int k, *ip;
     if (!base)
         return 0;
     for (k = 0; k < 5; k++, q += nx)
@@ -176,30 +267,47 @@ static double *alloc_buffers(int nx, int nc, double **p)
         p[k] = q;               /* g_L, g_U, g, lam */
     p[9] = q; q += nx;          /* xc */
     p[10] = q; q += nc;         /* c */
-    p[11] = q;                  /* Jc */
+    p[11] = q; q += (size_t)nc * (size_t)nx; /* Jc */
+    p[12] = q; q += nx;         /* pattern probe point */
+    cx->H = q; q += (size_t)nx * (size_t)nx;
+    cx->H0 = q; q += (size_t)nx * (size_t)nx;
+    cx->lam1 = q; q += nc + 1;
+    ip = (int *)(void *)q;
+    cx->jr = ip; ip += (size_t)nc * (size_t)nx;
+    cx->jc = ip; ip += (size_t)nc * (size_t)nx;
+    cx->hr = ip; ip += (size_t)nx * (size_t)(nx + 1) / 2;
+    cx->hc = ip; ip += (size_t)nx * (size_t)(nx + 1) / 2;
+    *mask = (unsigned char *)(void *)(ip + 1);
     return base;
 }
 
 int swing_ipopt_solve(const swing_problem *pb, double *x, const swing_sqp_opts *opts,
                       swing_sqp_result *res)
 {
+    return swing_ipopt_solve_hess(pb, x, opts, SWING_IPOPT_EXACT, res);
+}
+
+int swing_ipopt_solve_hess(const swing_problem *pb, double *x, const swing_sqp_opts *opts,
+                           int hess, swing_sqp_result *res)
+{
     const int nx = pb->nx, nc = swing_problem_ncon(pb);
-    double *buf, *p[12], *x_L, *x_U, *zL, *zU, *grad, *g_L, *g_U, *lam, obj = 0.0, kkt = 0.0;
+    double *buf, *p[13], *x_L, *x_U, *zL, *zU, *grad, *g_L, *g_U, *lam, obj = 0.0, kkt = 0.0;
     double tol = opts->tol > 0.0 ? opts->tol : 1e-8;
     double vtol = opts->viol_tol > 0.0 ? opts->viol_tol : 1e-8;
     ipopt_ctx cx;
     IpoptProblem nlp;
     int i, j, app, status;
+    unsigned char *mask;
 
     memset(res, 0, sizeof(*res));
-    buf = alloc_buffers(nx, nc, p);
+    memset(&cx, 0, sizeof(cx));
+    buf = alloc_buffers(nx, nc, p, &cx, &mask);
     if (!buf) {
         res->status = SWING_SQP_NUMERIC;
         return res->status;
     }
     x_L = p[0]; x_U = p[1]; zL = p[2]; zU = p[3]; grad = p[4];
     g_L = p[5]; g_U = p[6]; lam = p[8];
-    memset(&cx, 0, sizeof(cx));
     cx.pb = pb;
     cx.nx = nx;
     cx.nc = nc;
@@ -215,9 +323,10 @@ int swing_ipopt_solve(const swing_problem *pb, double *x, const swing_sqp_opts *
         g_U[i] = 0.0;
         lam[i] = 0.0;
     }
+    find_patterns(&cx, x, x_L, x_U, p[12], mask);
 
     pthread_mutex_lock(&ipopt_lock);
-    nlp = CreateIpoptProblem(nx, x_L, x_U, nc, g_L, g_U, nc * nx, 0, 0, &cb_eval_f, &cb_eval_g,
+    nlp = CreateIpoptProblem(nx, x_L, x_U, nc, g_L, g_U, cx.nj, cx.nh, 0, &cb_eval_f, &cb_eval_g,
                              &cb_eval_grad_f, &cb_eval_jac_g, &cb_eval_h);
     if (!nlp) {
         pthread_mutex_unlock(&ipopt_lock);
@@ -227,7 +336,8 @@ int swing_ipopt_solve(const swing_problem *pb, double *x, const swing_sqp_opts *
     }
     AddIpoptStrOption(nlp, "sb", "yes");
     AddIpoptIntOption(nlp, "print_level", 0);
-    AddIpoptStrOption(nlp, "hessian_approximation", "limited-memory");
+    if (hess == SWING_IPOPT_LBFGS)
+        AddIpoptStrOption(nlp, "hessian_approximation", "limited-memory");
     AddIpoptStrOption(nlp, "mu_strategy", "adaptive");
     AddIpoptIntOption(nlp, "max_iter", opts->max_iter > 0 ? opts->max_iter : 200);
     /* Ipopt's tol is on its scaled optimality error (the built-in solver's step / KKT test);

@@ -1,6 +1,7 @@
 /* swing_ipopt.h - the optional Ipopt backend (Debian coinor-libipopt-dev): the same problem
- * (swing_problem.h), the same exact first derivatives, a limited-memory Hessian. Built only
- * when pkg-config finds ipopt (Makefile defines SWING_HAVE_IPOPT). */
+ * (swing_problem.h), the same exact first derivatives and the exact Lagrangian Hessian, in
+ * sparse form (or a limited-memory Hessian on request). Built only when pkg-config finds ipopt
+ * (Makefile defines SWING_HAVE_IPOPT). */
 #ifndef SWING_IPOPT_H
 #define SWING_IPOPT_H
 
@@ -11,5 +12,12 @@
  * infeasibility), no workspace. */
 int swing_ipopt_solve(const swing_problem *pb, double *x, const swing_sqp_opts *opts,
                       swing_sqp_result *res);
+
+enum { SWING_IPOPT_EXACT = 0, SWING_IPOPT_LBFGS = 1 };
+
+/* The same with a choice of Hessian: SWING_IPOPT_EXACT (what swing_ipopt_solve uses) or
+ * SWING_IPOPT_LBFGS (Ipopt's limited-memory quasi-Newton). */
+int swing_ipopt_solve_hess(const swing_problem *pb, double *x, const swing_sqp_opts *opts,
+                           int hess, swing_sqp_result *res);
 
 #endif

@@ -599,6 +599,8 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     res->iters = last.iters;
     res->tf_free_s = x[pb->nx - 1];
     res->J_free = last.effort;
+    res->nx_free = pb->nx;
+    memcpy(res->x_free, x, sizeof(double) * (size_t)pb->nx);
     res->tf_at_bound = 0;
     if (res->tf_free_s <= task->tf_min_s * (1.0 + 1e-6))
         res->tf_at_bound = -1;

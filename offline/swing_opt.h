@@ -63,6 +63,8 @@ typedef struct swing_opt_result {
     double baseline_J, baseline_tf_s;  /* best cubic polynomial (report Fig. 3.3) */
     double time_s;               /* wall time of the whole solve */
     char solver_name[16];
+    int nx_free;                 /* the best free-t_f point (J_free) as a decision vector of */
+    double x_free[SWING_PROBLEM_MAX_NX]; /* swing_problem_init(task), before snapping */
 } swing_opt_result;
 
 void swing_opt_defaults(const swing_task *task, swing_opt_opts *opts);

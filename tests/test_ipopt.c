@@ -191,6 +191,45 @@ static void ipopt_should_report_iteration_limit_and_infeasible(void)
     CHECK(r.viol > o.viol_tol);
 }
 
+/* The exact Hessian (the default) and Ipopt's L-BFGS: from the built-in optimum moved by
+ * 0.05 rad / 2 % t_f both return to it, and the exact one in no more iterations. */
+static void exact_and_lbfgs_hessians_should_agree(void)
+{
+    swing_task task;
+    swing_sqp_opts o;
+    swing_sqp_result rb, re, rl;
+    swing_problem *pb = &pb_shared;
+    double x0[SWING_PROBLEM_MAX_NX], xe[SWING_PROBLEM_MAX_NX], xl[SWING_PROBLEM_MAX_NX];
+    void *w;
+    int c, k, j;
+    swing_sqp_defaults(&o);
+    for (c = 0; c < 3; c++) {
+        make_task(&task, (case_id)c);
+        swing_problem_init(pb, &task, 0);
+        w = malloc(swing_sqp_memsize(pb));
+        if (!w)
+            return;
+        for (k = 0; k < NSTARTS; k++) {
+            swing_opt_start_point(pb, &task, task.seed, k, x0);
+            if (swing_sqp_solve(pb, x0, &o, &rb, w) == SWING_SQP_CONVERGED)
+                break;
+        }
+        free(w);
+        CHECK_INT(rb.status, SWING_SQP_CONVERGED);
+        for (j = 0; j < pb->nx; j++)
+            x0[j] = j == pb->nx - 1 ? 1.02 * x0[j] : x0[j] + (j % 2 ? 0.05 : -0.05);
+        memcpy(xe, x0, sizeof(xe));
+        memcpy(xl, x0, sizeof(xl));
+        CHECK_INT(swing_ipopt_solve_hess(pb, xe, &o, SWING_IPOPT_EXACT, &re), SWING_SQP_CONVERGED);
+        CHECK_INT(swing_ipopt_solve_hess(pb, xl, &o, SWING_IPOPT_LBFGS, &rl), SWING_SQP_CONVERGED);
+        CHECK_NEAR(re.effort, rb.effort, J_REL_TOL * rb.effort);
+        CHECK_NEAR(rl.effort, rb.effort, J_REL_TOL * rb.effort);
+        CHECK(re.iters <= rl.iters);
+        printf("  %-24s J %.9f: exact Hessian %d iterations, L-BFGS %d\n", case_name[c],
+               re.effort, re.iters, rl.iters);
+    }
+}
+
 /* ---- concurrent calls: the result of a start does not depend on another thread's solve ---- */
 
 typedef struct job {
@@ -245,6 +284,7 @@ int main(void)
     RUN(backends_should_agree_from_the_same_starts);
     RUN(each_backend_should_keep_the_others_optimum);
     RUN(ipopt_should_report_iteration_limit_and_infeasible);
+    RUN(exact_and_lbfgs_hessians_should_agree);
     RUN(ipopt_should_give_the_same_results_from_concurrent_threads);
     return TEST_SUMMARY();
 }
