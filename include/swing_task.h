@@ -19,6 +19,15 @@ typedef enum swing_vel_mode {
     SWING_VEL_POINTWISE = 2  /* |qd_i(t)| <= qd_max_i on the torque grid */
 } swing_vel_mode;
 
+typedef enum swing_objective {
+    SWING_OBJ_EFFORT = 0,    /* J = 1/2 int |tau|^2 dt (eq. 2.1) */
+    SWING_OBJ_TIME = 1,      /* t_f, under the hard bounds (the path is free too) */
+    SWING_OBJ_EFFORT_TIME = 2 /* J + time_weight t_f */
+} swing_objective;
+
+#define SWING_SMOOTH_START 1 /* smooth_ends: qdd = 0 at t = 0 */
+#define SWING_SMOOTH_END 2   /* qdd = 0 at t = t_f */
+
 typedef struct swing_task {
     char name[64];            /* file stem, e.g. "shoulder" */
     swing_model model;
@@ -48,6 +57,10 @@ typedef struct swing_task {
     double bc_lo[2][2][3], bc_hi[2][2][3];
     int starts;               /* multi-start count */
     unsigned long seed;       /* multi-start seed */
+    double taud_max_Nm_s[2];  /* torque-rate bound |dtau_i/dt| (0 0 = none) */
+    int objective;            /* swing_objective */
+    double time_weight;       /* w of J + w t_f [N^2 m^2 s per s] */
+    int smooth_ends;          /* SWING_SMOOTH_START | SWING_SMOOTH_END */
 } swing_task;
 
 /* Where a parse error happened, for a message the user can act on. */

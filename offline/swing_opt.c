@@ -369,8 +369,9 @@ static int multistart(const swing_problem *pb, const swing_task *task, const swi
         if (nt < 4096)
             ts[nt++] = r->t_s;
         if (rec_ok(r)) {
-            if (nJ < 4096)
-                Js[nJ++] = r->r.effort;
+            if (nJ < 4096) /* the statistics are of the objective (effort unless t_f counts) */
+                Js[nJ++] = swing_problem_objective_kind(pb) == SWING_OBJ_EFFORT ? r->r.effort
+                                                                                : r->r.f;
             if (best < 0 || r->r.f < m->rec[best].r.f)
                 best = k;
         }
@@ -597,7 +598,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     }
     res->status = last.status;
     res->iters = last.iters;
-    res->tf_free_s = x[pb->nx - 1];
+    res->tf_free_s = pb->tf_free ? x[pb->nx - 1] : pb->tf_fixed_s; /* tf = value: fixed */
     res->J_free = last.effort;
     res->nx_free = pb->nx;
     memcpy(res->x_free, x, sizeof(double) * (size_t)pb->nx);
@@ -611,11 +612,15 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
         /* a segment is a whole number of ticks: the runtime's spline clock is then exact */
         const double per = (double)pb->nseg / task->tick_hz;
         double N = floor(res->tf_free_s / per + 0.5), P[2][SWING_SPLINE_MAX_CTRL];
+        if (swing_problem_objective_kind(pb) == SWING_OBJ_TIME)
+            N = ceil(res->tf_free_s / per - 1e-9); /* minimum time: never below the optimum */
         if (N * per > task->tf_max_s)
             N = floor(task->tf_max_s / per);
         if (N * per < task->tf_min_s)
             N = ceil(task->tf_min_s / per);
-        if (N < 1.0 || N * per > task->tf_max_s || N > 4294967295.0)
+        if (!pb->tf_free) /* tf = value: the nearest whole tick per segment */
+            N = floor(res->tf_free_s / per + 0.5);
+        if (N < 1.0 || (pb->tf_free && N * per > task->tf_max_s) || N > 4294967295.0)
             return SWING_STATUS_EINVAL;
         res->ticks_per_seg = (uint32_t)N;
         swing_problem_expand(pb, x, P);
@@ -626,18 +631,23 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     }
     /* gridded limits: verify at every tick and densely; refine the grid where violated */
     res->refine_rounds = 0;
-    if (pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_POINTWISE)
+    if (pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_POINTWISE || pb->taud_on)
         for (round = 0; round < 8; round++) {
-            int tau_bad, vel_bad;
+            int tau_bad, vel_bad, taud_bad, added;
             swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
             tau_bad = pb->tau_mode == SWING_TAU_HARD && res->verify.tau_margin_Nm < 0.0;
             vel_bad = pb->vel_mode == SWING_VEL_POINTWISE && res->verify.qd_margin_rad_s < 0.0;
-            if ((!tau_bad && !vel_bad) || res->status != SWING_SQP_CONVERGED)
+            taud_bad = pb->taud_on && res->verify.taud_margin_Nm_s < 0.0;
+            if ((!tau_bad && !vel_bad && !taud_bad) || res->status != SWING_SQP_CONVERGED)
                 break;
-            if ((round >= 4 || refine_grid(pb, x, task->tick_hz) == 0) && tau_bad) {
+            added = round < 4 ? refine_grid(pb, x, task->tick_hz) : 0;
+            if (added == 0 && tau_bad) {
                 /* the grid alone did not do it: tighten the bound by what is still missing */
                 pb->tau_shrink_Nm += 1.5 * -res->verify.tau_margin_Nm;
             }
+            if (taud_bad && (round >= 4 || swing_problem_refine_taud(pb, x, task->tick_hz,
+                                                                     SWING_OPT_VERIFY_PER_SEG) == 0))
+                pb->taud_shrink_Nm_s += 1.5 * -res->verify.taud_margin_Nm_s;
             run_solver(pb, x, o, &last, m->sqpw[0]);
             res->status = last.status;
             res->refine_rounds++;
@@ -648,6 +658,8 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
     res->grid_points = pb->npts;
     res->tau_shrink_Nm = pb->tau_shrink_Nm - pb->tau_shrink_base_Nm; /* what refinement added */
+    res->taud_shrink_Nm_s = pb->taud_on ? pb->taud_shrink_Nm_s - 1e-7 * fmin(pb->taud_max_Nm_s[0],
+                                                                       pb->taud_max_Nm_s[1]) : 0.0;
     copy_out(pb, x, res);
     return SWING_STATUS_OK;
 }

@@ -59,6 +59,7 @@ typedef struct swing_opt_result {
     swing_verify verify;         /* limits at every tick and SWING_OPT_VERIFY_PER_SEG per seg */
     int refine_rounds, grid_points;
     double tau_shrink_Nm;        /* tightening beyond the 1e-7 tau_max solver margin (0 if none) */
+    double taud_shrink_Nm_s;     /* the same for the torque-rate bound */
     swing_opt_stats stats;
     double baseline_J, baseline_tf_s;  /* best cubic polynomial (report Fig. 3.3) */
     double time_s;               /* wall time of the whole solve */

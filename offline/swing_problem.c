@@ -7,6 +7,15 @@
 
 #define MAXL 9   /* a point depends on <= 4 free points per joint plus t_f */
 
+/* torque rate (issue 13), defined at the end of this file */
+static void taud_grid_default(swing_problem *pb, int per_seg);
+static void taud_rows(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                      double *c, double *Jc, int row0);
+static void taud_hess(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                      const double *lam, double thresh, double *H, int row0);
+static void verify_taud(const swing_problem *pb, const double *x, int tick_hz, int per_seg,
+                        swing_verify *v);
+
 void swing_gauss_legendre(int n, double *u, double *w)
 {
     const double pi = 3.14159265358979323846;
@@ -163,7 +172,22 @@ int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
             }
         }
     }
-    return layout(pb);
+    if (layout(pb) != SWING_STATUS_OK)
+        return SWING_STATUS_EINVAL;
+    pb->taud_on = task->taud_max_Nm_s[0] > 0.0 && task->taud_max_Nm_s[1] > 0.0;
+    if (pb->taud_on) {
+        pb->taud_max_Nm_s[0] = task->taud_max_Nm_s[0];
+        pb->taud_max_Nm_s[1] = task->taud_max_Nm_s[1];
+        taud_grid_default(pb, task->tau_points > 0 ? task->tau_points : 10);
+        /* a hair inside, as the torque bound: the verified margin stays >= 0 */
+        pb->taud_shrink_Nm_s = 1e-7 * (pb->taud_max_Nm_s[0] < pb->taud_max_Nm_s[1]
+                                       ? pb->taud_max_Nm_s[0] : pb->taud_max_Nm_s[1]);
+    }
+    pb->objective = task->objective;
+    pb->time_weight = task->time_weight;
+    if (task->tf_min_s == task->tf_max_s) /* tf = value: a fixed duration */
+        swing_problem_fix_tf(pb, task->tf_min_s);
+    return SWING_STATUS_OK;
 }
 
 void swing_problem_fix_tf(swing_problem *pb, double tf_s)
@@ -357,7 +381,22 @@ double swing_problem_objective(const swing_problem *pb, const double *x, double 
         }
     if (effort_out)
         *effort_out = J;
-    return J + Jsoft;
+    switch (swing_problem_objective_kind(pb)) {
+    case SWING_OBJ_TIME: /* f = t_f: the effort above is only reported */
+        if (grad) {
+            memset(grad, 0, sizeof(double) * (size_t)nx);
+            grad[pb->itf] = 1.0;
+        }
+        if (H)
+            memset(H, 0, sizeof(double) * (size_t)(nx * nx));
+        return tf;
+    case SWING_OBJ_EFFORT_TIME:
+        if (grad)
+            grad[pb->itf] += pb->time_weight;
+        return J + Jsoft + pb->time_weight * tf;
+    default:
+        return J + Jsoft;
+    }
 }
 
 /* Add w d p_idx / dx (joint j) into the row. */
@@ -380,6 +419,8 @@ int swing_problem_ncon(const swing_problem *pb)
         n += 4 * (pb->n_ctrl - 1);
     else if (pb->vel_mode == SWING_VEL_POINTWISE)
         n += 4 * pb->npts;
+    if (pb->taud_on)
+        n += 4 * pb->nrpts;
     return n;
 }
 
@@ -466,6 +507,8 @@ void swing_problem_constraints(const swing_problem *pb, const double *x, double 
             for (l = 0; l < lm.L; l++)
                 Jc[row * nx + lm.gi[l]] = pb->box_sign[k] * dz[iz][l];
     }
+    if (pb->taud_on)
+        taud_rows(pb, P, tf, c, Jc, row);
 }
 
 void swing_problem_bounds(const swing_problem *pb, double *lb, double *ub)
@@ -537,6 +580,7 @@ void swing_problem_verify(const swing_problem *pb, const double *x, int tick_hz,
             verify_point(pb, P, tf, s, u, v);
         }
     }
+    verify_taud(pb, x, tick_hz, per_seg, v);
 }
 
 /* Second derivatives of z with respect to t_f (d2tt[6]) and to (t_f, free point l) (d2tx[6][l],
@@ -637,7 +681,7 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
     tf = swing_problem_expand(pb, x, P);
     h = tf / pb->nseg;
     memset(H, 0, sizeof(double) * (size_t)(nx * nx));
-    for (s = 0; s < pb->nseg; s++)
+    for (s = 0; s < pb->nseg && swing_problem_objective_kind(pb) != SWING_OBJ_TIME; s++)
         for (k = 0; k < pb->nquad; k++) {
             double z[6], dz[6][MAXL], tau[2], dtau[2][MAXL], Jq[2][2], Jv[2][2], Ja[2][2];
             double S[2][6][6], T[2][6], d2tt[6], d2tx[6][MAXL], Ht[MAXL][MAXL], Hl[MAXL][MAXL];
@@ -686,6 +730,8 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
         }
     if (!lam)
         return;
+    if (pb->taud_on)
+        taud_hess(pb, P, tf, lam, thresh, H, swing_problem_ncon(pb) - 4 * pb->nrpts);
     {
         const int tau_rows = pb->tau_mode == SWING_TAU_HARD ? 4 : 0;
         const int vel_rows = pb->vel_mode == SWING_VEL_POINTWISE ? 4 : 0;
@@ -763,4 +809,369 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
             }
         }
     }
+}
+
+/* ---- torque rate (issue 13) ------------------------------------------------------------------
+ * dtau/dt along the spline, with exact first and second derivatives in the local coordinates of
+ * point_eval, by second-order forward differentiation ("jets": value, gradient, Hessian over the
+ * L <= MAXL local variables). The inputs are w = (q, qd, qdd, jerk) per joint; their first
+ * derivatives come from point_eval (plus the jerk's), their second derivatives are non-zero only
+ * through h = t_f / nseg (point_eval_d2). Differentiating eq. A.6 in time:
+ *   dtau1/dt = (al + 2 be c2) j1 + (de + be c2) j2 - be s2 q2' (2 a1 + a2)
+ *              - be c2 q2' (2 q1' q2' + q2'^2) - 2 be s2 (a1 q2' + q1' a2 + q2' a2) + b1 a1
+ *              - g1 s1 q1' - g2 s12 (q1' + q2')
+ *   dtau2/dt = (de + be c2) j1 + de j2 - be s2 q2' a1 + be c2 q2' q1'^2 + 2 be s2 q1' a1 + b2 a2
+ *              - g2 s12 (q1' + q2')
+ * (tests/test_problem.c checks it against differences of swing_model_inverse in time). */
+
+typedef struct jet {
+    double v, g[MAXL], H[MAXL][MAXL];
+} jet;
+
+typedef struct jet_ctx {
+    int L, order;            /* order 1: value and gradient only */
+} jet_ctx;
+
+static void jet_const(const jet_ctx *c, double v, jet *r)
+{
+    int l, m;
+    r->v = v;
+    for (l = 0; l < c->L; l++) {
+        r->g[l] = 0.0;
+        if (c->order > 1)
+            for (m = 0; m < c->L; m++)
+                r->H[l][m] = 0.0;
+    }
+}
+
+/* r = a x + b y (r may alias x or y) */
+static void jet_lin(const jet_ctx *c, double a, const jet *x, double b, const jet *y, jet *r)
+{
+    int l, m;
+    r->v = a * x->v + b * y->v;
+    for (l = 0; l < c->L; l++) {
+        r->g[l] = a * x->g[l] + b * y->g[l];
+        if (c->order > 1)
+            for (m = 0; m < c->L; m++)
+                r->H[l][m] = a * x->H[l][m] + b * y->H[l][m];
+    }
+}
+
+/* r = x y (r must not alias) */
+static void jet_mul(const jet_ctx *c, const jet *x, const jet *y, jet *r)
+{
+    int l, m;
+    r->v = x->v * y->v;
+    for (l = 0; l < c->L; l++) {
+        r->g[l] = x->g[l] * y->v + x->v * y->g[l];
+        if (c->order > 1)
+            for (m = 0; m < c->L; m++)
+                r->H[l][m] = x->H[l][m] * y->v + x->v * y->H[l][m] + x->g[l] * y->g[m]
+                             + x->g[m] * y->g[l];
+    }
+}
+
+/* r = f(x) with f(x.v) = f0, f' = f1, f'' = f2 */
+static void jet_fun(const jet_ctx *c, const jet *x, double f0, double f1, double f2, jet *r)
+{
+    int l, m;
+    r->v = f0;
+    for (l = 0; l < c->L; l++) {
+        r->g[l] = f1 * x->g[l];
+        if (c->order > 1)
+            for (m = 0; m < c->L; m++)
+                r->H[l][m] = f1 * x->H[l][m] + f2 * x->g[l] * x->g[m];
+    }
+}
+
+/* acc += k x y */
+static void jet_addmul(const jet_ctx *c, double k, const jet *x, const jet *y, jet *acc)
+{
+    jet t;
+    jet_mul(c, x, y, &t);
+    jet_lin(c, 1.0, acc, k, &t, acc);
+}
+
+/* Jerk of both joints at (s, u) and its local derivatives, in point_eval's local numbering lm;
+ * d2tt / d2tx (tf free): second derivatives through h as point_eval_d2. A point is
+ * p = p0(x) + e1 h + e2 h^2 (dpdh = e1, d2pdh2 = 2 e2; e2 only for a fixed qdd). */
+static void point_jerk(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                       int s, local_map *lm, double jk[2], double djk[2][MAXL],
+                       double d2tt[2], double d2tx[2][MAXL])
+{
+    static const double d3[4] = {-1.0, 3.0, -3.0, 1.0}; /* d3 b_a / du3 (eq. 1.20) */
+    const double h = tf / pb->nseg, ih = 1.0 / h, k1 = 1.0 / pb->nseg;
+    const double ih3 = ih * ih * ih;
+    int j, a, l, k;
+    for (j = 0; j < 2; j++) {
+        double S = 0.0, S1 = 0.0, S2 = 0.0;
+        for (l = 0; l < MAXL; l++)
+            djk[j][l] = d2tx[j][l] = 0.0;
+        for (a = 0; a < 4; a++) {
+            const swing_spline_dep *d = &pb->dep[j][s + a];
+            S += d3[a] * P[j][s + a];
+            S1 += d3[a] * pb->dpdh[j][s + a];
+            S2 += d3[a] * 0.5 * pb->d2pdh2[j][s + a];
+            if (d->n < 0)
+                djk[j][local_index(pb, lm, 0, j, s + a)] += d3[a] * ih3;
+            for (k = 0; k < d->n; k++)
+                djk[j][local_index(pb, lm, 0, j, d->f[k])] += d3[a] * d->c[k] * ih3;
+        }
+        jk[j] = S * ih3;
+        d2tt[j] = 0.0;
+        if (pb->tf_free) {
+            /* jerk = S0/h^3 + S1/h^2 + S2/h with S0 linear in x:
+             * d/dh = -3 jerk/h + S1/h^3 + 2 S2/h^2, d2/dh2 = 12 jerk/h^2 - 6 S1/h^4 - 10 S2/h^3,
+             * d2/dh dx = -3 (djerk/dx)/h */
+            djk[j][0] = (-3.0 * jk[j] * ih + S1 * ih3 + 2.0 * S2 * ih * ih) * k1;
+            d2tt[j] = (12.0 * jk[j] * ih * ih - 6.0 * S1 * ih3 * ih - 10.0 * S2 * ih3) * k1 * k1;
+            for (l = 1; l < lm->L; l++)
+                d2tx[j][l] = -3.0 * djk[j][l] * ih * k1;
+        }
+    }
+}
+
+/* dtau/dt at (s, u) as jets (order 1 or 2) in the local coordinates of lm (filled here). */
+static void taud_jets(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                      int s, double u, int order, jet out[2], local_map *lm)
+{
+    swing_model_consts mc;
+    double z[6], dz[6][MAXL], jk[2], djk[2][MAXL], jtt[2], jtx[2][MAXL];
+    double d2tt[6], d2tx[6][MAXL];
+    static const double zero6[6] = {0, 0, 0, 0, 0, 0};
+    jet w[8], c2, s2, s1, s12, q12, v12, t, t2, A, B;
+    jet_ctx c;
+    int a, l;
+    point_eval(pb, P, tf, s, u, z, dz, lm);
+    point_jerk(pb, P, tf, s, lm, jk, djk, jtt, jtx);
+    c.L = lm->L;
+    c.order = order;
+    if (order > 1 && pb->tf_free)
+        point_eval_d2(pb, tf, s, u, z, dz, lm->L, d2tt, d2tx);
+    else {
+        memcpy(d2tt, zero6, sizeof(d2tt));
+        memset(d2tx, 0, sizeof(d2tx));
+    }
+    for (a = 0; a < 8; a++) {
+        const double *g = a < 6 ? dz[a] : djk[a - 6];
+        jet_const(&c, a < 6 ? z[a] : jk[a - 6], &w[a]);
+        for (l = 0; l < c.L; l++)
+            w[a].g[l] = g[l];
+        if (order > 1 && pb->tf_free) {
+            const double tt = a < 6 ? d2tt[a] : jtt[a - 6];
+            const double *tx = a < 6 ? d2tx[a] : jtx[a - 6];
+            w[a].H[0][0] = tt;
+            for (l = 1; l < c.L; l++)
+                w[a].H[l][0] = w[a].H[0][l] = tx[l];
+        }
+    }
+    swing_model_consts_get(&pb->model, &mc);
+    /* w: 0 q1, 1 q2, 2 v1, 3 v2, 4 a1, 5 a2, 6 j1, 7 j2 */
+    jet_fun(&c, &w[1], cos(w[1].v), -sin(w[1].v), -cos(w[1].v), &c2);
+    jet_fun(&c, &w[1], sin(w[1].v), cos(w[1].v), -sin(w[1].v), &s2);
+    jet_fun(&c, &w[0], sin(w[0].v), cos(w[0].v), -sin(w[0].v), &s1);
+    jet_lin(&c, 1.0, &w[0], 1.0, &w[1], &q12);
+    jet_fun(&c, &q12, sin(q12.v), cos(q12.v), -sin(q12.v), &s12);
+    jet_lin(&c, 1.0, &w[2], 1.0, &w[3], &v12);
+    /* joint 1 */
+    jet_lin(&c, mc.alpha, &w[6], mc.delta, &w[7], &A);      /* al j1 + de j2 */
+    jet_lin(&c, 2.0, &w[6], 1.0, &w[7], &t);                /* 2 j1 + j2 */
+    jet_addmul(&c, mc.beta, &c2, &t, &A);                   /* + be c2 (2 j1 + j2) */
+    jet_lin(&c, 2.0, &w[4], 1.0, &w[5], &t);                /* 2 a1 + a2 */
+    jet_mul(&c, &w[3], &t, &t2);                            /* q2' (2 a1 + a2) */
+    jet_addmul(&c, -mc.beta, &s2, &t2, &A);
+    jet_lin(&c, 2.0, &w[2], 1.0, &w[3], &t);                /* 2 q1' + q2' */
+    jet_mul(&c, &w[3], &t, &t2);                            /* 2 q1' q2' + q2'^2 */
+    jet_mul(&c, &w[3], &t2, &t);                            /* q2' (...) */
+    jet_addmul(&c, -mc.beta, &c2, &t, &A);
+    jet_mul(&c, &w[4], &w[3], &t);                          /* a1 q2' */
+    jet_addmul(&c, 1.0, &w[2], &w[5], &t);                  /* + q1' a2 */
+    jet_addmul(&c, 1.0, &w[3], &w[5], &t);                  /* + q2' a2 */
+    jet_addmul(&c, -2.0 * mc.beta, &s2, &t, &A);
+    jet_lin(&c, 1.0, &A, pb->model.b_Nms[0], &w[4], &A);
+    jet_addmul(&c, -mc.g1, &s1, &w[2], &A);
+    jet_addmul(&c, -mc.g2, &s12, &v12, &A);
+    /* joint 2 */
+    jet_lin(&c, mc.delta, &w[6], mc.delta, &w[7], &B);      /* de j1 + de j2 */
+    jet_addmul(&c, mc.beta, &c2, &w[6], &B);                /* + be c2 j1 */
+    jet_mul(&c, &w[3], &w[4], &t);                          /* q2' a1 */
+    jet_addmul(&c, -mc.beta, &s2, &t, &B);
+    jet_mul(&c, &w[2], &w[2], &t);                          /* q1'^2 */
+    jet_mul(&c, &w[3], &t, &t2);                            /* q2' q1'^2 */
+    jet_addmul(&c, mc.beta, &c2, &t2, &B);
+    jet_mul(&c, &w[2], &w[4], &t);                          /* q1' a1 */
+    jet_addmul(&c, 2.0 * mc.beta, &s2, &t, &B);
+    jet_lin(&c, 1.0, &B, pb->model.b_Nms[1], &w[5], &B);
+    jet_addmul(&c, -mc.g2, &s12, &v12, &B);
+    out[0] = A;
+    out[1] = B;
+}
+
+void swing_problem_taud(const swing_problem *pb, const double *x, int s, double u,
+                        double taud_Nm_s[2])
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf;
+    jet r[2];
+    local_map lm;
+    tf = swing_problem_expand(pb, x, P);
+    taud_jets(pb, P, tf, s, u, 1, r, &lm);
+    taud_Nm_s[0] = r[0].v;
+    taud_Nm_s[1] = r[1].v;
+}
+
+/* Rate rows: for each rate-grid point, +-taud_i / tm - 1 <= 0 (4 rows), from row0. */
+static void taud_rows(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                      double *c, double *Jc, int row0)
+{
+    const int nx = pb->nx;
+    int k, i, l, row = row0;
+    for (k = 0; k < pb->nrpts; k++) {
+        jet r[2];
+        local_map lm;
+        taud_jets(pb, P, tf, pb->rpt_seg[k], pb->rpt_u[k], 1, r, &lm);
+        for (i = 0; i < 2; i++) {
+            const double tm = pb->taud_max_Nm_s[i] - pb->taud_shrink_Nm_s;
+            c[row] = r[i].v / tm - 1.0;
+            c[row + 1] = -r[i].v / tm - 1.0;
+            if (Jc)
+                for (l = 0; l < lm.L; l++) {
+                    Jc[row * nx + lm.gi[l]] = r[i].g[l] / tm;
+                    Jc[(row + 1) * nx + lm.gi[l]] = -r[i].g[l] / tm;
+                }
+            row += 2;
+        }
+    }
+}
+
+static void taud_hess(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                      const double *lam, double thresh, double *H, int row0)
+{
+    int k, i, l, m, row = row0;
+    for (k = 0; k < pb->nrpts; k++, row += 4) {
+        jet r[2];
+        local_map lm;
+        double wsum[2];
+        if (!(lam[row] > thresh || lam[row + 1] > thresh || lam[row + 2] > thresh
+              || lam[row + 3] > thresh))
+            continue;
+        taud_jets(pb, P, tf, pb->rpt_seg[k], pb->rpt_u[k], 2, r, &lm);
+        for (i = 0; i < 2; i++) {
+            const double tm = pb->taud_max_Nm_s[i] - pb->taud_shrink_Nm_s;
+            wsum[i] = (lam[row + 2 * i] - lam[row + 2 * i + 1]) / tm;
+        }
+        for (i = 0; i < 2; i++)
+            if (wsum[i] != 0.0)
+                for (l = 0; l < lm.L; l++)
+                    for (m = 0; m < lm.L; m++)
+                        H[lm.gi[l] * pb->nx + lm.gi[m]] += wsum[i] * r[i].H[l][m];
+    }
+}
+
+static void taud_grid_default(swing_problem *pb, int per_seg)
+{
+    int s, k;
+    pb->nrpts = 0;
+    for (s = 0; s < pb->nseg; s++)
+        for (k = 0; k <= per_seg && pb->nrpts < SWING_PROBLEM_MAX_PTS; k++) {
+            pb->rpt_seg[pb->nrpts] = s;
+            pb->rpt_u[pb->nrpts] = (double)k / per_seg; /* u = 0 and u = 1: both knot sides */
+            pb->nrpts++;
+        }
+}
+
+/* Rate at (s, u) and, at a knot reached from the right (u = 0, s > 0), its left limit too. */
+static void verify_taud_point(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL],
+                              double tf, int s, double u, swing_verify *v)
+{
+    int side, i;
+    for (side = 0; side < 2; side++) {
+        jet r[2];
+        local_map lm;
+        const int ss = side ? s - 1 : s;
+        const double uu = side ? 1.0 : u;
+        if (side && !(u == 0.0 && s > 0))
+            break;
+        taud_jets(pb, P, tf, ss, uu, 1, r, &lm);
+        for (i = 0; i < 2; i++) {
+            const double a = fabs(r[i].v);
+            if (a > v->taud_peak_Nm_s[i])
+                v->taud_peak_Nm_s[i] = a;
+            if (pb->taud_on && pb->taud_max_Nm_s[i] - a < v->taud_margin_Nm_s) {
+                v->taud_margin_Nm_s = pb->taud_max_Nm_s[i] - a;
+                v->taud_worst_seg = ss;
+                v->taud_worst_u = uu;
+            }
+        }
+    }
+}
+
+static void verify_taud(const swing_problem *pb, const double *x, int tick_hz, int per_seg,
+                        swing_verify *v)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf;
+    int s, k;
+    tf = swing_problem_expand(pb, x, P);
+    v->taud_margin_Nm_s = HUGE_VAL;
+    v->taud_peak_Nm_s[0] = v->taud_peak_Nm_s[1] = 0.0;
+    for (s = 0; s < pb->nseg; s++)
+        for (k = 0; k <= per_seg; k++)
+            verify_taud_point(pb, P, tf, s, (double)k / per_seg, v);
+    if (tick_hz > 0) {
+        const long nt = (long)floor(tf * tick_hz + 1e-9);
+        long t;
+        for (t = 0; t <= nt; t++) {
+            double u;
+            swing_spline_locate(pb->n_ctrl, tf, (double)t / tick_hz, &s, &u);
+            verify_taud_point(pb, P, tf, s, u, v);
+        }
+    }
+}
+
+int swing_problem_refine_taud(swing_problem *pb, const double *x, int tick_hz, int per_seg)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf, wv[SWING_SPLINE_MAX_CTRL], wu[SWING_SPLINE_MAX_CTRL];
+    int s, k, i, added = 0;
+    long t, nt;
+    if (!pb->taud_on)
+        return 0;
+    tf = swing_problem_expand(pb, x, P);
+    for (s = 0; s < pb->nseg; s++) {
+        wv[s] = 1e-12;
+        wu[s] = -1.0;
+    }
+    nt = tick_hz > 0 ? (long)floor(tf * tick_hz + 1e-9) : -1;
+    for (k = 0; k <= pb->nseg * (per_seg + 1) + (int)(nt + 1); k++) {
+        double u;
+        jet r[2];
+        local_map lm;
+        if (k < pb->nseg * (per_seg + 1)) {
+            s = k / (per_seg + 1);
+            u = (double)(k % (per_seg + 1)) / per_seg;
+        } else {
+            t = k - pb->nseg * (per_seg + 1);
+            swing_spline_locate(pb->n_ctrl, tf, (double)t / tick_hz, &s, &u);
+        }
+        taud_jets(pb, P, tf, s, u, 1, r, &lm);
+        for (i = 0; i < 2; i++) {
+            const double vi = fabs(r[i].v) - (pb->taud_max_Nm_s[i] - pb->taud_shrink_Nm_s);
+            if (vi > wv[s]) {
+                wv[s] = vi;
+                wu[s] = u;
+            }
+        }
+    }
+    for (s = 0; s < pb->nseg; s++)
+        if (wu[s] >= 0.0 && pb->nrpts < SWING_PROBLEM_MAX_PTS) {
+            pb->rpt_seg[pb->nrpts] = s;
+            pb->rpt_u[pb->nrpts++] = wu[s];
+            added++;
+        }
+    return added;
+}
+
+int swing_problem_objective_kind(const swing_problem *pb)
+{
+    if (!pb->tf_free || pb->tau_mode == SWING_TAU_SOFT)
+        return SWING_OBJ_EFFORT;
+    return pb->objective;
 }

@@ -55,6 +55,18 @@ typedef struct swing_problem {
     double dpdh[2][SWING_SPLINE_MAX_CTRL];
     double d2pdh2[2][SWING_SPLINE_MAX_CTRL];
     int has_h2;                  /* some d2pdh2 != 0 (a fixed non-zero qdd) */
+    /* torque rate (issue 13): |dtau_i/dt| <= taud_max_i at the rate grid, both one-sided values
+     * at every knot (the spline's jerk is piecewise constant); rows after all others */
+    int taud_on;
+    double taud_max_Nm_s[2];
+    double taud_shrink_Nm_s;     /* bound imposed as taud_max - taud_shrink (>= 0) */
+    int nrpts;                   /* rate grid: point k at segment rpt_seg[k], u = rpt_u[k] */
+    int rpt_seg[SWING_PROBLEM_MAX_PTS];
+    double rpt_u[SWING_PROBLEM_MAX_PTS];
+    int objective;               /* swing_objective; the time term applies while t_f is free
+                                    and the torque mode is not soft (the soft pre-phase and a
+                                    fixed-t_f solve minimise the effort) */
+    double time_weight;          /* w of J + w t_f */
 } swing_problem;
 
 /* Set up from a task with its n_ctrl (n_ctrl may be overridden: pass 0 to use the task's).
@@ -108,12 +120,26 @@ void swing_problem_state(const swing_problem *pb, const double *x, double t_s, d
  * worst_* receive the worst (segment, u) for torque. Unbounded quantities give +inf. */
 typedef struct swing_verify {
     double tau_margin_Nm, qd_margin_rad_s;
+    double taud_margin_Nm_s;     /* taud_max - |dtau/dt|, both one-sided values at knots */
+    double taud_peak_Nm_s[2];    /* peak |dtau_i/dt| (computed whether bounded or not) */
+    int taud_worst_seg;
+    double taud_worst_u;
     double tau_peak_Nm[2], qd_peak_rad_s[2];
     int worst_seg;
     double worst_u;
 } swing_verify;
 void swing_problem_verify(const swing_problem *pb, const double *x, int tick_hz, int per_seg,
                           swing_verify *v);
+
+/* Torque rate dtau/dt = dtau/dq qd + dtau/dqd qdd + M jerk at (segment s, u) of x, with the
+ * segment's (constant) jerk: at u = 0 / u = 1 it is the right / left limit at the knot. */
+void swing_problem_taud(const swing_problem *pb, const double *x, int s, double u,
+                        double taud_Nm_s[2]);
+/* Add the worst torque-rate violation of each segment (dense grid, every tick) to the rate
+ * grid. Returns the number of points added. */
+int swing_problem_refine_taud(swing_problem *pb, const double *x, int tick_hz, int per_seg);
+/* The active objective: 0 effort, 1 time, 2 effort + time_weight t_f. */
+int swing_problem_objective_kind(const swing_problem *pb);
 
 /* Gauss-Legendre nodes and weights on [0, 1]. */
 void swing_gauss_legendre(int n, double *u, double *w);

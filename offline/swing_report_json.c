@@ -147,6 +147,8 @@ static void jw_task(jw *w, const swing_task *t, const char *path, uint64_t hash,
     jw_num(w, "tf_min_s", t->tf_min_s);
     jw_num(w, "tf_max_s", t->tf_max_s);
     jw_str(w, "tau_mode", tau_mode_str((int)t->tau_mode));
+    if (t->taud_max_Nm_s[0] > 0)
+        jw_nums(w, "taud_max_Nm_s", t->taud_max_Nm_s, 2);
     jw_nums(w, "tau_max_Nm", t->tau_max_Nm, 2);
     jw_str(w, "vel_mode", vel_mode_str((int)t->vel_mode));
     if (t->vel_mode != SWING_VEL_NONE)
@@ -194,6 +196,11 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
     jw_int(&w, "n_ctrl", r->n_ctrl);
     jw_num(&w, "J_N2m2s", r->J);
     jw_num(&w, "objective", r->f);
+    jw_str(&w, "objective_kind", t->objective == SWING_OBJ_TIME ? "time"
+                                 : (t->objective == SWING_OBJ_EFFORT_TIME ? "effort+time"
+                                                                           : "effort"));
+    if (t->objective == SWING_OBJ_EFFORT_TIME)
+        jw_num(&w, "time_weight", t->time_weight);
     jw_num(&w, "tf_s", r->tf_s);
     jw_int(&w, "tick_hz", t->tick_hz);
     jw_int(&w, "ticks_per_seg", (long)r->ticks_per_seg);
@@ -214,6 +221,9 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
     jw_num(&w, "qd_margin_rad_s", r->verify.qd_margin_rad_s);
     jw_nums(&w, "qd_peak_rad_s", r->verify.qd_peak_rad_s, 2);
     jw_num(&w, "tau_shrink_Nm", r->tau_shrink_Nm);
+    jw_num(&w, "taud_margin_Nm_s", r->verify.taud_margin_Nm_s);
+    jw_nums(&w, "taud_peak_Nm_s", r->verify.taud_peak_Nm_s, 2);
+    jw_num(&w, "taud_shrink_Nm_s", r->taud_shrink_Nm_s);
     jw_int(&w, "refine_rounds", r->refine_rounds);
     jw_int(&w, "grid_points", r->grid_points);
     jw_close(&w, '}');

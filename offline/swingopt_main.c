@@ -167,6 +167,8 @@ static int result_ok(const swing_task *task, const swing_opt_result *res)
         ok = 0;
     if (task->vel_mode != SWING_VEL_NONE && res->verify.qd_margin_rad_s < -1e-6)
         ok = 0;
+    if (task->taud_max_Nm_s[0] > 0 && res->verify.taud_margin_Nm_s < -1e-9)
+        ok = 0;
     return ok;
 }
 
@@ -191,12 +193,27 @@ static int solve(const char *task_path, const swing_task *task, const swing_opt_
     return 0;
 }
 
+static const char *objective_str(const swing_task *task)
+{
+    static char buf[160];
+    if (task->objective == SWING_OBJ_TIME)
+        return "time (minimum t_f under the hard bounds; at the snapped t_f, least effort)";
+    if (task->objective == SWING_OBJ_EFFORT_TIME) {
+        snprintf(buf, sizeof(buf), "effort+time, J + %g t_f", task->time_weight);
+        return buf;
+    }
+    if (task->tf_min_s == task->tf_max_s)
+        return "effort at the fixed duration tf";
+    return "effort";
+}
+
 static void print_summary(FILE *o, const swing_task *task, const swing_opt_result *res)
 {
     fprintf(o, "swingopt: task %s, n_ctrl %d, solver %s: %s\n", task->name, res->n_ctrl,
             res->solver_name, swing_sqp_status_str(res->status));
     fprintf(o, "  J* = %.6g N^2 m^2 s at t_f = %.6g s (%u ticks/segment at %d Hz)\n", res->J,
             res->tf_s, res->ticks_per_seg, task->tick_hz);
+    fprintf(o, "  objective: %s\n", objective_str(task));
     fprintf(o, "  free-t_f optimum %.6g s: %s (bounds %g..%g s)\n", res->tf_free_s,
             bound_str(res->tf_at_bound), task->tf_min_s, task->tf_max_s);
     fprintf(o, "  best start: %d iterations, KKT %.2g; solve time %.3f s (median start "
@@ -213,6 +230,16 @@ static void print_summary(FILE *o, const swing_task *task, const swing_opt_resul
                "%.3f), velocity margin %.3g rad/s\n", SWING_OPT_VERIFY_PER_SEG,
             res->verify.tau_margin_Nm, res->verify.tau_peak_Nm[0], res->verify.tau_peak_Nm[1],
             res->verify.qd_margin_rad_s);
+    fprintf(o, "  torque rate (both sides of every knot, every tick + %d points/segment): peaks "
+               "%.4g, %.4g N m/s", SWING_OPT_VERIFY_PER_SEG, res->verify.taud_peak_Nm_s[0],
+            res->verify.taud_peak_Nm_s[1]);
+    if (task->taud_max_Nm_s[0] > 0)
+        fprintf(o, ", margin %.3g N m/s (bound %g, %g)", res->verify.taud_margin_Nm_s,
+                task->taud_max_Nm_s[0], task->taud_max_Nm_s[1]);
+    fprintf(o, "\n");
+    if (res->taud_shrink_Nm_s > 0)
+        fprintf(o, "  torque-rate bound tightened internally by %.3g N m/s to hold between grid "
+                   "points\n", res->taud_shrink_Nm_s);
     if (res->tau_shrink_Nm > 0)
         fprintf(o, "  torque bound tightened internally by %.3g N m to hold between grid "
                    "points\n", res->tau_shrink_Nm);

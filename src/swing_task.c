@@ -26,10 +26,11 @@ enum key_id {
     KEY_Q0, KEY_QF, KEY_N_CTRL, KEY_TF_GUESS, KEY_TF_MIN, KEY_TF_MAX,
     KEY_TAU_MAX, KEY_TAU_MODE, KEY_TAU_WEIGHT, KEY_TAU_POINTS, KEY_QD_MAX, KEY_QD_MODE,
     KEY_LQR_Q, KEY_LQR_R, KEY_TICK_HZ, KEY_TAU_SAT, KEY_WATCHDOG, KEY_STARTS, KEY_SEED,
+    KEY_TAUD_MAX, KEY_OBJECTIVE, KEY_TIME_WEIGHT, KEY_TF, KEY_SMOOTH_ENDS,
     KEY_COUNT
 };
 
-enum key_kind { KIND_REAL, KIND_INT, KIND_TAU_MODE, KIND_VEL_MODE };
+enum key_kind { KIND_REAL, KIND_INT, KIND_TAU_MODE, KIND_VEL_MODE, KIND_OBJECTIVE, KIND_SMOOTH };
 
 /* Range rule for each number: lo < x (lo_open) or lo <= x, and x <= hi. */
 typedef struct key_def {
@@ -74,6 +75,11 @@ static const key_def key_defs[KEY_COUNT] = {
     {"watchdog", KIND_REAL, 1, 0.0, BIG, 1, "tracking-error bound [rad]"},
     {"starts", KIND_INT, 1, 1.0, 100000.0, 0, "multi-start count"},
     {"seed", KIND_INT, 1, 0.0, 4294967295.0, 0, "multi-start seed"},
+    {"taud_max", KIND_REAL, 2, 0.0, BIG, 1, "joint 1, joint 2 torque-rate bound [N m/s]"},
+    {"objective", KIND_OBJECTIVE, 1, 0.0, 0.0, 0, "effort, time or effort+time"},
+    {"time_weight", KIND_REAL, 1, 0.0, BIG, 1, "weight w of J + w t_f [N^2 m^2 s per s]"},
+    {"tf", KIND_REAL, 1, 0.0, BIG, 1, "fixed duration t_f [s]"},
+    {"smooth_ends", KIND_SMOOTH, 1, 0.0, 0.0, 0, "none, start, end or both"},
 };
 
 /* ---- errors --------------------------------------------------------------------------------- */
@@ -438,6 +444,9 @@ static void apply_numbers(swing_task *t, int id, const double *v)
     case KEY_WATCHDOG: t->watchdog_rad = v[0]; break;
     case KEY_STARTS: t->starts = (int)v[0]; break;
     case KEY_SEED: t->seed = (unsigned long)v[0]; break;
+    case KEY_TAUD_MAX: memcpy(t->taud_max_Nm_s, v, sizeof t->taud_max_Nm_s); break;
+    case KEY_TIME_WEIGHT: t->time_weight = v[0]; break;
+    case KEY_TF: t->tf_guess_s = t->tf_min_s = t->tf_max_s = v[0]; break;
     default: break;
     }
 }
@@ -458,8 +467,29 @@ static int parse_value(parse_state *ps, int line, int id, const char *val, size_
     int n = 0;
     char ex[48];
 
-    if (kd->kind == KIND_TAU_MODE || kd->kind == KIND_VEL_MODE) {
-        if (kd->kind == KIND_TAU_MODE) {
+    if (kd->kind == KIND_TAU_MODE || kd->kind == KIND_VEL_MODE || kd->kind == KIND_OBJECTIVE
+        || kd->kind == KIND_SMOOTH) {
+        if (kd->kind == KIND_OBJECTIVE) {
+            if (is_word(val, vlen, "effort"))
+                ps->t.objective = SWING_OBJ_EFFORT;
+            else if (is_word(val, vlen, "time"))
+                ps->t.objective = SWING_OBJ_TIME;
+            else if (is_word(val, vlen, "effort+time"))
+                ps->t.objective = SWING_OBJ_EFFORT_TIME;
+            else
+                goto bad_word;
+        } else if (kd->kind == KIND_SMOOTH) {
+            if (is_word(val, vlen, "none"))
+                ps->t.smooth_ends = 0;
+            else if (is_word(val, vlen, "start"))
+                ps->t.smooth_ends = SWING_SMOOTH_START;
+            else if (is_word(val, vlen, "end"))
+                ps->t.smooth_ends = SWING_SMOOTH_END;
+            else if (is_word(val, vlen, "both"))
+                ps->t.smooth_ends = SWING_SMOOTH_START | SWING_SMOOTH_END;
+            else
+                goto bad_word;
+        } else if (kd->kind == KIND_TAU_MODE) {
             if (is_word(val, vlen, "hard"))
                 ps->t.tau_mode = SWING_TAU_HARD;
             else if (is_word(val, vlen, "soft"))
@@ -638,6 +668,23 @@ static int finish(parse_state *ps)
                         "missing required key (expected %s = %d number%s: %s)", key_defs[id].name,
                         key_defs[id].count, key_defs[id].count == 1 ? "" : "s", key_defs[id].what);
     }
+    if (ps->line_of[KEY_TF]) {
+        /* tf = value is tf_guess = tf_min = tf_max = value: the three may not be set too */
+        static const int tfk[] = {KEY_TF_GUESS, KEY_TF_MIN, KEY_TF_MAX};
+        for (i = 0; i < 3; i++)
+            if (ps->line_of[tfk[i]])
+                return fail(ps->err, ps->line_of[later(ps, KEY_TF, tfk[i])],
+                            key_defs[later(ps, KEY_TF, tfk[i])].name,
+                            strlen(key_defs[later(ps, KEY_TF, tfk[i])].name),
+                            "tf (a fixed duration) and %s exclude each other: give either tf "
+                            "or tf_guess/tf_min/tf_max", key_defs[tfk[i]].name);
+        if (t->objective == SWING_OBJ_TIME || t->objective == SWING_OBJ_EFFORT_TIME)
+            return fail(ps->err, ps->line_of[later(ps, KEY_TF, KEY_OBJECTIVE)],
+                        key_defs[later(ps, KEY_TF, KEY_OBJECTIVE)].name,
+                        strlen(key_defs[later(ps, KEY_TF, KEY_OBJECTIVE)].name),
+                        "objective = %s minimises t_f, but tf fixes it: drop one of them",
+                        t->objective == SWING_OBJ_TIME ? "time" : "effort+time");
+    }
     if (t->tf_min_s > t->tf_max_s)
         return fail_key(ps, later(ps, KEY_TF_MIN, KEY_TF_MAX),
                         "expected tf_min <= tf_max, got tf_min = %g > tf_max = %g", t->tf_min_s,
@@ -689,6 +736,22 @@ static int finish(parse_state *ps)
     }
     if (!ps->line_of[KEY_TAU_SAT] && ps->line_of[KEY_TAU_MAX])
         memcpy(t->tau_sat_Nm, t->tau_max_Nm, sizeof t->tau_sat_Nm);
+    if (t->smooth_ends != 0) /* issue 13 step 4: parsed, not yet in the optimiser */
+        return fail(ps->err, ps->line_of[KEY_SMOOTH_ENDS], "smooth_ends", 11,
+                    "smooth_ends = start|end|both is not available in this build yet "
+                    "(only none)");
+    if (t->objective == SWING_OBJ_TIME && t->tau_mode != SWING_TAU_HARD
+        && !ps->line_of[KEY_TAUD_MAX] && t->vel_mode == SWING_VEL_NONE)
+        return fail(ps->err, ps->line_of[KEY_OBJECTIVE], "objective", 9,
+                    "objective = time needs a hard bound (tau_max with tau_mode = hard, "
+                    "taud_max or qd_max): without one the minimum time is zero");
+    if (t->objective == SWING_OBJ_EFFORT_TIME && !ps->line_of[KEY_TIME_WEIGHT])
+        return fail(ps->err, ps->line_of[KEY_OBJECTIVE], "objective", 9,
+                    "objective = effort+time needs time_weight = w [N^2 m^2 s per s]");
+    if (ps->line_of[KEY_TIME_WEIGHT] && t->objective != SWING_OBJ_EFFORT_TIME)
+        return fail(ps->err, ps->line_of[KEY_TIME_WEIGHT], "time_weight", 11,
+                    "time_weight applies only to objective = effort+time (objective is %s)",
+                    t->objective == SWING_OBJ_TIME ? "time" : "effort");
     return SWING_STATUS_OK;
 }
 

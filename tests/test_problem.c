@@ -138,11 +138,19 @@ static void constraint_jacobian_should_match_central_differences(void)
     double x[SWING_PROBLEM_MAX_NX];
     int vm, i, r, n, cfg;
     for (cfg = 0; cfg < N_BC_CFG; cfg++)
-    for (vm = 1; vm <= 2; vm++) {
+    for (vm = 1; vm <= 4; vm++) {
         make_task(&t, 1);
-        t.vel_mode = (swing_vel_mode)vm;
+        t.vel_mode = (swing_vel_mode)(vm > 2 ? vm - 2 : vm);
+        if (vm > 2) { /* with the torque-rate rows (both knot sides), damping on */
+            t.taud_max_Nm_s[0] = 20.0;
+            t.taud_max_Nm_s[1] = 15.0;
+            t.model.b_Nms[0] = 0.3;
+            t.model.b_Nms[1] = 0.2;
+        }
         swing_problem_init(&pb, &t, 7);
         set_bc_cfg(&pb, cfg);
+        if (vm == 4)
+            swing_problem_fix_tf(&pb, 1.3);
         test_x(&pb, x);
         n = swing_problem_ncon(&pb);
         CHECK(n > 0 && n * pb.nx <= 4096 * 20);
@@ -188,14 +196,24 @@ static void lagrangian_hessian_should_match_differences_of_the_gradient(void)
     double x[SWING_PROBLEM_MAX_NX], H[SWING_PROBLEM_MAX_NX * SWING_PROBLEM_MAX_NX];
     int mode, i, j, r, n, cfg;
     for (cfg = 0; cfg < N_BC_CFG; cfg++)
-    for (mode = 0; mode < 6; mode++) {
+    for (mode = 0; mode < 9; mode++) {
         make_task(&t, mode & 1);
-        t.vel_mode = mode >= 4 ? SWING_VEL_HULL : SWING_VEL_POINTWISE;
+        t.vel_mode = (mode >= 4 && mode < 6) ? SWING_VEL_HULL : SWING_VEL_POINTWISE;
         t.tau_max_Nm[0] = 1.0;
-        if (mode == 2 || mode == 3)
+        if (mode == 2 || mode == 3 || mode == 7)
             t.tau_mode = SWING_TAU_SOFT;
+        if (mode >= 6) { /* torque-rate rows (third partials through the jets), and the
+                          * effort+time objective */
+            t.taud_max_Nm_s[0] = 20.0;
+            t.taud_max_Nm_s[1] = 15.0;
+            t.model.b_Nms[0] = 0.3;
+            t.objective = SWING_OBJ_EFFORT_TIME;
+            t.time_weight = 0.7;
+        }
         swing_problem_init(&pb, &t, 8);
         set_bc_cfg(&pb, cfg);
+        if (mode == 8)
+            swing_problem_fix_tf(&pb, 1.9);
         test_x(&pb, x);
         n = swing_problem_ncon(&pb);
         for (r = 0; r < n; r++)
@@ -298,8 +316,92 @@ static void general_boundary_conditions_should_hold_exactly(void)
     }
 }
 
+/* dtau/dt against central differences of the inverse dynamics in time, inside segments and
+ * one-sided at the knots (jerk is piecewise constant, so the two sides differ). */
+static void torque_rate_should_match_time_differences_of_tau(void)
+{
+    swing_task t;
+    swing_problem pb;
+    double x[SWING_PROBLEM_MAX_NX];
+    int tk, s, k, i, jumps = 0;
+    for (tk = 0; tk < 2; tk++) {
+        make_task(&t, tk);
+        t.model.b_Nms[0] = 0.4;
+        t.model.b_Nms[1] = 0.1;
+        swing_problem_init(&pb, &t, 9);
+        test_x(&pb, x);
+        for (s = 0; s < pb.nseg; s++)
+            for (k = 0; k <= 4; k++) {
+                const double h = x[pb.nx - 1] / pb.nseg, u = k / 4.0, e = 1e-5;
+                double td[2], z[6], tp[2], tm[2], t0 = (s + u) * h, fd;
+                swing_problem_taud(&pb, x, s, u, td);
+                for (i = 0; i < 2; i++) {
+                    /* one-sided at the knots: a second-order difference from inside segment s */
+                    if (k == 0) {
+                        double t2[2];
+                        swing_problem_state(&pb, x, t0 + e, z, tp);
+                        swing_problem_state(&pb, x, t0 + 2 * e, z, tm);
+                        swing_problem_state(&pb, x, t0 + 1e-12, z, t2);
+                        fd = (-3.0 * t2[i] + 4.0 * tp[i] - tm[i]) / (2 * e);
+                    } else if (k == 4) {
+                        double t2[2];
+                        swing_problem_state(&pb, x, t0 - e, z, tp);
+                        swing_problem_state(&pb, x, t0 - 2 * e, z, tm);
+                        swing_problem_state(&pb, x, t0 - 1e-12, z, t2);
+                        fd = (3.0 * t2[i] - 4.0 * tp[i] + tm[i]) / (2 * e);
+                    } else {
+                        swing_problem_state(&pb, x, t0 + e, z, tp);
+                        swing_problem_state(&pb, x, t0 - e, z, tm);
+                        fd = (tp[i] - tm[i]) / (2 * e);
+                    }
+                    CHECK_NEAR(td[i], fd, 1e-5 * (1 + fabs(fd)));
+                }
+                if (k == 4 && s + 1 < pb.nseg) {
+                    double tr[2];
+                    swing_problem_taud(&pb, x, s + 1, 0.0, tr);
+                    if (fabs(tr[0] - td[0]) > 1e-3)
+                        jumps++;
+                }
+            }
+    }
+    CHECK(jumps > 0); /* the one-sided values really differ: both must be bounded */
+}
+
+static void time_objectives_should_have_exact_gradients(void)
+{
+    swing_task t;
+    swing_problem pb;
+    double x[SWING_PROBLEM_MAX_NX], g[SWING_PROBLEM_MAX_NX], J, f;
+    int ob, i;
+    for (ob = 1; ob <= 2; ob++) {
+        make_task(&t, 0);
+        t.objective = ob;
+        t.time_weight = 0.5;
+        swing_problem_init(&pb, &t, 8);
+        test_x(&pb, x);
+        f = swing_problem_objective(&pb, x, g, 0, &J);
+        CHECK_NEAR(f, ob == 1 ? x[pb.nx - 1] : J + 0.5 * x[pb.nx - 1], 1e-12 * (1 + f));
+        for (i = 0; i < pb.nx; i++) {
+            double xp[SWING_PROBLEM_MAX_NX], xm[SWING_PROBLEM_MAX_NX], fd, e = 1e-6;
+            memcpy(xp, x, sizeof(x));
+            memcpy(xm, x, sizeof(x));
+            xp[i] += e;
+            xm[i] -= e;
+            fd = (swing_problem_objective(&pb, xp, 0, 0, 0)
+                  - swing_problem_objective(&pb, xm, 0, 0, 0)) / (2 * e);
+            CHECK_NEAR(g[i], fd, 1e-6 * (1 + fabs(fd)));
+        }
+        swing_problem_fix_tf(&pb, 1.5); /* fixed t_f: the effort is minimised */
+        test_x(&pb, x);
+        f = swing_problem_objective(&pb, x, 0, 0, &J);
+        CHECK(f == J);
+    }
+}
+
 int main(void)
 {
+    RUN(torque_rate_should_match_time_differences_of_tau);
+    RUN(time_objectives_should_have_exact_gradients);
     RUN(general_boundary_conditions_should_hold_exactly);
     RUN(effort_quadrature_should_converge);
     RUN(effort_gradient_should_match_central_differences);
