@@ -17,6 +17,12 @@ typedef struct swing_model {
 /* Report Table 3.1 (I_z = 0.01 kg m^2), no damping, g = 9.81. */
 void swing_model_default(swing_model *mdl);
 
+/* The arm with a point mass mass_kg at the tip of link 2 (distance l2 from joint 2), folded
+ * into link 2 (issue 12): m2' = m2 + mp, r2' = (m2 r2 + mp l2)/m2',
+ * I2' = I2 + m2 (r2 - r2')^2 + mp (l2 - r2')^2 (parallel axes about the new centre of mass).
+ * out may be arm. mass_kg = 0 leaves the model unchanged (bit for bit). */
+void swing_model_add_tip_mass(const swing_model *arm, double mass_kg, swing_model *out);
+
 /* The lumped constants of eq. A.4/A.6. */
 typedef struct swing_model_consts {
     double alpha, beta, delta;  /* kg m^2: Iz1+Iz2+m1 r1^2+m2(l1^2+r2^2), m2 l1 r2, Iz2+m2 r2^2 */

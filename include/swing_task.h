@@ -55,6 +55,16 @@ typedef struct swing_task {
     unsigned bc_fixed[2][2];
     double bc_qdd[2][2];
     double bc_lo[2][2][3], bc_hi[2][2][3];
+    /* Payload and the planned stop (issue 12). model above is the arm during the motion, the
+     * payload folded in (swing_model_add_tip_mass); model_arm is the arm as the file gives it. */
+    double payload_kg;        /* point mass at the tip of link 2 (0: none) */
+    int release;              /* 1: the payload leaves at t_f (the model after t_f is model_arm) */
+    swing_model model_arm;
+    int stop_n_ctrl;          /* planned-stop control points per joint (0: default 8) */
+    double stop_tf_min_s, stop_tf_max_s;   /* its duration bounds (0: defaults 0.1, 5 s) */
+    int stop_q_box;           /* 1: stop_q_min..stop_q_max bound the stop's end posture */
+    double stop_q_min[2], stop_q_max[2];
+    int stop_optional;        /* 1: no stop within the limits is a warning, not exit 4 */
     int starts;               /* multi-start count */
     unsigned long seed;       /* multi-start seed */
     double taud_max_Nm_s[2];  /* torque-rate bound |dtau_i/dt| (0 0 = none) */
@@ -70,6 +80,16 @@ typedef struct swing_task_error {
     char key[64];             /* "" if not key-specific */
     char msg[256];            /* what was expected */
 } swing_task_error;
+
+#define SWING_TASK_STOP_N_CTRL 8
+#define SWING_TASK_STOP_TF_MIN 0.1
+#define SWING_TASK_STOP_TF_MAX 5.0
+
+/* The model after t_f: the arm without the payload when it is released, else the model. */
+void swing_task_model_after(const swing_task *task, swing_model *out);
+
+/* 1 when the final state qf is not at rest (qf velocities non-zero): the task needs a stop. */
+int swing_task_needs_stop(const swing_task *task);
 
 /* Defaults for every optional key (required keys are left NaN / 0 and must be set). */
 void swing_task_defaults(swing_task *task);

@@ -17,6 +17,20 @@ void swing_model_default(swing_model *mdl)
     mdl->g_m_s2 = 9.81;
 }
 
+void swing_model_add_tip_mass(const swing_model *arm, double mass_kg, swing_model *out)
+{
+    const double m2 = arm->m_kg[1], r2 = arm->r_m[1], l2 = arm->l_m[1];
+    double mt, rt;
+    *out = *arm;
+    if (!(mass_kg > 0.0))
+        return;
+    mt = m2 + mass_kg;
+    rt = (m2 * r2 + mass_kg * l2) / mt;
+    out->m_kg[1] = mt;
+    out->r_m[1] = rt;
+    out->I_kgm2[1] = arm->I_kgm2[1] + m2 * (r2 - rt) * (r2 - rt) + mass_kg * (l2 - rt) * (l2 - rt);
+}
+
 void swing_model_consts_get(const swing_model *mdl, swing_model_consts *c)
 {
     const double m1 = mdl->m_kg[0], m2 = mdl->m_kg[1], l1 = mdl->l_m[0];

@@ -27,10 +27,14 @@ enum key_id {
     KEY_TAU_MAX, KEY_TAU_MODE, KEY_TAU_WEIGHT, KEY_TAU_POINTS, KEY_QD_MAX, KEY_QD_MODE,
     KEY_LQR_Q, KEY_LQR_R, KEY_TICK_HZ, KEY_TAU_SAT, KEY_WATCHDOG, KEY_STARTS, KEY_SEED,
     KEY_TAUD_MAX, KEY_OBJECTIVE, KEY_TIME_WEIGHT, KEY_TF, KEY_SMOOTH_ENDS,
+    KEY_PAYLOAD_KG, KEY_RELEASE, KEY_STOP_N_CTRL, KEY_STOP_TF_MIN, KEY_STOP_TF_MAX,
+    KEY_STOP_Q_MIN, KEY_STOP_Q_MAX, KEY_STOP_OPTIONAL,
     KEY_COUNT
 };
 
-enum key_kind { KIND_REAL, KIND_INT, KIND_TAU_MODE, KIND_VEL_MODE, KIND_OBJECTIVE, KIND_SMOOTH };
+enum key_kind { KIND_REAL, KIND_INT, KIND_TAU_MODE, KIND_VEL_MODE, KIND_OBJECTIVE, KIND_SMOOTH,
+                KIND_YESNO };
+
 
 /* Range rule for each number: lo < x (lo_open) or lo <= x, and x <= hi. */
 typedef struct key_def {
@@ -80,6 +84,15 @@ static const key_def key_defs[KEY_COUNT] = {
     {"time_weight", KIND_REAL, 1, 0.0, BIG, 1, "weight w of J + w t_f [N^2 m^2 s per s]"},
     {"tf", KIND_REAL, 1, 0.0, BIG, 1, "fixed duration t_f [s]"},
     {"smooth_ends", KIND_SMOOTH, 1, 0.0, 0.0, 0, "none, start, end or both"},
+    {"payload_kg", KIND_REAL, 1, 0.0, BIG, 0, "point mass at the tip of link 2 [kg]"},
+    {"release", KIND_YESNO, 1, 0.0, 0.0, 0, "yes or no"},
+    {"stop_n_ctrl", KIND_INT, 1, 6.0, SWING_PARAMS_MAX_CTRL, 0,
+     "planned-stop control points per joint"},
+    {"stop_tf_min", KIND_REAL, 1, 0.0, BIG, 1, "lower bound of the stop's duration [s]"},
+    {"stop_tf_max", KIND_REAL, 1, 0.0, BIG, 1, "upper bound of the stop's duration [s]"},
+    {"stop_q_min", KIND_REAL, 2, -BIG, BIG, 0, "theta1 theta2 lower bound of the stop's end [rad]"},
+    {"stop_q_max", KIND_REAL, 2, -BIG, BIG, 0, "theta1 theta2 upper bound of the stop's end [rad]"},
+    {"stop_optional", KIND_YESNO, 1, 0.0, 0.0, 0, "yes or no"},
 };
 
 /* ---- errors --------------------------------------------------------------------------------- */
@@ -447,6 +460,12 @@ static void apply_numbers(swing_task *t, int id, const double *v)
     case KEY_TAUD_MAX: memcpy(t->taud_max_Nm_s, v, sizeof t->taud_max_Nm_s); break;
     case KEY_TIME_WEIGHT: t->time_weight = v[0]; break;
     case KEY_TF: t->tf_guess_s = t->tf_min_s = t->tf_max_s = v[0]; break;
+    case KEY_PAYLOAD_KG: t->payload_kg = v[0]; break;
+    case KEY_STOP_N_CTRL: t->stop_n_ctrl = (int)v[0]; break;
+    case KEY_STOP_TF_MIN: t->stop_tf_min_s = v[0]; break;
+    case KEY_STOP_TF_MAX: t->stop_tf_max_s = v[0]; break;
+    case KEY_STOP_Q_MIN: memcpy(t->stop_q_min, v, sizeof t->stop_q_min); break;
+    case KEY_STOP_Q_MAX: memcpy(t->stop_q_max, v, sizeof t->stop_q_max); break;
     default: break;
     }
 }
@@ -467,6 +486,22 @@ static int parse_value(parse_state *ps, int line, int id, const char *val, size_
     int n = 0;
     char ex[48];
 
+    if (kd->kind == KIND_YESNO) {
+        int yes;
+        if (is_word(val, vlen, "yes"))
+            yes = 1;
+        else if (is_word(val, vlen, "no"))
+            yes = 0;
+        else {
+            excerpt(ex, sizeof ex, val, vlen);
+            return fail(ps->err, line, kname, klen, "expected yes or no, got '%s'", ex);
+        }
+        if (id == KEY_RELEASE)
+            ps->t.release = yes;
+        else
+            ps->t.stop_optional = yes;
+        return SWING_STATUS_OK;
+    }
     if (kd->kind == KIND_TAU_MODE || kd->kind == KIND_VEL_MODE || kd->kind == KIND_OBJECTIVE
         || kd->kind == KIND_SMOOTH) {
         if (kd->kind == KIND_OBJECTIVE) {
@@ -752,7 +787,46 @@ static int finish(parse_state *ps)
         return fail(ps->err, ps->line_of[KEY_TIME_WEIGHT], "time_weight", 11,
                     "time_weight applies only to objective = effort+time (objective is %s)",
                     t->objective == SWING_OBJ_TIME ? "time" : "effort");
+    /* payload and the planned stop */
+    if (ps->line_of[KEY_RELEASE] && t->release && !(t->payload_kg > 0.0))
+        return fail(ps->err, ps->line_of[KEY_RELEASE], "release", 7,
+                    "release = yes needs payload_kg = <mass> [kg] > 0");
+    t->model_arm = t->model;
+    swing_model_add_tip_mass(&t->model_arm, t->payload_kg, &t->model);
+    if (t->stop_tf_min_s > t->stop_tf_max_s)
+        return fail_key(ps, later(ps, KEY_STOP_TF_MIN, KEY_STOP_TF_MAX),
+                        "expected stop_tf_min <= stop_tf_max, got stop_tf_min = %g > stop_tf_max "
+                        "= %g", t->stop_tf_min_s, t->stop_tf_max_s);
+    if ((swing_task_needs_stop(t) || ps->line_of[KEY_STOP_TF_MIN] || ps->line_of[KEY_STOP_N_CTRL])
+        && t->stop_tf_min_s * t->tick_hz / (t->stop_n_ctrl - 3) < 1.0)
+        return fail_key(ps, later(ps, KEY_STOP_TF_MIN, KEY_STOP_N_CTRL),
+                        "stop_tf_min = %g s leaves a stop segment shorter than one tick at "
+                        "tick_hz = %g; raise stop_tf_min", t->stop_tf_min_s, (double)t->tick_hz);
+    if (ps->line_of[KEY_STOP_Q_MIN] || ps->line_of[KEY_STOP_Q_MAX]) {
+        int j;
+        if (!ps->line_of[KEY_STOP_Q_MIN] || !ps->line_of[KEY_STOP_Q_MAX]) {
+            const int id = ps->line_of[KEY_STOP_Q_MIN] ? KEY_STOP_Q_MIN : KEY_STOP_Q_MAX;
+            return fail(ps->err, ps->line_of[id], key_defs[id].name, strlen(key_defs[id].name),
+                        "stop_q_min and stop_q_max come together (the stop's end-posture box)");
+        }
+        for (j = 0; j < 2; j++)
+            if (t->stop_q_min[j] > t->stop_q_max[j])
+                return fail_key(ps, later(ps, KEY_STOP_Q_MIN, KEY_STOP_Q_MAX),
+                                "expected stop_q_min <= stop_q_max, got %g > %g",
+                                t->stop_q_min[j], t->stop_q_max[j]);
+        t->stop_q_box = 1;
+    }
     return SWING_STATUS_OK;
+}
+
+void swing_task_model_after(const swing_task *task, swing_model *out)
+{
+    *out = (task->release && task->payload_kg > 0.0) ? task->model_arm : task->model;
+}
+
+int swing_task_needs_stop(const swing_task *task)
+{
+    return task->qf[2] != 0.0 || task->qf[3] != 0.0;
 }
 
 /* ---- public API ------------------------------------------------------------------------------- */
@@ -788,6 +862,10 @@ void swing_task_defaults(swing_task *task)
     task->watchdog_rad = 0.5;
     task->starts = 96;
     task->seed = 1;
+    task->model_arm = task->model;
+    task->stop_n_ctrl = SWING_TASK_STOP_N_CTRL;
+    task->stop_tf_min_s = SWING_TASK_STOP_TF_MIN;
+    task->stop_tf_max_s = SWING_TASK_STOP_TF_MAX;
 }
 
 int swing_task_parse(const char *text, size_t len, const char *fname, swing_task *task,

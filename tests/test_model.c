@@ -34,6 +34,45 @@ static void model_should_match_check_values(void)
     }
 }
 
+/* A payload at the tip folded into link 2 (m2', r2', I2') against the arm's inverse dynamics plus
+ * the point mass added by hand: tau_p = J' mp (J qdd + Jdot qd + g e_y), J the tip Jacobian. */
+static void payload_should_match_the_point_mass_added_by_hand(void)
+{
+    swing_model arm, with;
+    const double mp = 0.1;
+    int k;
+    swing_model_default(&arm);
+    arm.m_kg[1] = 0.4;
+    arm.r_m[1] = 0.2;
+    arm.l_m[1] = 0.55;
+    arm.I_kgm2[1] = 0.012;
+    arm.b_Nms[0] = 0.03;
+    swing_model_add_tip_mass(&arm, mp, &with);
+    CHECK_NEAR(with.m_kg[1], 0.5, 1e-15);
+    CHECK_NEAR(with.r_m[1], (0.4 * 0.2 + 0.1 * 0.55) / 0.5, 1e-15);
+    for (k = 0; k < 100; k++) {
+        const double q[2] = {sin(k * 1.3) * 3, cos(k * 0.7) * 3};
+        const double qd[2] = {sin(k * 2.1) * 5, k * 0.03 - 1.5};
+        const double qdd[2] = {cos(k * 0.37) * 20, sin(k * 0.91) * 20};
+        const double l1 = arm.l_m[0], l2 = arm.l_m[1], g = arm.g_m_s2;
+        const double s1 = sin(q[0]), c1 = cos(q[0]), s12 = sin(q[0] + q[1]), c12 = cos(q[0] + q[1]);
+        const double w1 = qd[0], w12 = qd[0] + qd[1];
+        /* tip x = l1 c1 + l2 c12, y = l1 s1 + l2 s12 */
+        const double Jx[2] = {-l1 * s1 - l2 * s12, -l2 * s12}, Jy[2] = {l1 * c1 + l2 * c12, l2 * c12};
+        const double ax = Jx[0] * qdd[0] + Jx[1] * qdd[1] - l1 * c1 * w1 * w1 - l2 * c12 * w12 * w12;
+        const double ay = Jy[0] * qdd[0] + Jy[1] * qdd[1] - l1 * s1 * w1 * w1 - l2 * s12 * w12 * w12;
+        double ta[2], tw[2];
+        int i;
+        swing_model_inverse(&arm, q, qd, qdd, ta);
+        swing_model_inverse(&with, q, qd, qdd, tw);
+        for (i = 0; i < 2; i++)
+            CHECK_NEAR(tw[i], ta[i] + mp * (Jx[i] * ax + Jy[i] * (ay + g)), 1e-11);
+    }
+    swing_model_add_tip_mass(&arm, 0.0, &with);
+    CHECK(with.m_kg[1] == arm.m_kg[1] && with.r_m[1] == arm.r_m[1]
+          && with.I_kgm2[1] == arm.I_kgm2[1]);
+}
+
 static void model_inverse_and_forward_should_agree(void)
 {
     swing_model mdl;
@@ -138,6 +177,7 @@ static void model_should_conserve_energy_without_torque(void)
 int main(void)
 {
     RUN(model_should_match_check_values);
+    RUN(payload_should_match_the_point_mass_added_by_hand);
     RUN(model_inverse_and_forward_should_agree);
     RUN(model_jacobian_should_match_central_differences);
     RUN(model_hessian_should_match_differences_of_the_jacobian);

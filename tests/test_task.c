@@ -212,6 +212,59 @@ static void modes_should_default_from_the_limits_given(void)
     CHECK_INT(t.vel_mode, SWING_VEL_NONE);
 }
 
+static void payload_and_stop_keys_should_parse_and_check(void)
+{
+    swing_task t;
+    swing_task_error e;
+    const char *base = "q0 = 0 0 0 0\nqf = 1 0 -2 1\nn_ctrl = 7\n";
+    char buf[512];
+    snprintf(buf, sizeof buf, "%spayload_kg = 0.1\nrelease = yes\nstop_n_ctrl = 9\n"
+             "stop_tf_min = 0.2\nstop_tf_max = 2\nstop_q_min = -1 -2\nstop_q_max = 1 2\n"
+             "stop_optional = yes\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_OK);
+    CHECK_NEAR(t.payload_kg, 0.1, TOL_EXACT);
+    CHECK_INT(t.release, 1);
+    CHECK_NEAR(t.model.m_kg[1], 0.6, 1e-15);       /* folded in: m2' = m2 + mp */
+    CHECK_NEAR(t.model_arm.m_kg[1], 0.5, TOL_EXACT);
+    CHECK_INT(t.stop_n_ctrl, 9);
+    CHECK_NEAR(t.stop_tf_min_s, 0.2, TOL_EXACT);
+    CHECK_INT(t.stop_q_box, 1);
+    CHECK_NEAR(t.stop_q_max[1], 2.0, TOL_EXACT);
+    CHECK_INT(t.stop_optional, 1);
+    CHECK_INT(swing_task_needs_stop(&t), 1);
+    {
+        swing_model after;
+        swing_task_model_after(&t, &after);
+        CHECK_NEAR(after.m_kg[1], 0.5, TOL_EXACT);
+    }
+    CHECK_INT(parse_str(base, &t, &e), SWING_STATUS_OK);   /* the defaults */
+    CHECK_INT(t.stop_n_ctrl, SWING_TASK_STOP_N_CTRL);
+    CHECK_INT(t.release, 0);
+    CHECK_INT(t.stop_q_box, 0);
+    CHECK_INT(t.stop_optional, 0);
+    snprintf(buf, sizeof buf, "%srelease = yes\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "needs payload_kg") != 0 && e.line == 4);
+    snprintf(buf, sizeof buf, "%srelease = maybe\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "expected yes or no") != 0);
+    snprintf(buf, sizeof buf, "%spayload_kg = -0.1\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    snprintf(buf, sizeof buf, "%sstop_q_min = 0 0\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "come together") != 0);
+    snprintf(buf, sizeof buf, "%sstop_q_min = 0 1\nstop_q_max = 1 0\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    snprintf(buf, sizeof buf, "%sstop_tf_min = 3\nstop_tf_max = 2\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "stop_tf_min <= stop_tf_max") != 0 && e.line == 5);
+    snprintf(buf, sizeof buf, "%sstop_tf_min = 0.001\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "shorter than one tick") != 0);
+    snprintf(buf, sizeof buf, "%sstop_n_ctrl = 4\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+}
+
 static void syntax_errors_should_name_line_and_key(void)
 {
     EXPECT_ERR("", 0, "", "file is empty");
@@ -374,6 +427,7 @@ int main(void)
     RUN(expressions_should_evaluate_like_c);
     RUN(layout_should_tolerate_comments_blanks_crlf_and_bom);
     RUN(modes_should_default_from_the_limits_given);
+    RUN(payload_and_stop_keys_should_parse_and_check);
     RUN(syntax_errors_should_name_line_and_key);
     RUN(nonfinite_numbers_should_be_rejected);
     RUN(out_of_range_values_should_say_the_range);
