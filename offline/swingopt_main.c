@@ -12,6 +12,7 @@
 #include "swing_header.h"
 #include "swing_lqr.h"
 #include "swing_opt.h"
+#include "swing_stop.h"
 #include "swing_report.h"
 #include "swing_report_csv.h"
 #include "swing_report_json.h"
@@ -247,6 +248,52 @@ static void print_summary(FILE *o, const swing_task *task, const swing_opt_resul
             res->baseline_J, res->baseline_tf_s, 100.0 * (1.0 - res->J / res->baseline_J));
 }
 
+/* The planned stop after t_f (issue 12) for a task whose final state is not at rest. Prints its
+ * summary; *ok_out = 1 when it is within the limits. Returns 0 or an exit status. */
+static int plan_stop(const char *task_path, const swing_task *task, const swing_opt_opts *opts,
+                     const swing_opt_result *res, swing_task *st, swing_opt_result *sres,
+                     int *ok_out, int quiet)
+{
+    swing_opt_opts so = *opts;
+    void *work;
+    int rc;
+    so.continuation = 0;     /* a stop has few free points: no smaller splines to seed from */
+    so.progress = 0;
+    work = malloc(swing_stop_memsize(task, res, &so));
+    if (!work) {
+        fprintf(stderr, "swingopt: out of memory\n");
+        return EXIT_INTERNAL;
+    }
+    rc = swing_stop_solve(task, res, &so, work, st, sres);
+    free(work);
+    if (rc != SWING_STATUS_OK) {
+        fprintf(stderr, "%s: stop_tf_min/stop_tf_max: no whole tick per stop segment within the "
+                        "stop's duration bounds: %s\n", task_path, swing_status_str(rc));
+        return rc == SWING_STATUS_EINVAL ? EXIT_TASK : EXIT_INTERNAL;
+    }
+    *ok_out = swing_stop_ok(st, sres);
+    if (!quiet || !*ok_out)
+        fprintf(*ok_out ? stdout : stderr,
+                "  planned stop (%s, n_ctrl %d, model %s): J = %.6g N^2 m^2 s over %.6g s "
+                "(%u ticks/segment), at rest at (%.4f, %.4f) rad\n"
+                "    stop limits (every tick + %d points/segment): torque margin %.3g N m "
+                "(peaks %.3f, %.3f of %.3g, %.3g), velocity margin %.3g rad/s\n",
+                swing_sqp_status_str(sres->status), sres->n_ctrl,
+                task->release && task->payload_kg > 0 ? "without the payload" : "as the motion",
+                sres->J, sres->tf_s, sres->ticks_per_seg, sres->P[0][sres->n_ctrl - 1],
+                sres->P[1][sres->n_ctrl - 1], SWING_OPT_VERIFY_PER_SEG,
+                sres->verify.tau_margin_Nm, sres->verify.tau_peak_Nm[0],
+                sres->verify.tau_peak_Nm[1], st->tau_max_Nm[0], st->tau_max_Nm[1],
+                sres->verify.qd_margin_rad_s);
+    if (!*ok_out)
+        fprintf(stderr, "swingopt: task %s: no planned stop within the limits (|tau| <= %g, %g "
+                        "N m, duration %g..%g s%s)%s\n", task->name, st->tau_max_Nm[0],
+                st->tau_max_Nm[1], st->tf_min_s, st->tf_max_s,
+                task->stop_q_box ? ", end posture in stop_q_min..stop_q_max" : "",
+                task->stop_optional ? "; stop_optional = yes: going on without it" : "");
+    return 0;
+}
+
 static void fill_header(swing_header_input *hin, const swing_opt_result *res,
                         const swing_opt_opts *opts, uint64_t hash)
 {
@@ -470,12 +517,14 @@ int main(int argc, char **argv)
 {
     const char *solver = "builtin";
     long starts = -1, seed = -1, threads = 2, n_ctrl = 0, sweep1 = 0, sweep2 = 0;
-    int continuation = 1, i, st, ok, rc, sweep = 0;
+    int continuation = 1, i, st, ok, rc, sweep = 0, stop_failed = 0;
     cli c;
     swing_task task;
     swing_task_error terr;
     swing_opt_opts opts;
     swing_opt_result res;
+    swing_task stop_task;          /* the planned stop after t_f (issue 12) */
+    swing_opt_result stop_res;
     swing_header_input hin;
     progress_ctx pc;
     uint64_t hash;
@@ -625,15 +674,28 @@ int main(int argc, char **argv)
     if (rc)
         return rc;
     ok = result_ok(&task, &res);
-    hash = hash_file(c.task_path);
-    fill_header(&hin, &res, &opts, hash);
-
     if (!c.quiet || !ok)
         print_summary(ok ? stdout : stderr, &task, &res);
+    if (ok && swing_task_needs_stop(&task)) {
+        int stop_ok = 0;
+        rc = plan_stop(c.task_path, &task, &opts, &res, &stop_task, &stop_res, &stop_ok,
+                       c.quiet);
+        if (rc)
+            return rc;
+        if (!stop_ok && !task.stop_optional)
+            ok = 0, stop_failed = 1;
+    }
+    hash = hash_file(c.task_path);
+    fill_header(&hin, &res, &opts, hash);
     if (!ok && !c.force) {
-        fprintf(stderr, "swingopt: %s: no header written (%s, max violation %.3g); "
-                        "--force writes the best point anyway\n",
-                c.header_path, swing_sqp_status_str(res.status), res.viol);
+        if (stop_failed)
+            fprintf(stderr, "swingopt: %s: no header written (no planned stop within the limits; "
+                            "stop_optional = yes allows it); --force writes it anyway\n",
+                    c.header_path);
+        else
+            fprintf(stderr, "swingopt: %s: no header written (%s, max violation %.3g); "
+                            "--force writes the best point anyway\n",
+                    c.header_path, swing_sqp_status_str(res.status), res.viol);
         rc = EXIT_SOLVER;
     } else if (swing_header_write(c.header_path, &hin, msg, sizeof(msg)) != SWING_STATUS_OK) {
         fprintf(stderr, "swingopt: %s\n", msg);

@@ -1,0 +1,87 @@
+/* swing_stop.c - the planned stop after t_f (swing_stop.h, issue 12). */
+#include <math.h>
+#include <string.h>
+#include "swing_spline.h"
+#include "swing_status.h"
+#include "swing_stop.h"
+
+void swing_stop_release_state(const swing_opt_result *main_res, double z[6])
+{
+    int j;
+    for (j = 0; j < 2; j++)
+        swing_spline_eval(main_res->n_ctrl, main_res->P[j], main_res->tf_s, main_res->tf_s, &z[j],
+                          &z[2 + j], &z[4 + j]);
+}
+
+void swing_stop_task(const swing_task *task, const double rel[6], swing_task *st)
+{
+    const double inf = HUGE_VAL;
+    double T;
+    int j, k;
+    *st = *task;
+    swing_task_model_after(task, &st->model);
+    st->model_arm = st->model;
+    st->payload_kg = 0.0;
+    st->release = 0;
+    st->n_ctrl = task->stop_n_ctrl > 0 ? task->stop_n_ctrl : SWING_TASK_STOP_N_CTRL;
+    st->tf_min_s = task->stop_tf_min_s > 0 ? task->stop_tf_min_s : SWING_TASK_STOP_TF_MIN;
+    st->tf_max_s = task->stop_tf_max_s > 0 ? task->stop_tf_max_s : SWING_TASK_STOP_TF_MAX;
+    /* guess: a braking time of 2 |qd| / (10 rad/s^2) per joint, within the bounds */
+    T = 2.0 * fmax(fabs(rel[2]), fabs(rel[3])) / 10.0;
+    T = fmin(fmax(T, st->tf_min_s), st->tf_max_s);
+    st->tf_guess_s = T;
+    st->bc_custom = 1;
+    for (j = 0; j < 2; j++) {
+        double qe = rel[j] + 0.5 * rel[2 + j] * T;   /* a uniform deceleration's end */
+        st->q0[j] = rel[j];
+        st->q0[2 + j] = rel[2 + j];
+        st->bc_fixed[j][0] = SWING_BC_Q | SWING_BC_QD | SWING_BC_QDD;
+        st->bc_qdd[j][0] = rel[4 + j];
+        st->bc_fixed[j][1] = SWING_BC_QD | SWING_BC_QDD;   /* at rest, posture free */
+        st->bc_qdd[j][1] = 0.0;
+        for (k = 0; k < 3; k++) {
+            st->bc_lo[j][0][k] = st->bc_lo[j][1][k] = -inf;
+            st->bc_hi[j][0][k] = st->bc_hi[j][1][k] = inf;
+        }
+        if (task->stop_q_box) {
+            st->bc_lo[j][1][0] = task->stop_q_min[j];
+            st->bc_hi[j][1][0] = task->stop_q_max[j];
+            qe = fmin(fmax(qe, task->stop_q_min[j]), task->stop_q_max[j]);
+        }
+        st->qf[j] = qe;
+        st->qf[2 + j] = 0.0;
+        /* the same torque bound, never above the actuator clip */
+        st->tau_max_Nm[j] = task->tau_mode != SWING_TAU_NONE
+                                ? fmin(task->tau_max_Nm[j], task->tau_sat_Nm[j])
+                                : task->tau_sat_Nm[j];
+    }
+    st->tau_mode = SWING_TAU_HARD;
+}
+
+int swing_stop_ok(const swing_task *stop, const swing_opt_result *res)
+{
+    int ok = res->status == SWING_SQP_CONVERGED && res->verify.tau_margin_Nm >= -1e-9;
+    if (stop->vel_mode != SWING_VEL_NONE && res->verify.qd_margin_rad_s < -1e-6)
+        ok = 0;
+    return ok;
+}
+
+size_t swing_stop_memsize(const swing_task *task, const swing_opt_result *main_res,
+                          const swing_opt_opts *opts)
+{
+    swing_task st;
+    double rel[6];
+    swing_stop_release_state(main_res, rel);
+    swing_stop_task(task, rel, &st);
+    return swing_opt_memsize(&st, opts);
+}
+
+int swing_stop_solve(const swing_task *task, const swing_opt_result *main_res,
+                     const swing_opt_opts *opts, void *work, swing_task *st,
+                     swing_opt_result *res)
+{
+    double rel[6];
+    swing_stop_release_state(main_res, rel);
+    swing_stop_task(task, rel, st);
+    return swing_opt_solve(st, opts, work, res);
+}

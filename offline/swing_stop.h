@@ -1,0 +1,33 @@
+/* swing_stop.h - the planned stop after t_f (issue 12): for a task whose final state is not at
+ * rest, the motion from the release state (q, qd, qdd of the main spline at t_f, continuous) to
+ * rest, minimum effort (eq. 2.1), duration free within [stop_tf_min, stop_tf_max], end posture
+ * free or within stop_q_min..stop_q_max, under the task's torque bound (tau_max, never above
+ * tau_sat; tau_sat alone without tau_max) and speed bound, verified at every tick, with the model
+ * after release. It is one more spline problem of the same machinery: its start has q, qd, qdd
+ * fixed, its end qd = qdd = 0 fixed and q free (swing_spline_bc), so its last three control
+ * points are equal - the rest the runtime holds. */
+#ifndef SWING_STOP_H
+#define SWING_STOP_H
+
+#include "swing_opt.h"
+#include "swing_task.h"
+
+/* Release state of a solved main motion: z = {q1, q2, qd1, qd2, qdd1, qdd2} at t_f. */
+void swing_stop_release_state(const swing_opt_result *main_res, double z[6]);
+
+/* The stop as a task of its own (model after release, general bcs, stop keys). */
+void swing_stop_task(const swing_task *task, const double release[6], swing_task *stop);
+
+/* Within the limits: converged, torque and speed margins >= 0 at every tick. */
+int swing_stop_ok(const swing_task *stop, const swing_opt_result *res);
+
+/* Solve the stop of task after main_res (opts as the main solve; the stop's own starts).
+ * work: swing_opt_memsize(stop task) bytes - swing_stop_memsize. Returns swing_opt_solve's
+ * status; stop_task receives the stop task. */
+size_t swing_stop_memsize(const swing_task *task, const swing_opt_result *main_res,
+                          const swing_opt_opts *opts);
+int swing_stop_solve(const swing_task *task, const swing_opt_result *main_res,
+                     const swing_opt_opts *opts, void *work, swing_task *stop_task,
+                     swing_opt_result *res);
+
+#endif

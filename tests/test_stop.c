@@ -1,0 +1,123 @@
+/* test_stop.c - the planned stop after t_f (issue 12): continuity with the release state, at rest
+ * at its end, limits at every tick, the end-posture box, the model after release, and no stop
+ * when the limits allow none. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "swing_test.h"
+#include "swing_stop.h"
+#include "swing_spline.h"
+#include "swing_status.h"
+
+#define PI 3.14159265358979323846
+
+static void throw_task(swing_task *t)
+{
+    swing_task_defaults(t);
+    t->q0[0] = 3 * PI / 4;
+    t->q0[1] = t->q0[2] = t->q0[3] = 0.0;
+    t->qf[0] = 3 * PI / 8;
+    t->qf[1] = -PI / 8;
+    t->qf[2] = -3.0;
+    t->qf[3] = -6.0;
+    t->n_ctrl = 8;
+    t->tau_mode = SWING_TAU_HARD;
+    t->tau_max_Nm[0] = t->tau_max_Nm[1] = 3.5;
+    t->tau_sat_Nm[0] = t->tau_sat_Nm[1] = 3.5;
+    t->starts = 8;
+}
+
+/* A main result standing for a solved motion: the cubic fit at t_f = 2.34 s. */
+static void fake_main(const swing_task *t, swing_opt_result *r)
+{
+    int j;
+    memset(r, 0, sizeof(*r));
+    r->n_ctrl = t->n_ctrl;
+    r->tf_s = 2.34;
+    for (j = 0; j < 2; j++) {
+        const double bc[4] = {t->q0[j], t->q0[2 + j], t->qf[j], t->qf[2 + j]};
+        swing_spline_fit_cubic(t->n_ctrl, r->tf_s, bc, r->P[j]);
+    }
+}
+
+static int solve_stop(const swing_task *t, const swing_opt_result *mr, swing_task *st,
+                      swing_opt_result *sr)
+{
+    swing_opt_opts o;
+    void *work;
+    int rc;
+    swing_opt_defaults(t, &o);
+    o.starts = 8;
+    o.continuation = 0;
+    o.threads = 1;
+    work = malloc(swing_stop_memsize(t, mr, &o));
+    CHECK(work != 0);
+    rc = swing_stop_solve(t, mr, &o, work, st, sr);
+    free(work);
+    return rc;
+}
+
+static void stop_should_start_at_release_and_end_at_rest_within_limits(void)
+{
+    swing_task t, st;
+    swing_opt_result mr, sr;
+    double rel[6];
+    int j, k, pass;
+    for (pass = 0; pass < 2; pass++) {
+        throw_task(&t);
+        if (pass) {   /* a payload released at t_f, a box on the end posture */
+            t.payload_kg = 0.1;
+            t.release = 1;
+            t.model_arm = t.model;
+            swing_model_add_tip_mass(&t.model_arm, 0.1, &t.model);
+            t.stop_q_box = 1;
+            t.stop_q_min[0] = -2.5;
+            t.stop_q_max[0] = 1.5;
+            t.stop_q_min[1] = -2.5;
+            t.stop_q_max[1] = 1.5;
+        }
+        fake_main(&t, &mr);
+        swing_stop_release_state(&mr, rel);
+        CHECK_NEAR(rel[2], -3.0, 1e-12);
+        CHECK_INT(solve_stop(&t, &mr, &st, &sr), SWING_STATUS_OK);
+        printf("  pass %d: stop J %.4g over %.4g s, end (%.3f, %.3f), tau margin %.3g\n", pass,
+               sr.J, sr.tf_s, sr.P[0][sr.n_ctrl - 1], sr.P[1][sr.n_ctrl - 1],
+               sr.verify.tau_margin_Nm);
+        CHECK(swing_stop_ok(&st, &sr));
+        CHECK(sr.verify.tau_margin_Nm >= 0.0);   /* at every tick and 64 points per segment */
+        CHECK(sr.tf_s >= st.tf_min_s - 1e-12 && sr.tf_s <= st.tf_max_s + 1e-12);
+        CHECK_NEAR(sr.tf_s, (double)sr.ticks_per_seg * (sr.n_ctrl - 3) / t.tick_hz, 1e-12);
+        CHECK(st.model.m_kg[1] == 0.5);          /* the arm after release, without the payload */
+        for (j = 0; j < 2; j++) {
+            double z[3];
+            const double *p = sr.P[j];
+            const int m = sr.n_ctrl - 1;
+            swing_spline_eval(sr.n_ctrl, p, sr.tf_s, 0.0, &z[0], &z[1], &z[2]);
+            for (k = 0; k < 3; k++)   /* q, qd, qdd continuous at t_f */
+                CHECK_NEAR(z[k], rel[2 * k + j], 1e-9 * (1 + fabs(rel[2 * k + j])));
+            CHECK(p[m] == p[m - 1] && p[m - 1] == p[m - 2]);   /* at rest: runtime holds it */
+            if (pass)
+                CHECK(p[m] >= t.stop_q_min[j] - 1e-8 && p[m] <= t.stop_q_max[j] + 1e-8);
+        }
+    }
+}
+
+static void stop_should_fail_when_no_stop_meets_the_limits(void)
+{
+    swing_task t, st;
+    swing_opt_result mr, sr;
+    throw_task(&t);
+    fake_main(&t, &mr);
+    t.tau_sat_Nm[0] = t.tau_sat_Nm[1] = 0.3;   /* the stop is bounded by tau_sat too */
+    t.stop_tf_max_s = 0.5;
+    CHECK_INT(solve_stop(&t, &mr, &st, &sr), SWING_STATUS_OK);
+    CHECK_NEAR(st.tau_max_Nm[0], 0.3, 0.0);
+    CHECK(!swing_stop_ok(&st, &sr));
+}
+
+int main(void)
+{
+    RUN(stop_should_start_at_release_and_end_at_rest_within_limits);
+    RUN(stop_should_fail_when_no_stop_meets_the_limits);
+    return TEST_SUMMARY();
+}
