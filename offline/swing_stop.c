@@ -56,6 +56,8 @@ void swing_stop_task(const swing_task *task, const double rel[6], swing_task *st
                                 : task->tau_sat_Nm[j];
     }
     st->tau_mode = SWING_TAU_HARD;
+    st->objective = SWING_OBJ_EFFORT;   /* the stop is minimum effort whatever the motion's */
+    st->smooth_ends = 0;
 }
 
 int swing_stop_ok(const swing_task *stop, const swing_opt_result *res)
