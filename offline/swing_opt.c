@@ -696,7 +696,7 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
             o2.progress = 0;
             o2.starts = opts->starts / 4 > 8 ? opts->starts / 4 : (opts->starts < 8 ? opts->starts : 8);
             if (swing_problem_init(m.pb, &tk, k) != SWING_STATUS_OK)
-                return SWING_STATUS_EINVAL;
+                continue; /* too few points for the fixed end quantities (smooth ends) */
             ns = 0;
             for (i = 0; i < nb; i++)
                 if (ns < NSEEDS) {

@@ -172,6 +172,21 @@ int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
             }
         }
     }
+    if (task->smooth_ends) {
+        /* smooth ends (issue 13): qdd = 0 at the end, so the torque there is the holding torque
+         * of a rest end (continuous with it) - one more fixed quantity of the bc mechanism */
+        int e;
+        for (j = 0; j < 2; j++)
+            for (e = 0; e < 2; e++)
+                if (task->smooth_ends & (e ? SWING_SMOOTH_END : SWING_SMOOTH_START)) {
+                    const double val[3] = {pb->bcs[j].val[e][0], pb->bcs[j].val[e][1], 0.0};
+                    if (swing_problem_set_bc(pb, j, e, pb->bcs[j].fixed[e] | SWING_BC_QDD, val,
+                                             task->bc_custom ? task->bc_lo[j][e] : 0,
+                                             task->bc_custom ? task->bc_hi[j][e] : 0)
+                        != SWING_STATUS_OK)
+                        return SWING_STATUS_EINVAL;
+                }
+    }
     if (layout(pb) != SWING_STATUS_OK)
         return SWING_STATUS_EINVAL;
     pb->taud_on = task->taud_max_Nm_s[0] > 0.0 && task->taud_max_Nm_s[1] > 0.0;
