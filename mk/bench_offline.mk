@@ -17,3 +17,13 @@ bench-offline: $(BENCH_OFF)
 	./$(BENCH_OFF) -o $(B)/bench_offline.md $(BENCH_ARGS)
 
 BENCH_EXTRA += bench-offline
+
+# ---- issue 13: the time objective against a brute-force scan of fixed-t_f feasibility ----------
+.PHONY: bench-mintime
+BENCH_MINTIME := $(B)/bench/bench_mintime
+MINTIME_TASK ?= bench/shoulder_mintime.task
+$(BENCH_MINTIME): bench/bench_mintime.c $(LIBOFF) $(LIBSWING)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALLCFLAGS) $(IPOPT_DEF) -o $@ $< $(LIBOFF) $(LIBSWING) $(IPOPT_LIBS) $(LDLIBS) -lpthread
+bench-mintime: $(BENCH_MINTIME)
+	./$(BENCH_MINTIME) $(MINTIME_TASK) $(MINTIME_ARGS)

@@ -501,13 +501,46 @@ static void kick_point(const swing_problem *pb, const swing_task *task, const do
 #define KICK_TOP 4   /* basin hopping: the best distinct minima of the multi-start ... */
 #define KICK_EACH 8  /* ... each kicked this many times and re-solved */
 
+/* Verify the gridded limits at every tick and densely; where violated, refine the grid (then
+ * tighten the bound) and re-solve, up to 8 rounds. */
+static void refine_limits(swing_problem *pb, double *x, const swing_task *task,
+                          const swing_opt_opts *o, opt_mem *m, swing_sqp_result *lastp,
+                          swing_opt_result *res)
+{
+    swing_sqp_result last = *lastp;
+    int round;
+    res->refine_rounds = 0;
+    if (pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_POINTWISE || pb->taud_on)
+        for (round = 0; round < 8; round++) {
+            int tau_bad, vel_bad, taud_bad, added;
+            swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
+            tau_bad = pb->tau_mode == SWING_TAU_HARD && res->verify.tau_margin_Nm < 0.0;
+            vel_bad = pb->vel_mode == SWING_VEL_POINTWISE && res->verify.qd_margin_rad_s < 0.0;
+            taud_bad = pb->taud_on && res->verify.taud_margin_Nm_s < 0.0;
+            if ((!tau_bad && !vel_bad && !taud_bad) || res->status != SWING_SQP_CONVERGED)
+                break;
+            added = round < 4 ? refine_grid(pb, x, task->tick_hz) : 0;
+            if (added == 0 && tau_bad) {
+                /* the grid alone did not do it: tighten the bound by what is still missing */
+                pb->tau_shrink_Nm += 1.5 * -res->verify.tau_margin_Nm;
+            }
+            if (taud_bad && (round >= 4 || swing_problem_refine_taud(pb, x, task->tick_hz,
+                                                                     SWING_OPT_VERIFY_PER_SEG) == 0))
+                pb->taud_shrink_Nm_s += 1.5 * -res->verify.taud_margin_Nm_s;
+            run_solver(pb, x, o, &last, m->sqpw[0]);
+            res->status = last.status;
+            res->refine_rounds++;
+        }
+    *lastp = last;
+}
+
 /* Solve one n_ctrl (problem already set up in m->pb, free t_f); extra seeds in seeds[0..ns). */
 static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
                    double seeds[][SWING_PROBLEM_MAX_NX], int ns, swing_opt_result *res)
 {
     swing_problem *pb = m->pb;
     const int nrec = o->starts + ns;
-    int k, best, round;
+    int k, best;
     double x[SWING_PROBLEM_MAX_NX];
     swing_sqp_result last;
     for (k = 0; k < o->starts; k++) {
@@ -608,6 +641,12 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     if (res->tf_free_s >= task->tf_max_s * (1.0 - 1e-6))
         res->tf_at_bound = 1;
     res->ticks_per_seg = 0;
+    if (swing_problem_objective_kind(pb) == SWING_OBJ_TIME && res->status == SWING_SQP_CONVERGED) {
+        /* minimum time drives the bounds active at every grid point: hold them between the
+         * points (refined grid) before t_f is rounded up to the tick grid */
+        refine_limits(pb, x, task, o, m, &last, res);
+        res->tf_free_s = x[pb->nx - 1];
+    }
     if (o->snap_tf) {
         /* a segment is a whole number of ticks: the runtime's spline clock is then exact */
         const double per = (double)pb->nseg / task->tick_hz;
@@ -630,28 +669,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
         res->status = last.status;
     }
     /* gridded limits: verify at every tick and densely; refine the grid where violated */
-    res->refine_rounds = 0;
-    if (pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_POINTWISE || pb->taud_on)
-        for (round = 0; round < 8; round++) {
-            int tau_bad, vel_bad, taud_bad, added;
-            swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
-            tau_bad = pb->tau_mode == SWING_TAU_HARD && res->verify.tau_margin_Nm < 0.0;
-            vel_bad = pb->vel_mode == SWING_VEL_POINTWISE && res->verify.qd_margin_rad_s < 0.0;
-            taud_bad = pb->taud_on && res->verify.taud_margin_Nm_s < 0.0;
-            if ((!tau_bad && !vel_bad && !taud_bad) || res->status != SWING_SQP_CONVERGED)
-                break;
-            added = round < 4 ? refine_grid(pb, x, task->tick_hz) : 0;
-            if (added == 0 && tau_bad) {
-                /* the grid alone did not do it: tighten the bound by what is still missing */
-                pb->tau_shrink_Nm += 1.5 * -res->verify.tau_margin_Nm;
-            }
-            if (taud_bad && (round >= 4 || swing_problem_refine_taud(pb, x, task->tick_hz,
-                                                                     SWING_OPT_VERIFY_PER_SEG) == 0))
-                pb->taud_shrink_Nm_s += 1.5 * -res->verify.taud_margin_Nm_s;
-            run_solver(pb, x, o, &last, m->sqpw[0]);
-            res->status = last.status;
-            res->refine_rounds++;
-        }
+    refine_limits(pb, x, task, o, m, &last, res);
     res->f = swing_problem_objective(pb, x, 0, 0, &res->J);
     res->kkt = last.kkt;
     res->viol = last.viol;

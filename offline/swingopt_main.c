@@ -220,13 +220,14 @@ static void print_summary(FILE *o, const swing_task *task, const swing_opt_resul
     fprintf(o, "  best start: %d iterations, KKT %.2g; solve time %.3f s (median start "
                "%.2f ms)\n", res->iters, res->kkt, res->time_s,
             1e3 * res->stats.t_start_median_s);
-    fprintf(o, "  multi-start: %d starts, %d converged, %d within 1%% of best; J median %.4g, "
+    fprintf(o, "  multi-start: %d starts, %d converged, %d within 1%% of best; %s median %.4g, "
                "worst %.4g\n", res->stats.starts, res->stats.n_converged,
-            res->stats.n_within_1pct, res->stats.J_median, res->stats.J_worst);
+            res->stats.n_within_1pct, task->objective == SWING_OBJ_EFFORT ? "J" : "objective",
+            res->stats.J_median, res->stats.J_worst);
     if (res->stats.n_kicks > 0)
         fprintf(o, "  then %d kicked re-solves around the best minima and %d torque-regularised "
-                   "starts: J %.6g -> %.6g\n", res->stats.n_kicks, res->stats.n_regularised,
-                res->stats.J_before_kicks, res->stats.J_best);
+                   "starts: %s %.6g -> %.6g\n", res->stats.n_kicks, res->stats.n_regularised,
+                task->objective == SWING_OBJ_EFFORT ? "J" : "objective", res->stats.J_before_kicks, res->stats.J_best);
     fprintf(o, "  limits (every tick + %d points/segment): torque margin %.3g N m (peaks %.3f, "
                "%.3f), velocity margin %.3g rad/s\n", SWING_OPT_VERIFY_PER_SEG,
             res->verify.tau_margin_Nm, res->verify.tau_peak_Nm[0], res->verify.tau_peak_Nm[1],

@@ -178,8 +178,49 @@ static void outcome_codes_should_be_reported(void)
     free(w);
 }
 
+/* issue 13: the torque-rate bound holds at every tick with both knot sides (it binds for the
+ * throw: unbounded peak 46 N m/s); smooth ends give qdd = 0 at both ends; the time objective
+ * is shorter than the effort optimum and its snapped t_f keeps every bound. */
+static void rate_smooth_and_time_should_hold(void)
+{
+    swing_task t;
+    swing_opt_result r, re;
+    double qdd;
+    int j, e;
+    task_throw(&t);
+    t.taud_max_Nm_s[0] = t.taud_max_Nm_s[1] = 20.0;
+    CHECK(solve(&t, 16, 2, 0, &r) == SWING_STATUS_OK);
+    CHECK(r.status == SWING_SQP_CONVERGED);
+    CHECK(r.verify.taud_margin_Nm_s >= 0.0 && r.verify.taud_margin_Nm_s < 1.0); /* it binds */
+    CHECK(r.verify.taud_peak_Nm_s[0] <= 20.0 && r.verify.taud_peak_Nm_s[1] <= 20.0);
+    CHECK(r.verify.tau_margin_Nm >= 0.0);
+
+    task_shoulder(&t);
+    t.tau_mode = SWING_TAU_NONE; /* holding 4.9 N m > 2: a smooth rest start needs more */
+    t.smooth_ends = SWING_SMOOTH_START | SWING_SMOOTH_END;
+    CHECK(solve(&t, 16, 2, 1, &r) == SWING_STATUS_OK);
+    CHECK(r.status == SWING_SQP_CONVERGED);
+    for (j = 0; j < 2; j++)
+        for (e = 0; e < 2; e++) {
+            swing_spline_eval(r.n_ctrl, r.P[j], r.tf_s, e ? r.tf_s : 0.0, 0, 0, &qdd);
+            CHECK(fabs(qdd) < 1e-9);
+        }
+
+    task_shoulder(&t);
+    CHECK(solve(&t, 16, 2, 0, &re) == SWING_STATUS_OK);
+    t.objective = SWING_OBJ_TIME;
+    CHECK(solve(&t, 16, 2, 0, &r) == SWING_STATUS_OK);
+    CHECK(r.status == SWING_SQP_CONVERGED);
+    printf("shoulder |tau| <= 2: min time %.6g s (snapped %.6g), effort optimum at %.6g s\n",
+           r.tf_free_s, r.tf_s, re.tf_s);
+    CHECK(r.tf_free_s < re.tf_free_s);
+    CHECK(r.tf_s >= r.tf_free_s - 1e-12 && r.tf_s < r.tf_free_s + 0.005 + 1e-12);
+    CHECK(r.verify.tau_margin_Nm >= 0.0);
+}
+
 int main(void)
 {
+    RUN(rate_smooth_and_time_should_hold);
     RUN(baseline_should_match_check_values);
     RUN(every_constraint_type_should_hold_densely);
     RUN(multistart_should_not_depend_on_threads_or_run);
