@@ -6,6 +6,7 @@
 #include "swing_ctrl.h"
 #include "swing_model.h"
 #include "swing_plant.h"
+#include "swing_pset.h"
 #include "swing_report.h"
 #include "swing_spline.h"
 #include "swing_status.h"
@@ -28,40 +29,6 @@ int swing_report_traj(const swing_task *task, const swing_opt_result *res, int n
     return SWING_STATUS_OK;
 }
 
-/* The runtime's parameter set from the header input (double storage, as the header defines). */
-static int params_from_input(const swing_header_input *in, swing_pval *traj, swing_params *p)
-{
-    uint32_t sums[3];
-    int i, j, n = in->n_ctrl;
-    if (n < SWING_PARAMS_MIN_CTRL || n > SWING_PARAMS_MAX_CTRL)
-        return SWING_STATUS_ERANGE;
-    if (swing_header_checksums(in, sums, 0, 0) != SWING_STATUS_OK)
-        return SWING_STATUS_ERANGE;
-    memset(p, 0, sizeof(*p));
-    p->format = SWING_PARAMS_FORMAT;
-    p->n_ctrl = (uint32_t)n;
-    p->tick_hz = in->tick_hz;
-    p->ticks_per_seg = in->ticks_per_seg;
-    for (i = 0; i < n; i++) {
-        traj[i] = in->ctrl[0][i];
-        traj[n + i] = in->ctrl[1][i];
-    }
-    traj[2 * n] = in->tf_s;
-    p->traj = traj;
-    for (i = 0; i < 7; i++)
-        p->model[i] = in->model[i];
-    for (i = 0; i < 2; i++)
-        for (j = 0; j < 4; j++)
-            p->K[i][j] = in->K[i][j];
-    p->tau_max_Nm[0] = in->tau_max_Nm[0];
-    p->tau_max_Nm[1] = in->tau_max_Nm[1];
-    p->err_max_rad = in->err_max_rad;
-    p->meas_q_max_rad = in->meas_q_max_rad;
-    p->meas_qd_max_rad_s = in->meas_qd_max_rad_s;
-    p->checksum = SWING_PVAL_CHECKSUM(sums[0], sums[1], sums[2]);
-    return SWING_STATUS_OK;
-}
-
 int swing_report_sil_len(const swing_header_input *hin, int *n_out)
 {
     static swing_ctrl ctl;   /* static: the runtime's state lives outside any stack frame */
@@ -71,9 +38,9 @@ int swing_report_sil_len(const swing_header_input *hin, int *n_out)
     int st;
     if (!hin || !n_out)
         return SWING_STATUS_EINVAL;
-    st = params_from_input(hin, traj, &p);
-    if (st == SWING_STATUS_OK)
-        st = swing_ctrl_init(&ctl, &p);
+    /* a set the header writer would refuse cannot run either: ERANGE (as before the split) */
+    st = swing_pset_build(hin, traj, &p) != SWING_STATUS_OK ? SWING_STATUS_ERANGE
+                                                            : swing_ctrl_init(&ctl, &p);
     if (st != SWING_STATUS_OK)
         return st;
     ticks = (double)ctl.c.n_seg * ctl.c.seg_ticks + ctl.c.tail_ticks
@@ -96,9 +63,9 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
 
     if (!hin || !task || !pts || n < 1)
         return SWING_STATUS_EINVAL;
-    st = params_from_input(hin, traj, &p);
-    if (st == SWING_STATUS_OK)
-        st = swing_ctrl_init(&ctl, &p);
+    /* a set the header writer would refuse cannot run either: ERANGE (as before the split) */
+    st = swing_pset_build(hin, traj, &p) != SWING_STATUS_OK ? SWING_STATUS_ERANGE
+                                                            : swing_ctrl_init(&ctl, &p);
     if (st != SWING_STATUS_OK)
         return st;
     memset(&s, 0, sizeof(s));

@@ -1,5 +1,5 @@
 /* rt_fixture.h - parameter sets for the runtime tests (tests/rt_*.c): built from double values
- * for whatever scalar type the test is compiled with, checksum filled in. */
+ * by swing_pset_build for whatever scalar type the test is compiled with, checksum filled in. */
 #ifndef RT_FIXTURE_H
 #define RT_FIXTURE_H
 
@@ -7,6 +7,7 @@
 #include <string.h>
 #include "swing_ctrl.h"
 #include "swing_model.h"
+#include "swing_pset.h"
 #include "swing_spline.h"
 
 #define RT_PI 3.14159265358979323846
@@ -17,11 +18,6 @@ typedef struct rt_fixture {
     double traj_d[2 * SWING_PARAMS_MAX_CTRL + 1]; /* the stored values, read back as double */
     swing_model mdl;                              /* the double model the params encode */
 } rt_fixture;
-
-static swing_pval rt_pval(double x)
-{
-    return SWING_R_FROM_DOUBLE(x);
-}
 
 /* Re-read the stored values as double and refresh the checksum. */
 static void rt_fixture_seal(rt_fixture *f)
@@ -35,15 +31,16 @@ static void rt_fixture_seal(rt_fixture *f)
 /* Joint trajectories: the cubic polynomial meeting bc1/bc2 ({theta0, omega0, thetaf, omegaf}),
  * as control points (swing_spline_fit_cubic), plus a wiggle of `wig` rad on the free points so
  * the spline is not a single polynomial. Table 3.1 model with damping b1 = b2 = 0.1.
- * K: Kp = 400, Kd = 40 per joint (the task files' default LQR weights give these). */
+ * K: Kp = 400, Kd = 40 per joint (the first default LQR weights, w = 20 rad/s). */
 static void rt_fixture_make(rt_fixture *f, uint32_t n_ctrl, uint32_t tick_hz, uint32_t seg_ticks,
                             const double bc1[4], const double bc2[4], double wig, double tau_max)
 {
+    static swing_header_input in; /* 2.6 kB: not on the stack */
     double tf = (double)seg_ticks * (double)(n_ctrl - 3u) / (double)tick_hz;
-    double pts[SWING_PARAMS_MAX_CTRL];
     swing_model_consts mc;
     uint32_t i;
     memset(f, 0, sizeof(*f));
+    memset(&in, 0, sizeof(in));
     swing_model_default(&f->mdl);
     f->mdl.b_Nms[0] = 0.1;
     f->mdl.b_Nms[1] = 0.1;
@@ -53,35 +50,31 @@ static void rt_fixture_make(rt_fixture *f, uint32_t n_ctrl, uint32_t tick_hz, ui
          * boundary states stay exact (eq. 2.5-2.8) */
         double fr[SWING_PARAMS_MAX_CTRL];
         uint32_t k;
-        swing_spline_fit_cubic((int)n_ctrl, tf, i ? bc2 : bc1, pts);
+        swing_spline_fit_cubic((int)n_ctrl, tf, i ? bc2 : bc1, in.ctrl[i]);
         for (k = 0; k + 4u < n_ctrl; ++k)
-            fr[k] = pts[k + 2u] + wig * (i ? cos(1.3 * k) : sin(1.7 * k + 0.4));
-        swing_spline_expand((int)n_ctrl, tf, i ? bc2 : bc1, fr, pts);
-        for (k = 0; k < n_ctrl; ++k)
-            f->traj[i * n_ctrl + k] = rt_pval(pts[k]);
+            fr[k] = in.ctrl[i][k + 2u] + wig * (i ? cos(1.3 * k) : sin(1.7 * k + 0.4));
+        swing_spline_expand((int)n_ctrl, tf, i ? bc2 : bc1, fr, in.ctrl[i]);
     }
-    f->traj[2 * n_ctrl] = rt_pval(tf);
-    f->p.format = SWING_PARAMS_FORMAT;
-    f->p.n_ctrl = n_ctrl;
-    f->p.tick_hz = tick_hz;
-    f->p.ticks_per_seg = seg_ticks;
-    f->p.traj = f->traj;
-    f->p.model[0] = rt_pval(mc.alpha);
-    f->p.model[1] = rt_pval(mc.beta);
-    f->p.model[2] = rt_pval(mc.delta);
-    f->p.model[3] = rt_pval(mc.g1);
-    f->p.model[4] = rt_pval(mc.g2);
-    f->p.model[5] = rt_pval(f->mdl.b_Nms[0]);
-    f->p.model[6] = rt_pval(f->mdl.b_Nms[1]);
-    f->p.K[0][0] = rt_pval(400.0);
-    f->p.K[0][2] = rt_pval(40.0);
-    f->p.K[1][1] = rt_pval(400.0);
-    f->p.K[1][3] = rt_pval(40.0);
-    f->p.tau_max_Nm[0] = rt_pval(tau_max);
-    f->p.tau_max_Nm[1] = rt_pval(tau_max);
-    f->p.err_max_rad = rt_pval(0.5);
-    f->p.meas_q_max_rad = rt_pval(4.0 * RT_PI);
-    f->p.meas_qd_max_rad_s = rt_pval(50.0);
+    strcpy(in.name, "rt_fixture");
+    in.n_ctrl = (int)n_ctrl;
+    in.tf_s = tf;
+    in.tick_hz = tick_hz;
+    in.ticks_per_seg = seg_ticks;
+    in.model[0] = mc.alpha;
+    in.model[1] = mc.beta;
+    in.model[2] = mc.delta;
+    in.model[3] = mc.g1;
+    in.model[4] = mc.g2;
+    in.model[5] = f->mdl.b_Nms[0];
+    in.model[6] = f->mdl.b_Nms[1];
+    in.K[0][0] = in.K[1][1] = 400.0;
+    in.K[0][2] = in.K[1][3] = 40.0;
+    in.tau_max_Nm[0] = in.tau_max_Nm[1] = tau_max;
+    in.err_max_rad = 0.5;
+    in.meas_q_max_rad = 4.0 * RT_PI;
+    in.meas_qd_max_rad_s = 50.0;
+    /* a set the header writer refuses stays zeroed: init then fails with EFORMAT */
+    (void)swing_pset_build(&in, f->traj, &f->p);
     rt_fixture_seal(f);
 }
 

@@ -17,6 +17,7 @@
 #include "swing_model.h"
 #include "swing_opt.h"
 #include "swing_plant.h"
+#include "swing_pset.h"
 #include "swing_spline.h"
 #include "swing_task.h"
 
@@ -94,41 +95,25 @@ typedef struct sil_params {
     swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
 } sil_params;
 
-static inline swing_pval sil_pval(double x)
-{
-    return SWING_R_FROM_DOUBLE(x);
-}
-
 /* What the offline tool would generate for c (swing_header_input_from_task for the limits),
- * with gain K and watchdog err_max_rad (<= 0: the task's). */
-static inline void sil_params_make(sil_params *sp, const sil_case *c, const double K[2][4],
-                            double err_max_rad)
+ * with gain K and watchdog err_max_rad (<= 0: the task's), built by swing_pset_build. Returns
+ * its status (OK, or why the header writer would refuse the set). */
+static inline int sil_params_make(sil_params *sp, const sil_case *c, const double K[2][4],
+                                  double err_max_rad)
 {
     swing_header_input in;
-    uint32_t n = (uint32_t)c->res.n_ctrl, i;
-    int j, k;
-    memset(sp, 0, sizeof(*sp));
+    int i, j;
     swing_header_input_from_task(&c->task, &in);
+    in.n_ctrl = c->res.n_ctrl;
     for (j = 0; j < 2; j++)
-        for (i = 0; i < n; i++)
-            sp->traj[(uint32_t)j * n + i] = sil_pval(c->res.P[j][i]);
-    sp->traj[2 * n] = sil_pval(c->res.tf_s);
-    sp->p.format = SWING_PARAMS_FORMAT;
-    sp->p.n_ctrl = n;
-    sp->p.tick_hz = (uint32_t)c->task.tick_hz;
-    sp->p.ticks_per_seg = c->res.ticks_per_seg;
-    sp->p.traj = sp->traj;
-    for (i = 0; i < 7; i++)
-        sp->p.model[i] = sil_pval(in.model[i]);
-    for (j = 0; j < 2; j++)
-        for (k = 0; k < 4; k++)
-            sp->p.K[j][k] = sil_pval(K[j][k]);
-    sp->p.tau_max_Nm[0] = sil_pval(in.tau_max_Nm[0]);
-    sp->p.tau_max_Nm[1] = sil_pval(in.tau_max_Nm[1]);
-    sp->p.err_max_rad = sil_pval(err_max_rad > 0 ? err_max_rad : in.err_max_rad);
-    sp->p.meas_q_max_rad = sil_pval(in.meas_q_max_rad);
-    sp->p.meas_qd_max_rad_s = sil_pval(in.meas_qd_max_rad_s);
-    sp->p.checksum = swing_params_checksum(&sp->p);
+        for (i = 0; i < c->res.n_ctrl; i++)
+            in.ctrl[j][i] = c->res.P[j][i];
+    in.tf_s = c->res.tf_s;
+    in.ticks_per_seg = c->res.ticks_per_seg;
+    memcpy(in.K, K, sizeof(in.K));
+    if (err_max_rad > 0)
+        in.err_max_rad = err_max_rad;
+    return swing_pset_build(&in, sp->traj, &sp->p);
 }
 
 /* ---- the double controller: the same law in double from src/, for comparisons -------------- */
@@ -336,9 +321,11 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
     swing_plant_init(&pl, &po, x0);
     S = s->substeps > 0 ? s->substeps : (int)ceil(4000.0 / hz);
 
-    sil_params_make(&sp, c, K, s->err_max_rad);
+    j = sil_params_make(&sp, c, K, s->err_max_rad);
     pp = s->params ? s->params : &sp.p;
     o->init_status = swing_ctrl_init(&ctl, pp);
+    if (!s->params && j != SWING_STATUS_OK)
+        o->init_status = j; /* the header writer would refuse the set (init saw it zeroed) */
     if (o->init_status != SWING_STATUS_OK && !s->host_law)
         return;
 
