@@ -71,6 +71,9 @@ typedef struct swing_task {
     int objective;            /* swing_objective */
     double time_weight;       /* w of J + w t_f [N^2 m^2 s per s] */
     int smooth_ends;          /* SWING_SMOOTH_START | SWING_SMOOTH_END */
+    int encoder_counts;       /* encoder counts per turn; 0: no estimator section (swing_est.h) */
+    double encoder_noise;     /* rms count noise on top of the quantisation [counts] */
+    int encoder_bits;         /* hardware counter width [bits], 8..32 */
 } swing_task;
 
 /* Where a parse error happened, for a message the user can act on. */

@@ -11,8 +11,8 @@ $(GEN)/swing_gen_%.h: tasks/%.task $(TOOL)
 	@mkdir -p $(GEN)
 	$(TOOL) $< -o $@ -q
 
-$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil_gen): $(SIL_GEN_H)
-$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil $(B)/tests/$(s)/rt_sil_gen): tests/sil_harness.h
+$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil_gen $(B)/tests/$(s)/rt_sil_enc): $(SIL_GEN_H)
+$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil $(B)/tests/$(s)/rt_sil_gen $(B)/tests/$(s)/rt_sil_enc): tests/sil_harness.h
 
 $(B)/sil/sil_gains: tests/sil_gains.c tests/sil_harness.h $(LIBOFF) $(LIBSWING) $(call rtlib,double)
 	@mkdir -p $(dir $@)

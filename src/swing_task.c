@@ -29,6 +29,7 @@ enum key_id {
     KEY_TAUD_MAX, KEY_OBJECTIVE, KEY_TIME_WEIGHT, KEY_TF, KEY_SMOOTH_ENDS,
     KEY_PAYLOAD_KG, KEY_RELEASE, KEY_STOP_N_CTRL, KEY_STOP_TF_MIN, KEY_STOP_TF_MAX,
     KEY_STOP_Q_MIN, KEY_STOP_Q_MAX, KEY_STOP_OPTIONAL,
+    KEY_ENC_COUNTS, KEY_ENC_NOISE, KEY_ENC_BITS,
     KEY_COUNT
 };
 
@@ -93,6 +94,10 @@ static const key_def key_defs[KEY_COUNT] = {
     {"stop_q_min", KIND_REAL, 2, -BIG, BIG, 0, "theta1 theta2 lower bound of the stop's end [rad]"},
     {"stop_q_max", KIND_REAL, 2, -BIG, BIG, 0, "theta1 theta2 upper bound of the stop's end [rad]"},
     {"stop_optional", KIND_YESNO, 1, 0.0, 0.0, 0, "yes or no"},
+    {"encoder_counts", KIND_INT, 1, 0.0, 1048576.0, 0,
+     "encoder counts per turn (0: no estimator; else 32..1048576)"},
+    {"encoder_noise", KIND_REAL, 1, 0.0, 1000.0, 0, "rms count noise beyond quantisation [counts]"},
+    {"encoder_bits", KIND_INT, 1, 8.0, 32.0, 0, "encoder counter width [bits]"},
 };
 
 /* ---- errors --------------------------------------------------------------------------------- */
@@ -466,6 +471,9 @@ static void apply_numbers(swing_task *t, int id, const double *v)
     case KEY_STOP_TF_MAX: t->stop_tf_max_s = v[0]; break;
     case KEY_STOP_Q_MIN: memcpy(t->stop_q_min, v, sizeof t->stop_q_min); break;
     case KEY_STOP_Q_MAX: memcpy(t->stop_q_max, v, sizeof t->stop_q_max); break;
+    case KEY_ENC_COUNTS: t->encoder_counts = (int)v[0]; break;
+    case KEY_ENC_NOISE: t->encoder_noise = v[0]; break;
+    case KEY_ENC_BITS: t->encoder_bits = (int)v[0]; break;
     default: break;
     }
 }
@@ -841,6 +849,11 @@ static int finish(parse_state *ps)
                                 t->stop_q_min[j], t->stop_q_max[j]);
         t->stop_q_box = 1;
     }
+    /* the runtime estimator (swing_est.h) takes 32..2^20 counts per turn */
+    if (t->encoder_counts != 0 && t->encoder_counts < 32)
+        return fail_key(ps, KEY_ENC_COUNTS,
+                        "expected encoder_counts = 0 (no estimator) or 32..1048576, got %g",
+                        (double)t->encoder_counts, 0.0);
     return SWING_STATUS_OK;
 }
 
@@ -891,6 +904,9 @@ void swing_task_defaults(swing_task *task)
     task->stop_n_ctrl = SWING_TASK_STOP_N_CTRL;
     task->stop_tf_min_s = SWING_TASK_STOP_TF_MIN;
     task->stop_tf_max_s = SWING_TASK_STOP_TF_MAX;
+    task->encoder_counts = 0;
+    task->encoder_noise = 0.0;
+    task->encoder_bits = 32;
 }
 
 int swing_task_parse(const char *text, size_t len, const char *fname, swing_task *task,

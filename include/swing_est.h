@@ -1,0 +1,111 @@
+/* swing_est.h - the optional encoder estimator: raw encoder counts in, q and qd out for
+ * swing_ctrl_step. A per-joint steady-state Kalman filter (gains designed offline,
+ * src/swing_estdesign.c) that predicts with the acceleration the controller commanded on the
+ * previous tick (the computed-torque error dynamics: qdd = qdd_d + K e, report eq. 2.10), so
+ * the estimate does not lag in fast motion. Counter wrap, count glitches and a frozen encoder
+ * are caught here. No malloc, no stdio, bounded time; double, float and q16 (swing_scalar.h).
+ * Conventions as swing_ctrl.h: theta1 from the horizontal x axis, theta2 relative to link 1. */
+#ifndef SWING_EST_H
+#define SWING_EST_H
+
+#include <stdint.h>
+#include "swing_ctrl.h"
+#include "swing_params.h"
+#include "swing_scalar.h"
+#include "swing_status.h"
+
+#if !defined(SWING_PARAMS_SEC_EST)
+/* The estimator section of parameter-set format v2 (/work FORMAT-v2.md). Until the v2 format
+ * is in swing_params.h, swing_est_init takes it as a separate struct; with v2 it is p->est. */
+typedef struct swing_params_est {
+    uint32_t counts_per_turn;   /* encoder counts per revolution (both joints), 16..2^24 */
+    uint32_t counter_bits;      /* hardware counter width 8..32: readings wrap mod 2^bits */
+    uint32_t glitch_counts;     /* a one-tick count jump, or a count that differs from the
+                                   prediction, by more than this latches EFAULT; 1..4096 and
+                                   < 2^(counter_bits - 2) */
+    swing_pval L[2][3];         /* per joint: steady-state Kalman gains on the innovation [counts]
+                                   for the position offset (L[j][0], 0 < L1 <= 1), the velocity
+                                   [1/tick] and the acceleration bias [1/tick^2]; the last two
+                                   stored times 65536 (in units of 2^-16: their q16 storage is
+                                   then Q0.32), each 0..16383.99 (gain < 0.25) */
+    swing_pval L_hold[2][3];    /* the same for the quiet hold, used after DONE */
+} swing_params_est;
+#endif
+
+/* est->faults bits (latched until swing_est_start / swing_est_init) */
+#define SWING_EST_FAULT_GLITCH 0x1u /* a count jump beyond glitch_counts in one tick, or a count
+                                       glitch_counts away from the prediction */
+#define SWING_EST_FAULT_STALE 0x2u  /* a joint's count did not change for stale_ticks ticks after
+                                       the estimate moved at >= V (the stale rule on counts) */
+#define SWING_EST_FAULT_RANGE 0x4u  /* the estimate left its proven range (|q| beyond
+                                       meas_q_max_rad, |qd| beyond meas_qd_max_rad_s) */
+
+/* Derived at init (count units: counts, counts/tick, counts/tick^2). */
+typedef struct swing_est_const {
+    swing_real L[2][3];       /* gains: L1 as stored, L2, L3 as est_mulk factors */
+    swing_real Lh[2][3];      /* hold gains, the same */
+    swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
+    swing_real rpc_hz;        /* rad per count * tick_hz: counts/tick -> rad/s */
+    swing_real acc_k;         /* dt^2 / rad per count: rad/s^2 -> counts/tick^2 (q16: Q0.32) */
+    swing_real bias_k;        /* 2^-bias_shift as an est_mulk factor */
+    swing_real acc_max;       /* commanded accelerations are clipped to +-this [rad/s^2] */
+    swing_rmag w_max_m;       /* key of the largest |velocity| [counts/tick]: meas_qd_max */
+    swing_rmag d_max_m;       /* key of the largest |acceleration bias| [counts/tick^2] */
+    swing_rmag r_max_m;       /* key of glitch_counts (the innovation bound) */
+    swing_rmag stale_v_m;     /* key of V = meas_qd_max / 64 in counts/tick */
+    swing_rmag q_lim_m;       /* key of meas_q_max_rad (|q0| at start) */
+    uint32_t pos_max;         /* |count position| bound: 2 meas_q_max_rad in counts */
+    uint32_t glitch;          /* glitch_counts */
+    uint32_t shift;           /* 32 - counter_bits */
+    uint16_t stale_ticks;     /* W of the stale rule (as swing_ctrl's) */
+    uint16_t bias_shift;      /* the bias state is kept times 2^this (3..12) */
+} swing_est_const;
+
+typedef struct swing_est_state {
+    uint32_t magic;
+    uint32_t started;         /* 1 after swing_est_start */
+    uint32_t last[2];         /* last tick's raw counter reading */
+    int32_t pos[2];           /* count position since start (unwrapped) */
+    swing_real q0[2];         /* the angle at count position 0 [rad] */
+    swing_real dq[2];         /* estimate - count position [counts] */
+    swing_real w[2];          /* velocity estimate [counts/tick] */
+    swing_real d[2];          /* acceleration-bias estimate [counts/tick^2] times 2^bias_shift */
+    uint16_t still_n[2];      /* ticks the count has not changed */
+    swing_rmag still_v[2];    /* key of the largest |w| since the count last changed */
+    uint32_t faults;          /* SWING_EST_FAULT_* (latched) */
+} swing_est_state;
+
+typedef struct swing_est {
+    swing_est_const c;
+    swing_est_state s;
+} swing_est;
+
+/* Check pe against p (tick rate and measurement limits come from the controller's set) and
+ * derive everything the tick needs. p must have passed swing_ctrl_init (it is not re-checked).
+ * Returns OK, EINVAL (NULL), ERANGE (a field outside its documented range, or a value a tick
+ * can compute beyond the q16 range: swing_est.c has the proof), ENONFINITE. */
+int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est *pe);
+
+/* Take the current raw counter readings as the angles q_rad (homing: the caller knows where
+ * the arm is, e.g. the task's q0), at rest. Clears the faults. Returns OK or EINVAL. */
+int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q_rad[2]);
+
+/* One tick, before swing_ctrl_step: the raw counter readings (only the low counter_bits bits
+ * are used), the acceleration the controller commanded on the previous tick (qdd_d + K e, the
+ * value swing_ctrl keeps; zero on the first tick) and the previous command's flags (DONE selects
+ * the hold gains). Per joint, in counts (c = reading - last reading taken mod 2^bits as a
+ * signed number, s = acc_k * qdd_cmd + d, the bias d kept times 2^bias_shift):
+ *   r  = c - (dq + w + s / 2)            innovation: new count vs the prediction
+ *   dq = L1 r - r ,  w += s + L2 r ,  d += L3 r
+ *   q  = q0 + rad_per_count (pos + dq) ,  qd = rad_per_count * tick_hz * w
+ * (the a-posteriori state of a constant-acceleration model, offset from the count position).
+ * Quiet hold (flags & DONE): the gains L_hold (a slower filter, designed for the small
+ * accelerations of a hold: the count toggling at rest moves the estimate, and so the torque,
+ * less; docs/runtime.md has the figures).
+ * Writes meas; on a latched fault meas gets q = qd = a reading swing_ctrl_step refuses
+ * (EFAULT, zero torque: the position is no longer known). Returns OK, EFAULT (latched:
+ * est->s.faults says why) or EINVAL (NULL, not initialised / started). */
+int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
+                   uint32_t ctrl_flags, swing_meas *meas);
+
+#endif

@@ -1,0 +1,376 @@
+/* swing_est.c - the encoder estimator (swing_est.h): counter unwrapping, glitch and stale
+ * checks, and a per-joint steady-state Kalman filter in count units that predicts with the
+ * controller's commanded acceleration. No malloc, no stdio, bounded loops only. */
+#include <stddef.h>
+#include "swing_est.h"
+
+#define SWING_EST_MAGIC 0x53574553u /* "SWES" */
+#define SWING_EST_MIN_CPT 32u       /* counts per turn: rad per count < 0.25 (q16: Q0.32 < 2^30) */
+#define SWING_EST_MAX_CPT 1048576u  /* 2^20: rad per count keeps >= 15 bits in Q0.32 */
+#define SWING_EST_MAX_GLITCH 4096u
+#define SWING_EST_ACC_MAX 16000.0   /* commanded accelerations are clipped to this [rad/s^2] */
+
+/* ---- arithmetic that differs between the number types --------------------------------------
+ * (kept here, not in swing_scalar.h, until the runtime's private arithmetic header exists)
+ * est_count(c)    an integer count c (|c| <= 16384) as a swing_real number of counts
+ * est_mulk(a, k)  a * k for a constant 0 <= k < 0.25 stored with 32 fractional bits in q16
+ *                 (Q0.32 in the int32: rad per count and dt^2 / rad per count are far below
+ *                 the Q16.16 step); |a| <= 16384
+ * est_angle(n, k) the angle of count position n (|n k| <= 16384 rad), k = rad per count */
+#if SWING_R_FIXED
+/* (a k + 2^31) >> 32 from 16-bit halves (a = ah 2^16 + al, k = kh 2^16 + kl, kh < 2^14, |ah| <=
+ * 2^14): ah kh + ((ah kl + al kh + (al kl >> 16) + 2^15) >> 16), every term and the inner sum
+ * within 31 bits. Rounded to nearest, ties towards +infinity, like swing_r_mul. */
+static inline swing_real est_mulk(swing_real a, swing_real k)
+{
+    int32_t ah = a >> 16, kh = k >> 16;
+    uint32_t al = (uint32_t)a & 0xFFFFu, kl = (uint32_t)k & 0xFFFFu;
+    int32_t mid = ah * (int32_t)kl + (int32_t)(al * (uint32_t)kh) + (int32_t)((al * kl) >> 16) +
+                  0x8000;
+    return ah * kh + (mid >> 16);
+}
+static inline swing_real est_count(int32_t c)
+{
+    return (int32_t)((uint32_t)c << 16);
+}
+/* n k / 2^16 with k in Q0.32: the product swing_r_mul_fit forms, exact where it fits */
+static inline swing_real est_angle(int32_t n, swing_real k)
+{
+    return swing_r_mul_fit(n, k);
+}
+/* init: rad per count 2 pi / N in Q0.32 (2 pi 2^29 = 3373259426.3, times 8 / N) */
+static swing_real est_rpc(uint32_t n)
+{
+    return (int32_t)swing_q16_umuldiv(3373259426u, 8u, n, n / 2u);
+}
+/* init: rad per count * tick_hz in Q16.16 */
+static swing_real est_rpc_hz(swing_real rpc, uint32_t hz)
+{
+    uint32_t v = swing_q16_umuldiv((uint32_t)rpc, hz, 65536u, 32768u);
+    return v > (uint32_t)INT32_MAX ? INT32_MAX : (int32_t)v;
+}
+/* init: dt^2 / rad per count = N / (2 pi hz^2) in Q0.32 (UINT32_MAX-clipped: refused) */
+static swing_real est_acc_k(uint32_t n, uint32_t hz)
+{
+    uint32_t a = swing_q16_umuldiv(683565276u, 1u, hz, hz / 2u); /* 2^32 / (2 pi hz) */
+    uint32_t v = swing_q16_umuldiv(a, n, hz, hz / 2u);
+    return v > (uint32_t)INT32_MAX ? INT32_MAX : (int32_t)v;
+}
+/* init: 2 q_max / rad per count, rounded up (UINT32_MAX when it does not fit) */
+static uint32_t est_pos_max(swing_real q_max, swing_real rpc)
+{
+    return swing_q16_umuldiv((uint32_t)q_max, 131072u, (uint32_t)rpc, (uint32_t)rpc - 1u);
+}
+#define EST_K_LIMIT ((int32_t)0x40000000) /* est_mulk's k < 2^30, i.e. 0.25 */
+/* init: x / 2 (exact for even x; x >= 0) and 2^-n as an est_mulk factor (3 <= n <= 31) */
+static swing_real est_half(swing_real x)
+{
+    return x >> 1;
+}
+static swing_real est_pow2k(uint32_t n)
+{
+    return (int32_t)(1u << (32u - n));
+}
+/* init: a gain stored in units of 2^-16 (Q16.16 of 65536 L) is the Q0.32 of L: as it is */
+static swing_real est_k16(swing_pval v)
+{
+    return v;
+}
+#else
+static inline swing_real est_mulk(swing_real a, swing_real k)
+{
+    return a * k;
+}
+static inline swing_real est_count(int32_t c)
+{
+    return (swing_real)c;
+}
+static inline swing_real est_angle(int32_t n, swing_real k)
+{
+    return (swing_real)n * k;
+}
+static swing_real est_rpc(uint32_t n)
+{
+    return SWING_R_LIT(6.283185307179586) / (swing_real)n;
+}
+static swing_real est_rpc_hz(swing_real rpc, uint32_t hz)
+{
+    return rpc * (swing_real)hz;
+}
+static swing_real est_acc_k(uint32_t n, uint32_t hz)
+{
+    return (swing_real)n / (SWING_R_LIT(6.283185307179586) * (swing_real)hz * (swing_real)hz);
+}
+static uint32_t est_pos_max(swing_real q_max, swing_real rpc)
+{
+    return swing_r_ceil_u32(SWING_R_LIT(2.0) * q_max / rpc, 0xFFFFFFFFu);
+}
+#define EST_K_LIMIT SWING_R_LIT(0.25)
+static swing_real est_k16(swing_pval v)
+{
+    return v * SWING_R_LIT(1.52587890625e-05); /* 2^-16: exact */
+}
+static swing_real est_half(swing_real x)
+{
+    return x * SWING_R_LIT(0.5);
+}
+static swing_real est_pow2k(uint32_t n)
+{
+    swing_real k = SWING_R_ONE;
+    uint32_t i;
+    for (i = 0; i < n && i < 32u; ++i)
+        k = k * SWING_R_LIT(0.5);
+    return k;
+}
+#endif
+
+/* init: 0 < L1 <= 1; L2, L3 (2^-16 units) in [0, 16384) */
+static int est_gains_ok(const swing_pval L[3])
+{
+    swing_real k16 = SWING_R_LIT(16384.0);
+    return L[0] > SWING_R_ZERO && L[0] <= SWING_R_ONE && L[1] >= SWING_R_ZERO && L[1] < k16 &&
+           L[2] >= SWING_R_ZERO && L[2] < k16;
+}
+
+/* |x| <= lim as keys (false for NaN) */
+static inline int est_le(swing_real x, swing_rmag lim_m)
+{
+    return swing_r_mag(x) <= lim_m;
+}
+
+int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est *pe)
+{
+    swing_est_const *c;
+    swing_real lim = SWING_R_TICK_MAX, g, s, w_max, d_max;
+    uint32_t hz, ov = 0, w;
+    int j, k;
+    if (!est || !p || !pe)
+        return SWING_STATUS_EINVAL;
+    est->s.magic = 0;
+    c = &est->c;
+    hz = p->tick_hz;
+    for (j = 0; j < 2; ++j)
+        for (k = 0; k < 3; ++k)
+            if (!swing_r_isfinite(pe->L[j][k]) || !swing_r_isfinite(pe->L_hold[j][k]))
+                return SWING_STATUS_ENONFINITE;
+    if (pe->counts_per_turn < SWING_EST_MIN_CPT || pe->counts_per_turn > SWING_EST_MAX_CPT ||
+        pe->counter_bits < 8u || pe->counter_bits > 32u || pe->glitch_counts < 1u ||
+        pe->glitch_counts > SWING_EST_MAX_GLITCH ||
+        pe->glitch_counts >= (1u << (pe->counter_bits - 2u)) || hz < 1u ||
+        hz > SWING_CTRL_MAX_TICK_HZ)
+        return SWING_STATUS_ERANGE;
+    for (j = 0; j < 2; ++j) {
+        /* 0 < L1 <= 1 keeps |dq| <= |r| (the range proof below); L2, L3 in 2^-16 units, in
+         * [0, 16384): est_mulk factors below 0.25 */
+        if (!est_gains_ok(pe->L[j]) || !est_gains_ok(pe->L_hold[j]))
+            return SWING_STATUS_ERANGE;
+        c->L[j][0] = pe->L[j][0];
+        c->Lh[j][0] = pe->L_hold[j][0];
+        for (k = 1; k < 3; ++k) {
+            c->L[j][k] = est_k16(pe->L[j][k]);
+            c->Lh[j][k] = est_k16(pe->L_hold[j][k]);
+        }
+    }
+    c->glitch = pe->glitch_counts;
+    c->shift = 32u - pe->counter_bits;
+    c->rpc = est_rpc(pe->counts_per_turn);
+    c->rpc_hz = est_rpc_hz(c->rpc, hz);
+    c->acc_k = est_acc_k(pe->counts_per_turn, hz);
+    c->acc_max = SWING_R_LIT(SWING_EST_ACC_MAX);
+    if (!(c->acc_k < EST_K_LIMIT) || !(c->rpc_hz > SWING_R_ZERO) || !(c->rpc_hz <= lim))
+        return SWING_STATUS_ERANGE;
+    /* velocity bound: meas_qd_max in counts/tick; the stale rule's V = that / 64 */
+    w_max = swing_r_div(p->meas_qd_max_rad_s, c->rpc_hz, &ov);
+    c->w_max_m = swing_r_mag(w_max);
+    c->stale_v_m = swing_r_mag(swing_r_muldiv(w_max, 1u, 64u, &ov));
+    d_max = est_mulk(c->acc_max, c->acc_k); /* bias: as large as the largest command */
+    {
+        /* the bias state is kept times 2^bias_shift (q16: finer than the Q16.16 step, which a
+         * hold's slow gains would round away): the largest shift in [3, 12] with every bias
+         * gain L3 2^shift < 0.25 (est_mulk) and d_max 2^shift <= 4096 */
+        swing_real kl = EST_K_LIMIT, dl = SWING_R_LIT(4096.0), l3 = SWING_R_ZERO;
+        uint32_t n;
+        for (j = 0; j < 2; ++j) {
+            if (c->L[j][2] > l3)
+                l3 = c->L[j][2];
+            if (c->Lh[j][2] > l3)
+                l3 = c->Lh[j][2];
+        }
+        for (n = 0; n < 3u; ++n) {
+            kl = est_half(kl);
+            dl = est_half(dl);
+        }
+        if (!(l3 < kl) || !(d_max <= dl))
+            return SWING_STATUS_ERANGE;
+        for (n = 3u; n < 12u; ++n) {
+            if (!(l3 < est_half(kl)) || !(d_max <= est_half(dl)))
+                break;
+            kl = est_half(kl);
+            dl = est_half(dl);
+        }
+        c->bias_shift = (uint16_t)n;
+        c->bias_k = est_pow2k(n);
+        for (j = 0; j < 2; ++j) /* L3 2^n: exact (powers of two) */
+            for (k = 0; k < (int)n; ++k) {
+                c->L[j][2] = swing_r_add_fit(c->L[j][2], c->L[j][2]);
+                c->Lh[j][2] = swing_r_add_fit(c->Lh[j][2], c->Lh[j][2]);
+            }
+        for (k = 0; k < (int)n; ++k)
+            d_max = swing_r_add_fit(d_max, d_max); /* <= 4096: the bound on the kept bias */
+    }
+    c->d_max_m = swing_r_mag(d_max);
+    g = est_count((int32_t)c->glitch);
+    c->r_max_m = swing_r_mag(g);
+    c->pos_max = est_pos_max(p->meas_q_max_rad, c->rpc);
+    {
+        /* the stale window W as swing_ctrl's (the same expression: the same W in every build;
+         * a W beyond the range is clipped, not refused) */
+        uint32_t ov2 = 0;
+        w = swing_r_ceil_u32(swing_r_sub_fit(swing_r_muldiv(swing_r_div(p->err_max_rad,
+                                                                        p->meas_qd_max_rad_s,
+                                                                        &ov2), 8u * hz, 1u, &ov2),
+                                             SWING_R_LIT(0.5)), 65535u);
+        c->stale_ticks = (uint16_t)(w < 2u ? 2u : w);
+    }
+    /* q16 range proof: every value a tick computes, from the checks the tick makes (|c| <= G,
+     * |r| <= G, |w| <= w_max, |d| <= d_max, |qdd_cmd| <= acc_max, |pos| <= pos_max, |q0| <=
+     * meas_q_max) and 0 < L1 <= 1, |L2|, |L3| <= 1 (so |dq| <= |r| <= G and |L r| <= G):
+     * (d_max here: the bound of the acceleration, D = d_max 2^bias_shift of the kept bias)
+     *   s = acc_k qdd + d 2^-shift       <= S = 2 d_max
+     *   D + L3' r                        <= D + G
+     *   r = c - dq - w - s / 2           partial sums <= 2 G + w_max + S
+     *   w + s + L2 r                     <= w_max + S + G
+     *   q = q0 + rpc pos + rpc dq        <= 3 meas_q_max + rpc G   (rad)
+     * each <= 16384 (half the Q16.16 range, as swing_ctrl's proof); the products' inputs are
+     * within est_mulk's |a| <= 16384 by the same bounds. Float/double: the same checks, which
+     * only a nonsense set fails. */
+    s = swing_r_badd(est_mulk(c->acc_max, c->acc_k), est_mulk(d_max, c->bias_k));
+    s = swing_r_badd(s, s);
+    if (ov || c->pos_max > 0x40000000u || !(w_max <= lim) ||
+        !(swing_r_badd(swing_r_badd(g, g), swing_r_badd(w_max, s)) <= lim) ||
+        !(swing_r_badd(swing_r_badd(w_max, s), g) <= lim) || !(swing_r_badd(d_max, g) <= lim) ||
+        !(swing_r_badd(swing_r_badd(swing_r_badd(p->meas_q_max_rad, p->meas_q_max_rad),
+                                    p->meas_q_max_rad),
+                       est_mulk(g, c->rpc)) <= lim))
+        return SWING_STATUS_ERANGE;
+    c->q_lim_m = swing_r_mag(p->meas_q_max_rad);
+    est->s.magic = SWING_EST_MAGIC;
+    est->s.started = 0;
+    return SWING_STATUS_OK;
+}
+
+int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q_rad[2])
+{
+    int j;
+    if (!est || est->s.magic != SWING_EST_MAGIC || !counts || !q_rad)
+        return SWING_STATUS_EINVAL;
+    for (j = 0; j < 2; ++j)
+        if (!est_le(q_rad[j], est->c.q_lim_m))
+            return SWING_STATUS_ERANGE;
+    for (j = 0; j < 2; ++j) {
+        est->s.last[j] = counts[j];
+        est->s.pos[j] = 0;
+        est->s.q0[j] = q_rad[j];
+        est->s.dq[j] = est->s.w[j] = est->s.d[j] = SWING_R_ZERO;
+        est->s.still_n[j] = 0;
+        est->s.still_v[j] = 0;
+    }
+    est->s.faults = 0;
+    est->s.started = 1;
+    return SWING_STATUS_OK;
+}
+
+/* The stale rule on counts for one joint (swing_est.h): count unchanged (moved = 0) on W
+ * ticks after the velocity estimate reached V since the count last changed. In W ticks at V a
+ * joint moves err_max / 8 (40 counts of a 4096-count encoder at the shipped limits); stopping
+ * within one count from V needs V^2 / (2 rad_per_count), 800 rad/s^2 there. */
+static inline uint32_t est_stale(swing_est *est, int j, int moved, swing_rmag wm)
+{
+    uint32_t n = 0;
+    swing_rmag v = wm;
+    if (!moved) {
+        n = est->s.still_n[j] + 1u;
+        if (n > est->c.stale_ticks)
+            n = est->c.stale_ticks;
+        if (est->s.still_v[j] > v)
+            v = est->s.still_v[j];
+    }
+    est->s.still_n[j] = (uint16_t)n;
+    est->s.still_v[j] = v;
+    return (n >= est->c.stale_ticks && v >= est->c.stale_v_m) ? SWING_EST_FAULT_STALE : 0u;
+}
+
+int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
+                   uint32_t ctrl_flags, swing_meas *meas)
+{
+    const swing_est_const *c;
+    swing_real dq[2], w[2], d[2];
+    const swing_real (*L)[3];
+    int32_t pos[2];
+    uint32_t bad = 0;
+    int j, hold;
+    if (!est || est->s.magic != SWING_EST_MAGIC || !est->s.started || !counts ||
+        !qdd_cmd_rad_s2 || !meas)
+        return SWING_STATUS_EINVAL;
+    c = &est->c;
+    hold = (ctrl_flags & SWING_CTRL_FLAG_DONE) != 0u;
+    L = hold ? c->Lh : c->L; /* the hold's own (slower) gains after DONE */
+    for (j = 0; j < 2; ++j) {
+        /* the count change mod 2^bits as a signed number (wrap of a narrower counter) */
+        int32_t dc = (int32_t)((counts[j] - est->s.last[j]) << c->shift) >> c->shift;
+        uint32_t adc = dc < 0 ? 0u - (uint32_t)dc : (uint32_t)dc;
+        swing_real a = qdd_cmd_rad_s2[j], s, r;
+        if (adc > c->glitch) {
+            bad |= SWING_EST_FAULT_GLITCH;
+            dc = 0;
+        }
+        pos[j] = (int32_t)((uint32_t)est->s.pos[j] + (uint32_t)dc);
+        if ((pos[j] < 0 ? 0u - (uint32_t)pos[j] : (uint32_t)pos[j]) > c->pos_max) {
+            bad |= SWING_EST_FAULT_RANGE;
+            pos[j] = est->s.pos[j];
+        }
+        if (!(a <= c->acc_max))
+            a = a > SWING_R_ZERO ? c->acc_max : SWING_R_ZERO; /* NaN: no prediction */
+        if (a < -c->acc_max)
+            a = -c->acc_max;
+        s = swing_r_add_fit(est_mulk(a, c->acc_k), est_mulk(est->s.d[j], c->bias_k));
+        /* innovation: the new count against the predicted position (offset from the old one) */
+        r = swing_r_sub_fit(est_count(dc),
+                            swing_r_add_fit(swing_r_add_fit(est->s.dq[j], est->s.w[j]),
+                                            swing_r_mul_fit(s, SWING_R_LIT(0.5))));
+        if (!est_le(r, c->r_max_m)) {
+            bad |= SWING_EST_FAULT_GLITCH;
+            r = SWING_R_ZERO;
+        }
+        dq[j] = swing_r_sub_fit(swing_r_mul_fit(L[j][0], r), r);
+        w[j] = swing_r_add_fit(swing_r_add_fit(est->s.w[j], s), est_mulk(r, L[j][1]));
+        d[j] = swing_r_add_fit(est->s.d[j], est_mulk(r, L[j][2]));
+        if (!est_le(w[j], c->w_max_m) || !est_le(d[j], c->d_max_m)) {
+            bad |= SWING_EST_FAULT_RANGE;
+            w[j] = d[j] = SWING_R_ZERO;
+        }
+        if (dc == 0 || est->s.still_n[j] != 0)
+            bad |= est_stale(est, j, dc != 0, swing_r_mag(w[j]));
+        else
+            est->s.still_v[j] = swing_r_mag(w[j]);
+    }
+    est->s.faults |= bad;
+    if (est->s.faults) {
+        /* the position is no longer known: a reading swing_ctrl_step refuses (EFAULT, and
+         * zero torque since q is not sane) */
+        meas->q_rad[0] = meas->q_rad[1] = swing_r_unseen();
+        meas->qd_rad_s[0] = meas->qd_rad_s[1] = swing_r_unseen();
+        return SWING_STATUS_EFAULT;
+    }
+    for (j = 0; j < 2; ++j) {
+        est->s.last[j] = counts[j];
+        est->s.pos[j] = pos[j];
+        est->s.dq[j] = dq[j];
+        est->s.w[j] = w[j];
+        est->s.d[j] = d[j];
+        meas->q_rad[j] = swing_r_add_fit(swing_r_add_fit(est->s.q0[j], est_angle(pos[j], c->rpc)),
+                                         est_mulk(dq[j], c->rpc));
+        meas->qd_rad_s[j] = swing_r_mul_fit(w[j], c->rpc_hz);
+    }
+    return SWING_STATUS_OK;
+}

@@ -1,0 +1,305 @@
+/* rt_est.c - the encoder estimator (runtime/swing_est.c) in this build's scalar type: init's
+ * checks, counter wrap, tracking without lag, the glitch, stale and range faults, and the
+ * recursion against a double re-implementation of swing_est.h's equations. */
+#include <math.h>
+#include <string.h>
+#include "swing_est.h"
+#include "swing_estdesign.h"
+#include "swing_test.h"
+
+#define PI 3.14159265358979323846
+
+/* A parameter set with only what swing_est_init reads (tick rate, measurement limits,
+ * err_max), and the estimator section of a 4096-count encoder on a 16-bit counter. */
+static swing_params P;
+static swing_params_est E;
+static swing_estdesign_out D;
+
+static void setup(uint32_t cpt, uint32_t bits, uint32_t hz)
+{
+    swing_estdesign_in in;
+    double st[3];
+    int j, k;
+    memset(&P, 0, sizeof(P));
+    P.tick_hz = hz;
+    P.err_max_rad = SWING_R_LIT(0.5);
+    P.meas_q_max_rad = SWING_R_LIT(100.0);
+    P.meas_qd_max_rad_s = SWING_R_LIT(100.0);
+    memset(&in, 0, sizeof(in));
+    in.counts_per_turn = cpt;
+    in.counter_bits = bits;
+    in.tick_hz = hz;
+    in.meas_qd_max_rad_s = 100.0;
+    in.acc_white_rad_s2[0] = 0.12;
+    in.acc_white_rad_s2[1] = 0.97;
+    in.acc_walk_rad_s2[0] = 1.2;
+    in.acc_walk_rad_s2[1] = 9.7;
+    in.hold_factor = 0.01;
+    CHECK_INT(swing_estdesign(&in, &D), SWING_STATUS_OK);
+    memset(&E, 0, sizeof(E));
+    E.counts_per_turn = cpt;
+    E.counter_bits = bits;
+    E.glitch_counts = D.glitch_counts;
+    for (j = 0; j < 2; j++) {
+        swing_estdesign_stored(D.L[j], st);
+        for (k = 0; k < 3; k++)
+            E.L[j][k] = SWING_R_FROM_DOUBLE(st[k]);
+        swing_estdesign_stored(D.L_hold[j], st);
+        for (k = 0; k < 3; k++)
+            E.L_hold[j][k] = SWING_R_FROM_DOUBLE(st[k]);
+    }
+}
+
+static uint32_t count_of(double q, uint32_t cpt, uint32_t bits, uint32_t c0)
+{
+    double n = floor(q / (2.0 * PI / cpt) + 0.5);
+    uint64_t mask = bits >= 32 ? 0xFFFFFFFFull : (1ull << bits) - 1ull;
+    return (uint32_t)(((uint64_t)c0 + (uint64_t)(int64_t)n) & mask);
+}
+
+/* The design's gains are stable and within the runtime's ranges; the filter is faster than the
+ * controller in motion and slower in the hold. */
+static void estdesign_should_give_stable_gains(void)
+{
+    int j;
+    setup(4096, 16, 1000);
+    for (j = 0; j < 2; j++) {
+        CHECK(D.pole_abs[j] < 1.0);
+        CHECK(D.pole_abs_hold[j] < 1.0);
+        CHECK(D.pole_abs_hold[j] > D.pole_abs[j]);
+        CHECK(D.L[j][0] > 0 && D.L[j][0] <= 1 && D.L[j][1] > 0 && D.L[j][1] < 0.25 &&
+              D.L[j][2] > 0 && D.L[j][2] < 0.25);
+        printf("  joint %d: L %.4g %.4g %.4g (|pole| %.5f), hold %.4g %.4g %.4g (|pole| %.5f), "
+               "sd q %.2e rad, qd %.2e rad/s\n", j + 1, D.L[j][0], D.L[j][1], D.L[j][2],
+               D.pole_abs[j], D.L_hold[j][0], D.L_hold[j][1], D.L_hold[j][2], D.pole_abs_hold[j],
+               D.sd_q_rad[j], D.sd_qd_rad_s[j]);
+    }
+    CHECK_INT(D.glitch_counts, 68u); /* ceil(100 / (2 pi / 4096 * 1000)) + 2 */
+}
+
+/* Init refuses every field outside its range, and NULLs. */
+static void est_init_should_refuse_bad_sections(void)
+{
+    static swing_est est;
+    swing_params_est e;
+    setup(4096, 16, 1000);
+    CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(NULL, &P, &E), SWING_STATUS_EINVAL);
+    CHECK_INT(swing_est_init(&est, NULL, &E), SWING_STATUS_EINVAL);
+    CHECK_INT(swing_est_init(&est, &P, NULL), SWING_STATUS_EINVAL);
+    e = E;
+    e.counts_per_turn = 31;
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.counts_per_turn = 1048577;
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.counter_bits = 7;
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.counter_bits = 33;
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.glitch_counts = 0;
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.counter_bits = 8; /* 68 >= 2^6 */
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.L[0][0] = SWING_R_ZERO;
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.L[1][0] = SWING_R_LIT(1.5);
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.L_hold[0][1] = SWING_R_LIT(-1.0);
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    e = E;
+    e.L[1][2] = SWING_R_LIT(16384.0);
+    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    if (!SWING_R_FIXED) {
+        e = E;
+        e.L[0][1] = SWING_R_FROM_DOUBLE((double)NAN);
+        CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ENONFINITE);
+    }
+    /* not started: step refuses */
+    {
+        uint32_t c[2] = {0, 0};
+        swing_real a[2] = {SWING_R_ZERO, SWING_R_ZERO};
+        swing_meas m;
+        CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+        CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_EINVAL);
+        CHECK_INT(swing_est_step(NULL, c, a, 0, &m), SWING_STATUS_EINVAL);
+    }
+}
+
+/* The equations of swing_est.h in double (the reference the builds are compared with). */
+typedef struct ref_est {
+    double dq[2], w[2], d[2];
+    int64_t pos[2];
+    uint32_t last[2];
+} ref_est;
+
+static void ref_step(ref_est *r, const uint32_t c[2], const double a[2], int hold, uint32_t bits,
+                     uint32_t cpt, uint32_t hz, double q0[2], double q[2], double qd[2])
+{
+    double rpc = 2.0 * PI / cpt, acc_k = 1.0 / (rpc * hz * hz);
+    int j;
+    for (j = 0; j < 2; j++) {
+        const double *L = hold ? D.L_hold[j] : D.L[j];
+        uint32_t sh = 32u - bits;
+        int32_t dc = (int32_t)((c[j] - r->last[j]) << sh) >> sh;
+        double s = acc_k * a[j] + r->d[j], in;
+        in = dc - (r->dq[j] + r->w[j] + 0.5 * s);
+        r->dq[j] = L[0] * in - in;
+        r->w[j] += s + L[1] * in;
+        r->d[j] += L[2] * in;
+        r->pos[j] += dc;
+        r->last[j] = c[j];
+        q[j] = q0[j] + rpc * ((double)r->pos[j] + r->dq[j]);
+        qd[j] = rpc * hz * r->w[j];
+    }
+}
+
+/* A fast swing through the counter's wrap (16-bit counter, 4096 counts/turn: 65536 wraps at
+ * 16 turns; the start sits 40 counts below it), q = q0 + v t + a t^2 / 2 with the commanded
+ * acceleration known: the estimate agrees with the double equations (tolerance per build) and
+ * with the true motion (no lag: within a count and 2 % of the speed after 0.2 s); then the
+ * hold gains on DONE. */
+static void est_should_track_through_the_wrap_without_lag(void)
+{
+    static swing_est est;
+    ref_est ref;
+    const uint32_t cpt = 4096, bits = 16, hz = 1000, c0 = 65536u - 40u;
+    const double acc[2] = {30.0, -80.0}, v0[2] = {-2.0, 4.0};
+    double q0[2] = {0.3, -0.2}, tol_q = SWING_R_FIXED ? 2e-4 : (sizeof(swing_real) == 4 ? 2e-5 : 1e-12);
+    double tol_qd = SWING_R_FIXED ? 2e-2 : (sizeof(swing_real) == 4 ? 2e-3 : 1e-9);
+    double dq_max = 0, dqd_max = 0, eq_max = 0, eqd_max = 0;
+    uint32_t c[2], wraps = 0;
+    swing_real q0r[2], ar[2];
+    int k, j;
+    setup(cpt, bits, hz);
+    CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+    memset(&ref, 0, sizeof(ref));
+    for (j = 0; j < 2; j++) {
+        /* the start angle is a count's own angle (homing) */
+        q0[j] = 2.0 * PI / cpt * floor(q0[j] / (2.0 * PI / cpt) + 0.5);
+        q0r[j] = SWING_R_FROM_DOUBLE(q0[j]);
+        c[j] = c0;
+        ref.last[j] = c0;
+    }
+    CHECK_INT(swing_est_start(&est, c, q0r), SWING_STATUS_OK);
+    for (k = 1; k <= 600; k++) {
+        double t = (double)k / hz, qt[2], qdt[2], qr[2], qdr[2], ad[2];
+        swing_meas m;
+        for (j = 0; j < 2; j++) {
+            double tt = t < 0.5 ? t : 0.5; /* constant acceleration for 0.5 s, then constant v */
+            qt[j] = q0[j] + v0[j] * t + 0.5 * acc[j] * tt * tt + acc[j] * 0.5 * (t - tt);
+            qdt[j] = v0[j] + acc[j] * tt;
+            ad[j] = (t - 1.0 / hz) < 0.5 ? acc[j] : 0.0; /* last tick's command */
+            ar[j] = SWING_R_FROM_DOUBLE(ad[j]);
+            {
+                uint32_t cn = count_of(qt[j] - q0[j], cpt, bits, c0);
+                if ((cn > c[j] ? cn - c[j] : c[j] - cn) > 32768u)
+                    wraps++;
+                c[j] = cn;
+            }
+        }
+        CHECK_INT(swing_est_step(&est, c, ar, 0, &m), SWING_STATUS_OK);
+        ref_step(&ref, c, ad, 0, bits, cpt, hz, q0, qr, qdr);
+        for (j = 0; j < 2; j++) {
+            dq_max = fmax(dq_max, fabs(SWING_R_TO_DOUBLE(m.q_rad[j]) - qr[j]));
+            dqd_max = fmax(dqd_max, fabs(SWING_R_TO_DOUBLE(m.qd_rad_s[j]) - qdr[j]));
+            if (k > 200) {
+                eq_max = fmax(eq_max, fabs(SWING_R_TO_DOUBLE(m.q_rad[j]) - qt[j]));
+                eqd_max = fmax(eqd_max, fabs(SWING_R_TO_DOUBLE(m.qd_rad_s[j]) - qdt[j]) /
+                                            fabs(qdt[j]));
+            }
+        }
+    }
+    printf("  %s: vs the double equations %.2e rad, %.2e rad/s; vs the motion %.2e rad "
+           "(%.2f counts), %.2f %% of the speed; the counter wrapped %u times\n",
+           SWING_SCALAR_NAME, dq_max, dqd_max, eq_max, eq_max / (2 * PI / cpt), 100 * eqd_max,
+           (unsigned)wraps);
+    CHECK(dq_max <= tol_q);
+    CHECK(dqd_max <= tol_qd);
+    CHECK(eq_max <= 2.0 * PI / cpt);
+    CHECK(eqd_max <= 0.02);
+    CHECK_INT(est.s.faults, 0);
+    CHECK(wraps >= 2);
+}
+
+/* One reading glitch_counts + 1 counts off latches GLITCH on that tick: the output is a
+ * reading swing_ctrl refuses, and stays so; start clears it. */
+static void est_glitch_should_latch_until_start(void)
+{
+    static swing_est est;
+    uint32_t c[2] = {100, 200};
+    swing_real a[2] = {SWING_R_ZERO, SWING_R_ZERO}, q0[2] = {SWING_R_ZERO, SWING_R_ZERO};
+    swing_meas m;
+    int k;
+    setup(4096, 16, 1000);
+    CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+    CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
+    for (k = 0; k < 10; k++)
+        CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_OK);
+    c[1] += D.glitch_counts; /* the largest allowed jump: the prediction is 68 counts off too */
+    CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_OK);
+    c[1] -= D.glitch_counts;
+    CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
+    c[0] += D.glitch_counts + 1u;
+    CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_EFAULT);
+    CHECK_INT(est.s.faults, SWING_EST_FAULT_GLITCH);
+    CHECK(!(swing_r_mag(m.q_rad[0]) <= swing_r_mag(P.meas_q_max_rad)));
+    c[0] -= D.glitch_counts + 1u;
+    CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_EFAULT);
+    CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
+    CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_OK);
+    /* a counter wrap is not a glitch: 65535 -> 0 is one count */
+    c[0] = 65535u;
+    CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
+    c[0] = 0u;
+    CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_OK);
+    CHECK_INT(est.s.pos[0], 1);
+}
+
+/* Stale rule on counts: a joint moving at 3 rad/s whose count freezes trips STALE after W
+ * unchanged ticks; a joint at rest never does. */
+static void est_frozen_count_should_trip_the_stale_rule(void)
+{
+    static swing_est est;
+    uint32_t c[2] = {0, 0}, k, frozen = 0, tripped = 0;
+    swing_real a[2] = {SWING_R_ZERO, SWING_R_ZERO}, q0[2] = {SWING_R_ZERO, SWING_R_ZERO};
+    swing_meas m;
+    setup(4096, 32, 1000);
+    CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+    CHECK_INT(est.c.stale_ticks, 40u); /* round(8 0.5 1000 / 100) */
+    CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
+    for (k = 1; k < 2000 && !tripped; k++) {
+        if (k < 500)
+            c[0] = count_of(3.0 * k / 1000.0, 4096, 32, 0);
+        else if (!frozen)
+            frozen = k;
+        if (swing_est_step(&est, c, a, 0, &m) != SWING_STATUS_OK)
+            tripped = k;
+    }
+    printf("  frozen on tick %u, STALE on tick %u (W = %u)\n", (unsigned)frozen,
+           (unsigned)tripped, (unsigned)est.c.stale_ticks);
+    CHECK_INT(est.s.faults, SWING_EST_FAULT_STALE);
+    CHECK(tripped >= frozen + est.c.stale_ticks - 1u && tripped <= frozen + est.c.stale_ticks);
+    /* at rest: 5 s of the same count, no fault */
+    CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
+    for (k = 0; k < 5000; k++)
+        CHECK_INT(swing_est_step(&est, c, a, SWING_CTRL_FLAG_DONE, &m), SWING_STATUS_OK);
+}
+
+int main(void)
+{
+    printf("swing_est, %s build\n", SWING_SCALAR_NAME);
+    RUN(estdesign_should_give_stable_gains);
+    RUN(est_init_should_refuse_bad_sections);
+    RUN(est_should_track_through_the_wrap_without_lag);
+    RUN(est_glitch_should_latch_until_start);
+    RUN(est_frozen_count_should_trip_the_stale_rule);
+    return TEST_SUMMARY();
+}

@@ -1,0 +1,488 @@
+/* rt_sil_enc.c - SIL with encoder counts through the runtime estimator (issue 14): the RK4
+ * plant (double), an incremental encoder (counts per turn, a narrow hardware counter that
+ * wraps, optional one tick of delay), swing_est and swing_ctrl of this build's scalar type.
+ * Shoulder and throw at 1 kHz; effort against J, final error, saturated ticks in the motion and
+ * in a 3 s hold, torque RMS in the hold; the 34 mismatch draws of rt_sil with a 12-bit encoder;
+ * a glitch and a frozen encoder latch EFAULT. */
+#include "sil_harness.h"
+#include "swing_est.h"
+#include "swing_estdesign.h"
+#include "swing_test.h"
+#include "../generated/swing_gen_shoulder.h"
+#include "../generated/swing_gen_throw.h"
+
+static sil_case cases[2]; /* shoulder, throw at 1 kHz, from their generated headers */
+
+/* A case from the task file (model, boundary states, limits) and the generated header (points,
+ * t_f, ticks, K) as the runtime reads them, J recomputed from the header's own points: nothing
+ * is solved here (as rt_sil_gen.c). */
+static int case_from_header(sil_case *c, const char *path, const swing_params *p)
+{
+    swing_task_error err;
+    uint32_t n = p->n_ctrl, i;
+    int j, k;
+    memset(c, 0, sizeof(*c));
+    if (swing_task_load(path, &c->task, &err) != SWING_STATUS_OK) {
+        printf("%s:%d: %s\n", err.file, err.line, err.msg);
+        return -1;
+    }
+    c->task.tick_hz = (int)p->tick_hz;
+    c->res.n_ctrl = (int)n;
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < n; i++)
+            c->res.P[j][i] = SWING_R_TO_DOUBLE(p->traj[(uint32_t)j * n + i]);
+    c->res.tf_s = (double)p->ticks_per_seg * (double)(n - 3u) / (double)p->tick_hz;
+    c->res.ticks_per_seg = p->ticks_per_seg;
+    for (j = 0; j < 2; j++)
+        for (k = 0; k < 4; k++)
+            c->K[j][k] = SWING_R_TO_DOUBLE(p->K[j][k]);
+    c->res.J = sil_spline_effort(&c->task.model, c->res.n_ctrl, c->res.P[0], c->res.P[1],
+                                 c->res.tf_s);
+    c->n_ticks = p->ticks_per_seg * (n - 3u);
+    c->dt_s = 1.0 / (double)p->tick_hz;
+    printf("case %-8s from its generated header: J (recomputed) %.6f, t_f %.4f s, %u ticks\n",
+           c->task.name, c->res.J, c->res.tf_s, (unsigned)c->n_ticks);
+    return 0;
+}
+
+/* ---- targets (issue 14, SIL at 1 kHz, 4096 counts/turn) and tolerances ---------------------- */
+#define TGT_EFFORT 0.10       /* effort <= J (1 + 10 %) */
+#define TGT_MISMATCH_RAD 0.05 /* mismatch draws: final error at t_f */
+#define N_DRAWS 34
+#define HOLD_S 3.0            /* the hold after t_f */
+
+typedef struct enc_scn {
+    const char *name;
+    uint32_t cpt;        /* counts per turn */
+    uint32_t bits;       /* counter width */
+    uint32_t count0;     /* counter reading at q0 (near the top: the counter wraps early) */
+    int delay;           /* encoder reading this many ticks old (0 or 1) */
+    double m_scale[2], I_scale[2], r_scale[2], b_Nms, tau_c_Nm; /* plant mismatch, 0: none */
+    double hold_s;       /* simulate this long after t_f */
+    double hold_factor;  /* the design's hold factor; 0: swing_estdesign_from_task's */
+    int glitch_tick;     /* add glitch_counts + 1 to joint 1's reading on this tick (0: none) */
+    int freeze_tick;     /* joint 2's reading freezes from this tick (0: none) */
+} enc_scn;
+
+typedef struct enc_out {
+    int init_st, est_init_st;
+    double effort_rel;   /* effort over [0, t_f) / J - 1 */
+    double e_tf[2];      /* q(t_f) - q_f [rad] */
+    double e_end[2];     /* q - q_d at the end of the hold [rad] (q_d: the runtime's hold) */
+    double ed_end[2];    /* qd at the end of the hold */
+    uint32_t sat_motion, sat_hold, n_over_limit, n_nonfinite;
+    double tau_rms_hold; /* sqrt(mean |tau|^2 / 2) over the hold ticks, per joint averaged */
+    double tau_pp_hold[2]; /* peak-to-peak torque over the last second of the hold */
+    double est_q_rms, est_qd_rms; /* estimate error vs the true (delayed) state, motion */
+    uint32_t ctrl_faults, est_faults, fault_tick;
+    int32_t first_err;
+    uint32_t hold_moves; /* count changes on either joint during the last second of the hold */
+    double hold_err_max; /* largest |q - q_hold| over the last second of the hold [counts] */
+    uint32_t n_after_fault_torque; /* ticks after the first fault with a non-zero torque */
+    uint32_t stale_w;    /* the estimator's stale window W */
+} enc_out;
+
+static swing_estdesign_in design_in(const sil_case *c, uint32_t cpt, uint32_t bits)
+{
+    swing_task t = c->task;
+    swing_estdesign_in in;
+    t.encoder_counts = (int)cpt;
+    t.encoder_bits = (int)bits;
+    swing_estdesign_from_task(&t, &in);
+    return in;
+}
+
+/* The estimator section the offline tool would write for c (swing_estdesign). */
+static int make_est(const sil_case *c, const enc_scn *s, swing_params_est *pe,
+                    swing_estdesign_out *dout)
+{
+    swing_estdesign_in in = design_in(c, s->cpt, s->bits);
+    int st, j, k;
+    double st1[3], st2[3];
+    if (s->hold_factor > 0)
+        in.hold_factor = s->hold_factor;
+    st = swing_estdesign(&in, dout);
+    if (st != SWING_STATUS_OK)
+        return st;
+    memset(pe, 0, sizeof(*pe));
+    pe->counts_per_turn = s->cpt;
+    pe->counter_bits = s->bits;
+    pe->glitch_counts = dout->glitch_counts;
+    for (j = 0; j < 2; j++) {
+        swing_estdesign_stored(dout->L[j], st1);
+        swing_estdesign_stored(dout->L_hold[j], st2);
+        for (k = 0; k < 3; k++) {
+            pe->L[j][k] = sil_pval(st1[k]);
+            pe->L_hold[j][k] = sil_pval(st2[k]);
+        }
+    }
+    return SWING_STATUS_OK;
+}
+
+static uint32_t enc_read(const enc_scn *s, double q)
+{
+    double rpc = 2.0 * SIL_PI / (double)s->cpt;
+    int64_t n = (int64_t)floor(q / rpc + 0.5);
+    uint64_t mask = s->bits >= 32 ? 0xFFFFFFFFull : ((1ull << s->bits) - 1ull);
+    return (uint32_t)(((uint64_t)(int64_t)s->count0 + (uint64_t)n) & mask);
+}
+
+static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
+{
+    static sil_params sp;
+    static swing_ctrl ctl;
+    static swing_est est;
+    swing_params_est pe;
+    swing_estdesign_out dout;
+    swing_plant_opts po;
+    swing_plant pl;
+    const uint32_t N = c->n_ticks, hold = (uint32_t)floor(s->hold_s * c->task.tick_hz + 0.5);
+    const uint32_t last_s = (uint32_t)c->task.tick_hz;
+    double x_prev[4], tau[2] = {0, 0}, m1[2], I1[2], r1[2], sq_hold = 0, eq2 = 0, ed2 = 0;
+    double tmin[2] = {1e9, 1e9}, tmax[2] = {-1e9, -1e9};
+    swing_real qdd_cmd[2] = {SWING_R_ZERO, SWING_R_ZERO};
+    uint32_t flags = 0, k, cnt_prev[2] = {0, 0}, frozen2 = 0;
+    int j, S = (int)ceil(4000.0 / c->task.tick_hz), latched = 0;
+    memset(o, 0, sizeof(*o));
+    for (j = 0; j < 2; j++) {
+        m1[j] = s->m_scale[j] > 0 ? s->m_scale[j] : 1.0;
+        I1[j] = s->I_scale[j] > 0 ? s->I_scale[j] : 1.0;
+        r1[j] = s->r_scale[j] > 0 ? s->r_scale[j] : 1.0;
+    }
+    swing_plant_opts_default(&po, &c->task.model);
+    swing_plant_model_scale(&c->task.model, m1, I1, r1, &po.model);
+    po.model.b_Nms[0] = c->task.model.b_Nms[0] + s->b_Nms;
+    po.model.b_Nms[1] = c->task.model.b_Nms[1] + s->b_Nms;
+    po.tau_c_Nm[0] = po.tau_c_Nm[1] = s->tau_c_Nm;
+    swing_plant_init(&pl, &po, c->task.q0);
+    memcpy(x_prev, c->task.q0, sizeof(x_prev));
+    sil_params_make(&sp, c, c->K, 0.0);
+    o->init_st = swing_ctrl_init(&ctl, &sp.p);
+    if (o->init_st != SWING_STATUS_OK)
+        return;
+    o->est_init_st = make_est(c, s, &pe, &dout);
+    if (o->est_init_st == SWING_STATUS_OK)
+        o->est_init_st = swing_est_init(&est, &sp.p, &pe);
+    if (o->est_init_st != SWING_STATUS_OK)
+        return;
+    {
+        uint32_t c0[2] = {enc_read(s, c->task.q0[0]), enc_read(s, c->task.q0[1])};
+        swing_real q0[2] = {sil_real(c->task.q0[0]), sil_real(c->task.q0[1])};
+        /* homing: the caller knows the angle at the start count (the count's own angle) */
+        double rpc = 2.0 * SIL_PI / (double)s->cpt;
+        q0[0] = sil_real(rpc * floor(c->task.q0[0] / rpc + 0.5));
+        q0[1] = sil_real(rpc * floor(c->task.q0[1] / rpc + 0.5));
+        swing_est_start(&est, c0, q0);
+    }
+    o->fault_tick = UINT32_MAX;
+    for (k = 0; k < N + hold; k++) {
+        const double *xs = s->delay ? x_prev : pl.x;
+        uint32_t cnt[2];
+        swing_meas m;
+        swing_cmd cmd;
+        int st;
+        for (j = 0; j < 2; j++)
+            cnt[j] = enc_read(s, xs[j]);
+        if (s->glitch_tick && k == (uint32_t)s->glitch_tick)
+            cnt[0] += pe.glitch_counts + 1u;
+        if (s->freeze_tick && k >= (uint32_t)s->freeze_tick)
+            cnt[1] = frozen2;
+        else
+            frozen2 = cnt[1];
+        if (k + last_s >= N + hold && k > N)
+            for (j = 0; j < 2; j++)
+                if (cnt[j] != cnt_prev[j])
+                    o->hold_moves++;
+        cnt_prev[0] = cnt[0];
+        cnt_prev[1] = cnt[1];
+        st = swing_est_step(&est, cnt, qdd_cmd, flags, &m);
+        if (st != SWING_STATUS_OK && !o->est_faults) {
+            o->est_faults = est.s.faults;
+            o->fault_tick = k;
+        }
+        if (st == SWING_STATUS_OK && k < N)
+            for (j = 0; j < 2; j++) {
+                double dq = sil_d(m.q_rad[j]) - xs[j], dqd = sil_d(m.qd_rad_s[j]) - xs[2 + j];
+                eq2 += dq * dq;
+                ed2 += dqd * dqd;
+            }
+        st = swing_ctrl_step(&ctl, &m, &cmd);
+        if (st < 0 && !latched) {
+            latched = 1;
+            o->first_err = st;
+        }
+        if (o->est_faults && (sil_d(cmd.tau_Nm[0]) != 0.0 || sil_d(cmd.tau_Nm[1]) != 0.0))
+            o->n_after_fault_torque++;
+        /* the acceleration the controller's model predicts for this tick's applied torque at
+         * the estimate, M^-1 (tau - C qd - B qd - G): qdd_d + K e on an unclipped healthy tick,
+         * corrected for the clip on a saturated one, the passive arm after safe torque off
+         * (the value swing_ctrl keeps for the estimator; here computed from the model) */
+        {
+            double qh[2], qdh[2], tq[2] = {sil_d(cmd.tau_Nm[0]), sil_d(cmd.tau_Nm[1])}, a[2];
+            int ok = 1;
+            for (j = 0; j < 2; j++) {
+                qh[j] = sil_d(m.q_rad[j]);
+                qdh[j] = sil_d(m.qd_rad_s[j]);
+                if (!isfinite(qh[j]) || !isfinite(qdh[j]) || fabs(qh[j]) > 100)
+                    ok = 0;
+            }
+            if (ok && swing_model_forward(&c->task.model, qh, qdh, tq, a) == 0) {
+                qdd_cmd[0] = sil_real(a[0]);
+                qdd_cmd[1] = sil_real(a[1]);
+            } else {
+                qdd_cmd[0] = qdd_cmd[1] = SWING_R_ZERO;
+            }
+        }
+        flags = cmd.flags;
+        tau[0] = sil_d(cmd.tau_Nm[0]);
+        tau[1] = sil_d(cmd.tau_Nm[1]);
+        if (!sil_finite2(tau))
+            o->n_nonfinite++;
+        for (j = 0; j < 2; j++)
+            if (fabs(tau[j]) > c->task.tau_sat_Nm[j] + SIL_TAU_LIMIT_TOL)
+                o->n_over_limit++;
+        if (cmd.flags & SWING_CTRL_FLAG_SATURATED) {
+            if (k < N)
+                o->sat_motion++;
+            else
+                o->sat_hold++;
+        }
+        if (k < N)
+            o->effort_rel += 0.5 * (tau[0] * tau[0] + tau[1] * tau[1]) * c->dt_s;
+        else
+            sq_hold += 0.5 * (tau[0] * tau[0] + tau[1] * tau[1]);
+        if (k + last_s >= N + hold && k >= N) {
+            swing_real qh[2];
+            swing_ctrl_reference(&ctl, k, qh, NULL, NULL);
+            for (j = 0; j < 2; j++) {
+                double e = fabs(pl.x[j] - sil_d(qh[j])) * (double)s->cpt / (2.0 * SIL_PI);
+                tmin[j] = fmin(tmin[j], tau[j]);
+                tmax[j] = fmax(tmax[j], tau[j]);
+                o->hold_err_max = fmax(o->hold_err_max, e);
+            }
+        }
+        memcpy(x_prev, pl.x, sizeof(x_prev));
+        if (swing_plant_step(&pl, tau, c->dt_s, S) != SWING_STATUS_OK)
+            break;
+        if (k + 1 == N)
+            for (j = 0; j < 2; j++)
+                o->e_tf[j] = pl.x[j] - c->task.qf[j];
+    }
+    o->effort_rel = o->effort_rel / c->res.J - 1.0;
+    if (hold > 0) {
+        swing_real qr[2];
+        swing_ctrl_reference(&ctl, N + hold, qr, NULL, NULL);
+        o->tau_rms_hold = sqrt(sq_hold / hold);
+        for (j = 0; j < 2; j++) {
+            o->e_end[j] = pl.x[j] - sil_d(qr[j]);
+            o->ed_end[j] = pl.x[2 + j];
+            o->tau_pp_hold[j] = tmax[j] - tmin[j];
+        }
+    }
+    o->est_q_rms = sqrt(eq2 / (2.0 * N));
+    o->est_qd_rms = sqrt(ed2 / (2.0 * N));
+    o->ctrl_faults = ctl.d.faults;
+    o->stale_w = est.c.stale_ticks;
+}
+
+static void enc_print(const sil_case *c, const enc_scn *s, const enc_out *o)
+{
+    double rpc = 2.0 * SIL_PI / (double)s->cpt;
+    printf("  %-16s %-8s %-6s %6u cpt d%d  effort %+7.2f %%  e(t_f) %+.1e %+.1e  "
+           "e_end %+.2f %+.2f counts  sat %u/%u  hold rms %.4f N m pp %.3f %.3f  "
+           "est rms %.1e rad %.1e rad/s  moves %u  max|e| %.2f  faults %#x/%#x\n",
+           s->name, c->task.name, SWING_SCALAR_NAME, (unsigned)s->cpt, s->delay,
+           100 * o->effort_rel, o->e_tf[0], o->e_tf[1], o->e_end[0] / rpc, o->e_end[1] / rpc,
+           (unsigned)o->sat_motion, (unsigned)o->sat_hold, o->tau_rms_hold, o->tau_pp_hold[0],
+           o->tau_pp_hold[1], o->est_q_rms, o->est_qd_rms, (unsigned)o->hold_moves, o->hold_err_max,
+           (unsigned)o->est_faults, (unsigned)o->ctrl_faults);
+}
+
+static void scn0(enc_scn *s, const char *name, uint32_t cpt)
+{
+    memset(s, 0, sizeof(*s));
+    s->name = name;
+    s->cpt = cpt;
+    s->bits = 16;
+    s->count0 = 65535u - 7u; /* the 16-bit counter wraps within the first turn */
+}
+
+/* Every tick finite and within the limits, no fault of either part. */
+static void check_clean(const enc_out *o)
+{
+    CHECK_INT(o->init_st, SWING_STATUS_OK);
+    CHECK_INT(o->est_init_st, SWING_STATUS_OK);
+    CHECK_INT(o->n_nonfinite, 0);
+    CHECK_INT(o->n_over_limit, 0);
+    CHECK_INT(o->est_faults, 0);
+    CHECK_INT(o->ctrl_faults, 0);
+}
+
+static void failed(const sil_case *c, const enc_scn *s, int before)
+{
+    if (swing_test_failures != before)
+        printf("  ^ FAILED: %s, %s, %s build, %u counts/turn, delay %d\n", s->name,
+               c->task.name, SWING_SCALAR_NAME, (unsigned)s->cpt, s->delay);
+}
+
+/* Issue 14 targets, 1 kHz: 12-bit (4096) and 16-bit (65536) encoders, with and without one tick
+ * of delay. Effort <= J + 10 % (both tasks, all four); the shoulder's final posture within one
+ * count at t_f and over the last second of a 3 s hold (no delay), no saturated tick in the
+ * hold. The throw's hold is not judged: after t_f its braking tail needs more than 3.5 N m and
+ * the watchdog latches (issue 12, docs/runtime.md): its motion only. */
+static void enc_should_meet_targets(void)
+{
+    static const uint32_t cpts[2] = {4096, 65536};
+    int t, e, d, j;
+    for (t = 0; t < 2; t++)
+        for (e = 0; e < 2; e++)
+            for (d = 0; d < 2; d++) {
+                const sil_case *c = &cases[t];
+                int before = swing_test_failures;
+                enc_scn s;
+                enc_out o;
+                scn0(&s, "nominal", cpts[e]);
+                s.delay = d;
+                s.hold_s = t == 0 ? HOLD_S : 0.0;
+                enc_run(c, &s, &o);
+                enc_print(c, &s, &o);
+                check_clean(&o);
+                CHECK(o.effort_rel <= TGT_EFFORT);
+                /* within one count of the 12-bit encoder (the target's) */
+                if (d == 0)
+                    for (j = 0; j < 2; j++)
+                        CHECK(fabs(o.e_tf[j]) <= 2.0 * SIL_PI / 4096.0);
+                if (t == 0) {
+                    CHECK_INT(o.sat_hold, 0);
+                    CHECK(o.hold_err_max <= 1.0);
+                }
+                failed(c, &s, before);
+            }
+}
+
+/* The 34 mismatch draws of rt_sil (seed 20240605: +-20 % masses and inertias, +-10 % centre
+ * offsets, 0.05 N m s/rad viscous and 0.05 N m Coulomb friction) with the 12-bit encoder: no
+ * fault, final posture within 0.05 rad at t_f. */
+static void enc_mismatch_should_stay_within_target(void)
+{
+    int t, d, j;
+    for (t = 0; t < 2; t++) {
+        const sil_case *c = &cases[t];
+        double worst = 0, worst_eff = -1;
+        unsigned worst_sat = 0;
+        sil_rng rng;
+        rng.s = 20240605u;
+        for (d = 0; d < N_DRAWS; d++) {
+            int before = swing_test_failures;
+            enc_scn s;
+            enc_out o;
+            scn0(&s, "mismatch", 4096);
+            for (j = 0; j < 2; j++) {
+                if (d < 2) {
+                    double sg = d == 0 ? 1.0 : -1.0;
+                    s.m_scale[j] = s.I_scale[j] = 1.0 + 0.2 * sg;
+                    s.r_scale[j] = 1.0 + 0.1 * sg;
+                } else {
+                    s.m_scale[j] = 0.8 + 0.4 * sil_rng_uniform(&rng);
+                    s.I_scale[j] = 0.8 + 0.4 * sil_rng_uniform(&rng);
+                    s.r_scale[j] = 0.9 + 0.2 * sil_rng_uniform(&rng);
+                }
+            }
+            s.b_Nms = 0.05;
+            s.tau_c_Nm = 0.05;
+            enc_run(c, &s, &o);
+            if (d < 2)
+                enc_print(c, &s, &o);
+            check_clean(&o);
+            for (j = 0; j < 2; j++) {
+                CHECK(fabs(o.e_tf[j]) <= TGT_MISMATCH_RAD);
+                worst = fmax(worst, fabs(o.e_tf[j]));
+            }
+            worst_eff = fmax(worst_eff, o.effort_rel);
+            if (o.sat_motion > worst_sat)
+                worst_sat = o.sat_motion;
+            if (swing_test_failures != before)
+                printf("  ^ FAILED: draw %d (m %.3f %.3f, I %.3f %.3f, r %.3f %.3f)\n", d,
+                       s.m_scale[0], s.m_scale[1], s.I_scale[0], s.I_scale[1], s.r_scale[0],
+                       s.r_scale[1]);
+        }
+        printf("  %-16s %-8s %-6s  %d draws (seed 20240605), 4096 counts/turn: worst |e_q(t_f)| "
+               "%.4f rad, effort up to %+.1f %%, up to %u saturated ticks\n",
+               "mismatch", c->task.name, SWING_SCALAR_NAME, N_DRAWS, worst, 100 * worst_eff,
+               worst_sat);
+    }
+}
+
+/* A count glitch (one reading glitch_counts + 1 away) latches the estimator's EFAULT on that
+ * tick, and the controller's EFAULT with zero torque from then on; a frozen encoder at speed
+ * trips the stale rule on counts within W ticks once the joint has moved at >= V. A 32-bit
+ * counter that wraps mid-motion is unwrapped. */
+static void enc_faults_should_latch(void)
+{
+    const sil_case *c = &cases[0];
+    int before = swing_test_failures;
+    enc_scn s;
+    enc_out o;
+    scn0(&s, "glitch", 4096);
+    s.glitch_tick = (int)(c->n_ticks / 2);
+    enc_run(c, &s, &o);
+    enc_print(c, &s, &o);
+    CHECK_INT(o.est_faults, SWING_EST_FAULT_GLITCH);
+    CHECK_INT(o.fault_tick, (uint32_t)s.glitch_tick);
+    CHECK(o.ctrl_faults & SWING_CTRL_FAULT_MEAS_Q);
+    CHECK_INT(o.first_err, SWING_STATUS_EFAULT);
+    CHECK_INT(o.n_after_fault_torque, 0);
+    failed(c, &s, before);
+
+    before = swing_test_failures;
+    scn0(&s, "frozen", 4096);
+    s.freeze_tick = (int)(c->n_ticks / 2);
+    enc_run(c, &s, &o);
+    enc_print(c, &s, &o);
+    CHECK_INT(o.est_faults, SWING_EST_FAULT_STALE);
+    /* W ticks after the last change (the count froze on freeze_tick: its first unchanged tick
+     * is freeze_tick + 1 at the earliest) */
+    CHECK(o.fault_tick >= (uint32_t)s.freeze_tick && o.fault_tick <= (uint32_t)s.freeze_tick +
+                                                                       o.stale_w + 1u);
+    CHECK(o.ctrl_faults & SWING_CTRL_FAULT_MEAS_Q);
+    CHECK_INT(o.n_after_fault_torque, 0);
+    failed(c, &s, before);
+
+    before = swing_test_failures;
+    scn0(&s, "32-bit wrap", 4096);
+    s.bits = 32;
+    s.count0 = 0xFFFFFFFFu - 300u; /* the shoulder's joint 1 passes it after 300 counts */
+    enc_run(c, &s, &o);
+    enc_print(c, &s, &o);
+    check_clean(&o);
+    CHECK(o.effort_rel <= TGT_EFFORT);
+    failed(c, &s, before);
+}
+
+int main(int argc, char **argv)
+{
+    if (case_from_header(&cases[0], "tasks/shoulder.task", &swing_gen_shoulder) ||
+        case_from_header(&cases[1], "tasks/throw.task", &swing_gen_throw))
+        return 1;
+    if (argc > 1 && strcmp(argv[1], "hold-sweep") == 0) {
+        /* the hold gains: process noise times f (make sil-enc-sweep; docs/runtime.md) */
+        static const double f[5] = {1.0, 0.1, 0.03, 0.01, 0.001};
+        int i, e;
+        for (e = 0; e < 2; e++)
+            for (i = 0; i < 5; i++) {
+                enc_scn s;
+                enc_out o;
+                scn0(&s, "hold f", e ? 65536 : 4096);
+                s.hold_factor = f[i];
+                s.hold_s = HOLD_S;
+                enc_run(&cases[0], &s, &o);
+                printf("f = %-6g", f[i]);
+                enc_print(&cases[0], &s, &o);
+            }
+        return 0;
+    }
+    RUN(enc_should_meet_targets);
+    RUN(enc_mismatch_should_stay_within_target);
+    RUN(enc_faults_should_latch);
+    return TEST_SUMMARY();
+}
