@@ -65,6 +65,13 @@ typedef struct swing_task {
     int stop_q_box;           /* 1: stop_q_min..stop_q_max bound the stop's end posture */
     double stop_q_min[2], stop_q_max[2];
     int stop_optional;        /* 1: no stop within the limits is a warning, not exit 4 */
+    /* throw to a target: the payload lands at (target x, target y) on the line y = target y in
+     * free flight from the tip at t_f; the release state is then free (qf only starts it),
+     * within qf_min..qf_max when given (qf_box) */
+    int target_set;
+    double target_xy_m[2];
+    int qf_box;
+    double qf_min[4], qf_max[4];
     int starts;               /* multi-start count */
     unsigned long seed;       /* multi-start seed */
     double taud_max_Nm_s[2];  /* torque-rate bound |dtau_i/dt| (0 0 = none) */
@@ -91,7 +98,7 @@ typedef struct swing_task_error {
 /* The model after t_f: the arm without the payload when it is released, else the model. */
 void swing_task_model_after(const swing_task *task, swing_model *out);
 
-/* 1 when the final state qf is not at rest (qf velocities non-zero): the task needs a stop. */
+/* 1 when the final state is not at rest (qf velocities non-zero, or a target): it needs a stop. */
 int swing_task_needs_stop(const swing_task *task);
 
 /* Defaults for every optional key (required keys are left NaN / 0 and must be set). */

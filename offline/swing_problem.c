@@ -187,6 +187,24 @@ int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
                         return SWING_STATUS_EINVAL;
                 }
     }
+    if (task->target_set) {
+        /* throw to a target: the release state is free (qf starts it), boxed by qf_min/qf_max */
+        pb->target_on = 1;
+        pb->target_xy_m[0] = task->target_xy_m[0];
+        pb->target_xy_m[1] = task->target_xy_m[1];
+        pb->target_tol_m = SWING_PROBLEM_TARGET_TOL_M;
+        for (j = 0; j < 2; j++) {
+            const double val[3] = {task->qf[j], task->qf[2 + j], 0.0};
+            const double lo[3] = {task->qf_box ? task->qf_min[j] : -HUGE_VAL,
+                                  task->qf_box ? task->qf_min[2 + j] : -HUGE_VAL, -HUGE_VAL};
+            const double hi[3] = {task->qf_box ? task->qf_max[j] : HUGE_VAL,
+                                  task->qf_box ? task->qf_max[2 + j] : HUGE_VAL, HUGE_VAL};
+            /* a smooth end (qdd = 0 fixed, above) stays fixed */
+            if (swing_problem_set_bc(pb, j, 1, pb->bcs[j].fixed[1] & SWING_BC_QDD, val, lo, hi)
+                != SWING_STATUS_OK)
+                return SWING_STATUS_EINVAL;
+        }
+    }
     if (layout(pb) != SWING_STATUS_OK)
         return SWING_STATUS_EINVAL;
     pb->taud_on = task->taud_max_Nm_s[0] > 0.0 && task->taud_max_Nm_s[1] > 0.0;
@@ -425,9 +443,16 @@ static void point_jac(const swing_problem *pb, int j, int idx, double w, double 
         row[pb->xoff[j] + d->f[k] - pb->lo[j]] += d->c[k] * w;
 }
 
+/* a second-order jet: value, gradient and Hessian over the local coordinates (see taud_jets) */
+typedef struct jet {
+    double v, g[MAXL], H[MAXL][MAXL];
+} jet;
+static void landing_jet(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                        int order, jet *xl, local_map *lm);
+
 int swing_problem_ncon(const swing_problem *pb)
 {
-    int n = pb->nbox;
+    int n = pb->nbox + (pb->target_on ? 2 : 0);
     if (pb->tau_mode == SWING_TAU_HARD)
         n += 4 * pb->npts;
     if (pb->vel_mode == SWING_VEL_HULL)
@@ -521,6 +546,19 @@ void swing_problem_constraints(const swing_problem *pb, const double *x, double 
         if (Jc)
             for (l = 0; l < lm.L; l++)
                 Jc[row * nx + lm.gi[l]] = pb->box_sign[k] * dz[iz][l];
+    }
+    if (pb->target_on) {
+        jet xl;
+        local_map lm;
+        landing_jet(pb, P, tf, Jc ? 1 : 0, &xl, &lm);
+        c[row] = xl.v - pb->target_xy_m[0] - pb->target_tol_m;
+        c[row + 1] = -(xl.v - pb->target_xy_m[0]) - pb->target_tol_m;
+        if (Jc)
+            for (l = 0; l < lm.L; l++) {
+                Jc[row * nx + lm.gi[l]] = xl.g[l];
+                Jc[(row + 1) * nx + lm.gi[l]] = -xl.g[l];
+            }
+        row += 2;
     }
     if (pb->taud_on)
         taud_rows(pb, P, tf, c, Jc, row);
@@ -823,6 +861,15 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                 H[pb->itf * nx + lm.gi[l]] += w * d2tx[iz][l];
             }
         }
+        if (pb->target_on && (lam[row] > thresh || lam[row + 1] > thresh)) {
+            jet xl;
+            local_map lm;
+            const double w = lam[row] - lam[row + 1];
+            landing_jet(pb, P, tf, 2, &xl, &lm);
+            for (l = 0; l < lm.L; l++)
+                for (m = 0; m < lm.L; m++)
+                    H[lm.gi[l] * nx + lm.gi[m]] += w * xl.H[l][m];
+        }
     }
 }
 
@@ -839,9 +886,6 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
  *              - g2 s12 (q1' + q2')
  * (tests/test_problem.c checks it against differences of swing_model_inverse in time). */
 
-typedef struct jet {
-    double v, g[MAXL], H[MAXL][MAXL];
-} jet;
 
 typedef struct jet_ctx {
     int L, order;            /* order 1: value and gradient only */
@@ -1189,4 +1233,77 @@ int swing_problem_objective_kind(const swing_problem *pb)
     if (!pb->tf_free || pb->tau_mode == SWING_TAU_SOFT)
         return SWING_OBJ_EFFORT;
     return pb->objective;
+}
+
+/* ---- throw to a target (issue 12) ----------------------------------------------------------
+ * Tip of link 2 (report Figure A.1): p = l1 (c1, s1) + l2 (c12, s12), v = dp/dt. Free flight
+ * from (p, v) at t_f: y(t) = py + vy t - g t^2 / 2 reaches y_f at t = (vy + sqrt(D)) / g,
+ * D = vy^2 + 2 g (py - y_f), and lands at x = px + vx t. As jets in point_eval's local
+ * coordinates (order 0: value only, 1: + gradient, 2: + Hessian), so the rows are exact. */
+static void landing_jet(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                        int order, jet *xl, local_map *lm)
+{
+    const double l1 = pb->model.l_m[0], l2 = pb->model.l_m[1], g = pb->model.g_m_s2;
+    const int s = pb->nseg - 1;
+    double z[6], dz[6][MAXL], d2tt[6], d2tx[6][MAXL];
+    jet w[4], c1, s1, q12, c12, s12, v12, px, py, vx, vy, t1, t2, D, sq, tl;
+    jet_ctx c;
+    int a, l;
+    point_eval(pb, P, tf, s, 1.0, z, dz, lm);
+    c.L = order > 0 ? lm->L : 0;
+    c.order = order > 1 ? 2 : 1;
+    if (order > 1 && pb->tf_free)
+        point_eval_d2(pb, tf, s, 1.0, z, dz, lm->L, d2tt, d2tx);
+    for (a = 0; a < 4; a++) {
+        jet_const(&c, z[a], &w[a]);
+        for (l = 0; l < c.L; l++)
+            w[a].g[l] = dz[a][l];
+        if (order > 1 && pb->tf_free) {
+            w[a].H[0][0] = d2tt[a];
+            for (l = 1; l < c.L; l++)
+                w[a].H[l][0] = w[a].H[0][l] = d2tx[a][l];
+        }
+    }
+    jet_fun(&c, &w[0], cos(w[0].v), -sin(w[0].v), -cos(w[0].v), &c1);
+    jet_fun(&c, &w[0], sin(w[0].v), cos(w[0].v), -sin(w[0].v), &s1);
+    jet_lin(&c, 1.0, &w[0], 1.0, &w[1], &q12);
+    jet_fun(&c, &q12, cos(q12.v), -sin(q12.v), -cos(q12.v), &c12);
+    jet_fun(&c, &q12, sin(q12.v), cos(q12.v), -sin(q12.v), &s12);
+    jet_lin(&c, 1.0, &w[2], 1.0, &w[3], &v12);
+    jet_lin(&c, l1, &c1, l2, &c12, &px);
+    jet_lin(&c, l1, &s1, l2, &s12, &py);
+    jet_mul(&c, &s1, &w[2], &t1);
+    jet_mul(&c, &s12, &v12, &t2);
+    jet_lin(&c, -l1, &t1, -l2, &t2, &vx);
+    jet_mul(&c, &c1, &w[2], &t1);
+    jet_mul(&c, &c12, &v12, &t2);
+    jet_lin(&c, l1, &t1, l2, &t2, &vy);
+    jet_mul(&c, &vy, &vy, &D);
+    jet_const(&c, -2.0 * g * pb->target_xy_m[1], &t1);
+    jet_lin(&c, 1.0, &D, 2.0 * g, &py, &D);
+    jet_lin(&c, 1.0, &D, 1.0, &t1, &D);
+    if (D.v > 0.0) {
+        const double r = sqrt(D.v);
+        jet_fun(&c, &D, r, 0.5 / r, -0.25 / (r * D.v), &sq);
+    } else {
+        jet_const(&c, 0.0, &sq);   /* the floor is above the apex: land at the apex */
+    }
+    jet_lin(&c, 1.0 / g, &vy, 1.0 / g, &sq, &tl);
+    jet_mul(&c, &vx, &tl, &t1);
+    jet_lin(&c, 1.0, &px, 1.0, &t1, xl);
+}
+
+double swing_problem_landing_x(const swing_model *mdl, const double z[4], double y_floor,
+                               double *t_out)
+{
+    const double l1 = mdl->l_m[0], l2 = mdl->l_m[1], g = mdl->g_m_s2;
+    const double px = l1 * cos(z[0]) + l2 * cos(z[0] + z[1]);
+    const double py = l1 * sin(z[0]) + l2 * sin(z[0] + z[1]);
+    const double vx = -l1 * sin(z[0]) * z[2] - l2 * sin(z[0] + z[1]) * (z[2] + z[3]);
+    const double vy = l1 * cos(z[0]) * z[2] + l2 * cos(z[0] + z[1]) * (z[2] + z[3]);
+    const double D = vy * vy + 2.0 * g * (py - y_floor);
+    const double t = (vy + (D > 0.0 ? sqrt(D) : 0.0)) / g;
+    if (t_out)
+        *t_out = t;
+    return px + vx * t;
 }

@@ -19,6 +19,7 @@
 #define SWING_PROBLEM_MAX_PTS 4096      /* torque-grid points (segment, u) */
 #define SWING_PROBLEM_MAX_NX (2 * (SWING_SPLINE_MAX_CTRL - 4) + 1)
 #define SWING_PROBLEM_MAX_BOX 24       /* 2 ends x 2 joints x 3 values x 2 sides */
+#define SWING_PROBLEM_TARGET_TOL_M 1e-4  /* landing rows: |x_land - target x| <= this */
 #define SWING_PROBLEM_DEFAULT_QUAD 10   /* J converged to < 1e-9 relative (tests/test_problem.c) */
 
 typedef struct swing_problem {
@@ -55,6 +56,11 @@ typedef struct swing_problem {
     double dpdh[2][SWING_SPLINE_MAX_CTRL];
     double d2pdh2[2][SWING_SPLINE_MAX_CTRL];
     int has_h2;                  /* some d2pdh2 != 0 (a fixed non-zero qdd) */
+    /* throw to a target (issue 12): the payload, released at t_f from the tip (position and
+     * velocity of the spline's end state), flies ballistically (no drag) and lands on y = target
+     * y at x_land; rows +-(x_land - target x) - target_tol_m <= 0, after the box rows */
+    int target_on;
+    double target_xy_m[2], target_tol_m;
     /* torque rate (issue 13): |dtau_i/dt| <= taud_max_i at the rate grid, both one-sided values
      * at every knot (the spline's jerk is piecewise constant); rows after all others */
     int taud_on;
@@ -140,6 +146,12 @@ void swing_problem_taud(const swing_problem *pb, const double *x, int s, double 
 int swing_problem_refine_taud(swing_problem *pb, const double *x, int tick_hz, int per_seg);
 /* The active objective: 0 effort, 1 time, 2 effort + time_weight t_f. */
 int swing_problem_objective_kind(const swing_problem *pb);
+
+/* The landing point of a release from joint state z = {q1, q2, qd1, qd2} (tip of link 2, the
+ * model's l1, l2 and g): x at y = y_floor on the descending branch (the apex x when the floor
+ * is above the apex); t_out (may be NULL) the flight time. */
+double swing_problem_landing_x(const swing_model *mdl, const double z[4], double y_floor,
+                               double *t_out);
 
 /* Gauss-Legendre nodes and weights on [0, 1]. */
 void swing_gauss_legendre(int n, double *u, double *w);

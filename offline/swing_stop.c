@@ -57,6 +57,8 @@ void swing_stop_task(const swing_task *task, const double rel[6], swing_task *st
     }
     st->tau_mode = SWING_TAU_HARD;
     st->objective = SWING_OBJ_EFFORT;   /* the stop is minimum effort whatever the motion's */
+    st->target_set = 0;                 /* its end is at rest: no landing, no release box */
+    st->qf_box = 0;
     st->smooth_ends = 0;
 }
 
@@ -86,4 +88,37 @@ int swing_stop_solve(const swing_task *task, const swing_opt_result *main_res,
     swing_stop_release_state(main_res, rel);
     swing_stop_task(task, rel, st);
     return swing_opt_solve(st, opts, work, res);
+}
+
+double swing_throw_check(const swing_model *mdl, const double z[4], double y_floor, double dt_s,
+                         double *t_out, double tip_out[4])
+{
+    const double l1 = mdl->l_m[0], l2 = mdl->l_m[1], g = mdl->g_m_s2;
+    const double a = z[0], b = z[0] + z[1], wa = z[2], wb = z[2] + z[3];
+    double x = l1 * cos(a) + l2 * cos(b), y = l1 * sin(a) + l2 * sin(b);
+    double vx = -l1 * sin(a) * wa - l2 * sin(b) * wb, vy = l1 * cos(a) * wa + l2 * cos(b) * wb;
+    double t = 0.0;
+    long k;
+    if (tip_out) {
+        tip_out[0] = x;
+        tip_out[1] = y;
+        tip_out[2] = vx;
+        tip_out[3] = vy;
+    }
+    for (k = 0; k < 100000000L && (y > y_floor || vy > 0.0); k++) {
+        const double x0 = x, y0 = y;
+        x += vx * dt_s;
+        y += vy * dt_s - 0.5 * g * dt_s * dt_s;
+        vy -= g * dt_s;
+        t += dt_s;
+        if (y <= y_floor && y0 > y_floor) {
+            const double f = (y0 - y_floor) / (y0 - y);
+            x = x0 + f * (x - x0);
+            t += (f - 1.0) * dt_s;
+            break;
+        }
+    }
+    if (t_out)
+        *t_out = t;
+    return x;
 }

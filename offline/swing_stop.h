@@ -30,4 +30,11 @@ int swing_stop_solve(const swing_task *task, const swing_opt_result *main_res,
                      const swing_opt_opts *opts, void *work, swing_task *stop_task,
                      swing_opt_result *res);
 
+/* An independent ballistic check of a release from z = {q1, q2, qd1, qd2} (tip of link 2 of
+ * mdl): the flight is integrated in steps of dt_s (exact per step under constant gravity) to the
+ * crossing of y = y_floor, interpolated. Returns the landing x [m]; t_out, tip_out (x, y, vx,
+ * vy of the release) may be NULL. Independent of swing_problem_landing_x's closed form. */
+double swing_throw_check(const swing_model *mdl, const double z[4], double y_floor, double dt_s,
+                         double *t_out, double tip_out[4]);
+
 #endif

@@ -249,6 +249,20 @@ static void print_summary(FILE *o, const swing_task *task, const swing_opt_resul
             res->baseline_J, res->baseline_tf_s, 100.0 * (1.0 - res->J / res->baseline_J));
 }
 
+/* Throw to a target: the release state, the flight and its landing error, by an independent
+ * ballistic integration (1e-6 s steps) from the spline's state at t_f. */
+static void print_release(const swing_task *task, const swing_opt_result *res)
+{
+    double z[6], tip[4], tl, xl;
+    swing_stop_release_state(res, z);
+    xl = swing_throw_check(&task->model, z, task->target_xy_m[1], 1e-6, &tl, tip);
+    printf("  release at t_f: q = (%.5f, %.5f) rad, qd = (%.5f, %.5f) rad/s; tip at (%.4f, %.4f) m, "
+           "%.4f m/s\n    flight %.4f s, lands at x = %.5f m on y = %g m: error %.3g mm "
+           "(target x = %g m; ballistic integration)\n", z[0], z[1], z[2], z[3], tip[0], tip[1],
+           sqrt(tip[2] * tip[2] + tip[3] * tip[3]), tl, xl, task->target_xy_m[1],
+           1e3 * fabs(xl - task->target_xy_m[0]), task->target_xy_m[0]);
+}
+
 /* The planned stop after t_f (issue 12) for a task whose final state is not at rest. Prints its
  * summary; *ok_out = 1 when it is within the limits. Returns 0 or an exit status. */
 static int plan_stop(const char *task_path, const swing_task *task, const swing_opt_opts *opts,
@@ -677,6 +691,8 @@ int main(int argc, char **argv)
     ok = result_ok(&task, &res);
     if (!c.quiet || !ok)
         print_summary(ok ? stdout : stderr, &task, &res);
+    if (task.target_set && !c.quiet)
+        print_release(&task, &res);
     if (ok && swing_task_needs_stop(&task)) {
         int stop_ok = 0;
         rc = plan_stop(c.task_path, &task, &opts, &res, &stop_task, &stop_res, &stop_ok,

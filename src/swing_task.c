@@ -29,7 +29,7 @@ enum key_id {
     KEY_TAUD_MAX, KEY_OBJECTIVE, KEY_TIME_WEIGHT, KEY_TF, KEY_SMOOTH_ENDS,
     KEY_PAYLOAD_KG, KEY_RELEASE, KEY_STOP_N_CTRL, KEY_STOP_TF_MIN, KEY_STOP_TF_MAX,
     KEY_STOP_Q_MIN, KEY_STOP_Q_MAX, KEY_STOP_OPTIONAL,
-    KEY_ENC_COUNTS, KEY_ENC_NOISE, KEY_ENC_BITS,
+    KEY_ENC_COUNTS, KEY_ENC_NOISE, KEY_ENC_BITS, KEY_TARGET, KEY_QF_MIN, KEY_QF_MAX,
     KEY_COUNT
 };
 
@@ -98,6 +98,11 @@ static const key_def key_defs[KEY_COUNT] = {
      "encoder counts per turn (0: no estimator; else 32..1048576)"},
     {"encoder_noise", KIND_REAL, 1, 0.0, 1000.0, 0, "rms count noise beyond quantisation [counts]"},
     {"encoder_bits", KIND_INT, 1, 8.0, 32.0, 0, "encoder counter width [bits]"},
+    {"target", KIND_REAL, 2, -BIG, BIG, 0, "landing point x y [m] of the released payload"},
+    {"qf_min", KIND_REAL, 4, -BIG, BIG, 0, "lower bound of the release state theta1 theta2 "
+     "theta1_dot theta2_dot"},
+    {"qf_max", KIND_REAL, 4, -BIG, BIG, 0, "upper bound of the release state theta1 theta2 "
+     "theta1_dot theta2_dot"},
 };
 
 /* ---- errors --------------------------------------------------------------------------------- */
@@ -474,6 +479,9 @@ static void apply_numbers(swing_task *t, int id, const double *v)
     case KEY_ENC_COUNTS: t->encoder_counts = (int)v[0]; break;
     case KEY_ENC_NOISE: t->encoder_noise = v[0]; break;
     case KEY_ENC_BITS: t->encoder_bits = (int)v[0]; break;
+    case KEY_TARGET: memcpy(t->target_xy_m, v, sizeof t->target_xy_m); t->target_set = 1; break;
+    case KEY_QF_MIN: memcpy(t->qf_min, v, sizeof t->qf_min); break;
+    case KEY_QF_MAX: memcpy(t->qf_max, v, sizeof t->qf_max); break;
     default: break;
     }
 }
@@ -854,6 +862,29 @@ static int finish(parse_state *ps)
         return fail_key(ps, KEY_ENC_COUNTS,
                         "expected encoder_counts = 0 (no estimator) or 32..1048576, got %g",
                         (double)t->encoder_counts, 0.0);
+    if (t->target_set && !(t->model.g_m_s2 > 0.0))
+        return fail_key(ps, later(ps, KEY_TARGET, KEY_G),
+                        "a target needs gravity: expected g > 0, got %g%.0s", t->model.g_m_s2, 0.0);
+    if (t->target_set && !(t->payload_kg > 0.0 && t->release))
+        return fail(ps->err, ps->line_of[KEY_TARGET], "target", 6,
+                    "a target needs a payload that is released: payload_kg = <mass> and "
+                    "release = yes");
+    if (ps->line_of[KEY_QF_MIN] || ps->line_of[KEY_QF_MAX]) {
+        int j;
+        const int id = ps->line_of[KEY_QF_MIN] ? KEY_QF_MIN : KEY_QF_MAX;
+        if (!t->target_set)
+            return fail(ps->err, ps->line_of[id], key_defs[id].name, strlen(key_defs[id].name),
+                        "qf_min/qf_max bound a free release state: they need target = x y");
+        if (!ps->line_of[KEY_QF_MIN] || !ps->line_of[KEY_QF_MAX])
+            return fail(ps->err, ps->line_of[id], key_defs[id].name, strlen(key_defs[id].name),
+                        "qf_min and qf_max come together (the release-state box)");
+        for (j = 0; j < 4; j++)
+            if (t->qf_min[j] > t->qf_max[j])
+                return fail_key(ps, later(ps, KEY_QF_MIN, KEY_QF_MAX),
+                                "expected qf_min <= qf_max, got %g > %g", t->qf_min[j],
+                                t->qf_max[j]);
+        t->qf_box = 1;
+    }
     return SWING_STATUS_OK;
 }
 
@@ -864,7 +895,7 @@ void swing_task_model_after(const swing_task *task, swing_model *out)
 
 int swing_task_needs_stop(const swing_task *task)
 {
-    return task->qf[2] != 0.0 || task->qf[3] != 0.0;
+    return task->target_set || task->qf[2] != 0.0 || task->qf[3] != 0.0;
 }
 
 /* ---- public API ------------------------------------------------------------------------------- */

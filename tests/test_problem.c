@@ -55,8 +55,12 @@ static void set_bc_cfg(swing_problem *pb, int cfg)
             CHECK_INT(swing_problem_set_bc(pb, j, 1, SWING_BC_QD | SWING_BC_QDD, sf, lo, hi),
                       SWING_STATUS_OK);
             break;
-        case 3:
+        case 3:   /* with a landing target: the exact landing rows too */
             CHECK_INT(swing_problem_set_bc(pb, j, 1, 0u, sf, lo, hi), SWING_STATUS_OK);
+            pb->target_on = 1;
+            pb->target_xy_m[0] = 2.0;
+            pb->target_xy_m[1] = -1.0;
+            pb->target_tol_m = 1e-4;
             break;
         case 4:
             CHECK_INT(swing_problem_set_bc(pb, j, 0, j ? SWING_BC_QDD : SWING_BC_Q, a0, lo, hi),
@@ -398,8 +402,43 @@ static void time_objectives_should_have_exact_gradients(void)
     }
 }
 
+/* The landing point against an independent ballistic integration (semi-implicit steps of
+ * 1e-6 s to the floor crossing, interpolated). */
+static void landing_point_should_match_a_ballistic_integration(void)
+{
+    swing_model mdl;
+    int k;
+    swing_model_default(&mdl);
+    for (k = 0; k < 5; k++) {
+        const double z[4] = {0.3 + 0.4 * k, -0.2 * k, -2.0 + 0.7 * k, -3.0 + k};
+        const double yf = -1.0, dt = 1e-6;
+        double x = mdl.l_m[0] * cos(z[0]) + mdl.l_m[1] * cos(z[0] + z[1]);
+        double y = mdl.l_m[0] * sin(z[0]) + mdl.l_m[1] * sin(z[0] + z[1]);
+        double vx = (-mdl.l_m[0] * sin(z[0]) * z[2] - mdl.l_m[1] * sin(z[0] + z[1]) * (z[2] + z[3]));
+        double vy = (mdl.l_m[0] * cos(z[0]) * z[2] + mdl.l_m[1] * cos(z[0] + z[1]) * (z[2] + z[3]));
+        double t = 0.0, tl, xl;
+        while (y > yf) {
+            const double y0 = y, x0 = x;
+            /* exact for constant gravity: y += vy dt - g dt^2/2 */
+            x += vx * dt;
+            y += vy * dt - 0.5 * mdl.g_m_s2 * dt * dt;
+            vy -= mdl.g_m_s2 * dt;
+            t += dt;
+            if (y <= yf) {
+                const double f = (y0 - yf) / (y0 - y);
+                x = x0 + f * (x - x0);
+                t = t - dt + f * dt;
+            }
+        }
+        xl = swing_problem_landing_x(&mdl, z, yf, &tl);
+        CHECK_NEAR(xl, x, 1e-6);
+        CHECK_NEAR(tl, t, 1e-6);
+    }
+}
+
 int main(void)
 {
+    RUN(landing_point_should_match_a_ballistic_integration);
     RUN(torque_rate_should_match_time_differences_of_tau);
     RUN(time_objectives_should_have_exact_gradients);
     RUN(general_boundary_conditions_should_hold_exactly);

@@ -115,8 +115,59 @@ static void stop_should_fail_when_no_stop_meets_the_limits(void)
     CHECK(!swing_stop_ok(&st, &sr));
 }
 
+/* tasks/throw_target.task with few starts: the release lands within 1 mm of the target by the
+ * independent ballistic integration, inside the release box, and its stop is within limits. */
+static void target_throw_should_land_within_1_mm(void)
+{
+    swing_task t, st;
+    swing_task_error e;
+    swing_opt_opts o;
+    swing_opt_result r, sr;
+    double z[6], tip[4], tl, xl;
+    void *work;
+    int j;
+    CHECK_INT(swing_task_load("tasks/throw_target.task", &t, &e), SWING_STATUS_OK);
+    swing_opt_defaults(&t, &o);
+    o.starts = 16;
+    o.continuation = 0;
+    o.threads = 1;
+    work = malloc(swing_opt_memsize(&t, &o));
+    CHECK_INT(swing_opt_solve(&t, &o, work, &r), SWING_STATUS_OK);
+    free(work);
+    CHECK_INT(r.status, SWING_SQP_CONVERGED);
+    swing_stop_release_state(&r, z);
+    xl = swing_throw_check(&t.model, z, t.target_xy_m[1], 1e-6, &tl, tip);
+    printf("  J %.4g at t_f %.4g s; release (%.3f, %.3f, %.3f, %.3f); flight %.3f s, lands at "
+           "%.5f m (error %.3g mm), tip speed %.3f m/s\n", r.J, r.tf_s, z[0], z[1], z[2], z[3],
+           tl, xl, 1e3 * fabs(xl - t.target_xy_m[0]), sqrt(tip[2] * tip[2] + tip[3] * tip[3]));
+    CHECK(fabs(xl - t.target_xy_m[0]) <= 1e-3);
+    CHECK_NEAR(swing_problem_landing_x(&t.model, z, t.target_xy_m[1], 0), xl, 1e-6);
+    for (j = 0; j < 4; j++)
+        CHECK(z[j] >= t.qf_min[j] - 1e-6 && z[j] <= t.qf_max[j] + 1e-6);
+    CHECK(r.verify.tau_margin_Nm >= 0.0);
+    swing_opt_defaults(&t, &o);
+    o.starts = 8;
+    o.continuation = 0;
+    o.threads = 1;
+    work = malloc(swing_stop_memsize(&t, &r, &o));
+    CHECK_INT(swing_stop_solve(&t, &r, &o, work, &st, &sr), SWING_STATUS_OK);
+    free(work);
+    CHECK(swing_stop_ok(&st, &sr));
+    CHECK(st.model.m_kg[1] == t.model_arm.m_kg[1]);   /* released: the arm without it */
+    for (j = 0; j < 2; j++) {
+        const double *p = sr.P[j];
+        const int m = sr.n_ctrl - 1;
+        double q0, v0, a0;
+        swing_spline_eval(sr.n_ctrl, p, sr.tf_s, 0.0, &q0, &v0, &a0);
+        CHECK(p[m] == p[m - 1] && p[m - 1] == p[m - 2]);   /* at rest */
+        CHECK_NEAR(v0, z[2 + j], 1e-9 * (1 + fabs(z[2 + j])));
+        CHECK_NEAR(a0, z[4 + j], 1e-9 * (1 + fabs(z[4 + j])));
+    }
+}
+
 int main(void)
 {
+    RUN(target_throw_should_land_within_1_mm);
     RUN(stop_should_start_at_release_and_end_at_rest_within_limits);
     RUN(stop_should_fail_when_no_stop_meets_the_limits);
     return TEST_SUMMARY();

@@ -263,6 +263,28 @@ static void payload_and_stop_keys_should_parse_and_check(void)
     CHECK(strstr(e.msg, "shorter than one tick") != 0);
     snprintf(buf, sizeof buf, "%sstop_n_ctrl = 4\n", base);
     CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    /* a target */
+    snprintf(buf, sizeof buf, "%spayload_kg = 0.1\nrelease = yes\ntarget = 2 -1\n"
+             "qf_min = 0 -1 -8 -8\nqf_max = 2 1 8 8\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_OK);
+    CHECK_INT(t.target_set, 1);
+    CHECK_INT(t.qf_box, 1);
+    CHECK_NEAR(t.target_xy_m[1], -1.0, TOL_EXACT);
+    CHECK_NEAR(t.qf_max[3], 8.0, TOL_EXACT);
+    CHECK_INT(swing_task_needs_stop(&t), 1);
+    snprintf(buf, sizeof buf, "%starget = 2 -1\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "released") != 0);
+    snprintf(buf, sizeof buf, "%sqf_min = 0 -1 -8 -8\nqf_max = 2 1 8 8\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "need target") != 0);
+    snprintf(buf, sizeof buf, "%spayload_kg = 0.1\nrelease = yes\ntarget = 2 -1\n"
+             "qf_min = 0 -1 -8 -8\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "come together") != 0);
+    snprintf(buf, sizeof buf, "%spayload_kg = 0.1\nrelease = yes\ntarget = 2 -1\ng = 0\n", base);
+    CHECK_INT(parse_str(buf, &t, &e), SWING_STATUS_EPARSE);
+    CHECK(strstr(e.msg, "needs gravity") != 0);
 }
 
 static void syntax_errors_should_name_line_and_key(void)
