@@ -215,6 +215,11 @@ typedef struct sil_out {
     double qd_1s[2];            /* plant |qd| 1 s after the fault was injected */
     double qd_passive_bound;    /* sqrt(2 (E_sto - V_min) / lambda_min(M)): a passive arm
                                    with energy E_sto cannot move faster */
+    /* commanded torque rate (issue 13), no fault latched: the largest |tau_k - tau_k-1| tick_hz
+     * over the tracking ticks; the commands at tick 0, tick N-1 (last before t_f), tick N */
+    double rate_peak_Nm_s[2];
+    double rate10_peak_Nm_s[2]; /* the same over 10 ticks: |tau_k - tau_k-10| tick_hz / 10 */
+    double tau_first[2], tau_last[2], tau_after[2];
 } sil_out;
 
 typedef struct sil_rng {
@@ -285,7 +290,7 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
     const uint32_t extra = (uint32_t)floor(s->extra_s * hz + 0.5);
     const double (*K)[4] = s->own_K ? s->K : c->K;
     double ring[SIL_MAX_DELAY + 1][4], q_prev[2], qd_filt[2], frozen_q[2], frozen_qd[2];
-    double tau[2] = {0.0, 0.0}, a_filt, x0[4], enc_step;
+    double tau[2] = {0.0, 0.0}, a_filt, x0[4], enc_step, tau10[10][2];
     const swing_params *pp;
     swing_plant_opts po;
     swing_plant pl;
@@ -497,6 +502,28 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
                     for (j = 0; j < 2; j++)
                         if (fabs(td[j] - tau[j]) > o->dtau_max_Nm)
                             o->dtau_max_Nm = fabs(td[j] - tau[j]);
+            }
+            /* ---- commanded torque rate (issue 13) ---- */
+            if (!latched) {
+                if (tracking) {
+                    for (j = 0; j < 2; j++)
+                        if (k_ctrl >= 10 && fabs(tau[j] - tau10[k_ctrl % 10][j]) * hz / 10.0
+                                                > o->rate10_peak_Nm_s[j])
+                            o->rate10_peak_Nm_s[j] = fabs(tau[j] - tau10[k_ctrl % 10][j]) * hz
+                                                     / 10.0;
+                    memcpy(tau10[k_ctrl % 10], tau, sizeof(tau10[0]));
+                }
+                for (j = 0; j < 2; j++) {
+                    if (k_ctrl > 0 && tracking
+                        && fabs(tau[j] - o->tau_after[j]) * hz > o->rate_peak_Nm_s[j])
+                        o->rate_peak_Nm_s[j] = fabs(tau[j] - o->tau_after[j]) * hz;
+                    if (k_ctrl == 0)
+                        o->tau_first[j] = tau[j];
+                    if (k_ctrl + 1 == N)
+                        o->tau_last[j] = tau[j];
+                    if (k_ctrl <= N)
+                        o->tau_after[j] = tau[j]; /* the previous command, until tick N */
+                }
             }
             /* ---- per-tick invariants ---- */
             if (tracking && !latched) {
