@@ -112,8 +112,8 @@ static int make_est(const sil_case *c, const enc_scn *s, swing_params_est *pe,
         swing_estdesign_stored(dout->L[j], st1);
         swing_estdesign_stored(dout->L_hold[j], st2);
         for (k = 0; k < 3; k++) {
-            pe->L[j][k] = sil_pval(st1[k]);
-            pe->L_hold[j][k] = sil_pval(st2[k]);
+            pe->L[j][k] = SWING_R_FROM_DOUBLE(st1[k]);
+            pe->L_hold[j][k] = SWING_R_FROM_DOUBLE(st2[k]);
         }
     }
     return SWING_STATUS_OK;
@@ -156,8 +156,9 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
     po.tau_c_Nm[0] = po.tau_c_Nm[1] = s->tau_c_Nm;
     swing_plant_init(&pl, &po, c->task.q0);
     memcpy(x_prev, c->task.q0, sizeof(x_prev));
-    sil_params_make(&sp, c, c->K, 0.0);
-    o->init_st = swing_ctrl_init(&ctl, &sp.p);
+    o->init_st = sil_params_make(&sp, c, c->K, 0.0);
+    if (o->init_st == SWING_STATUS_OK)
+        o->init_st = swing_ctrl_init(&ctl, &sp.p);
     if (o->init_st != SWING_STATUS_OK)
         return;
     o->est_init_st = make_est(c, s, &pe, &dout);
