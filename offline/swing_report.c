@@ -6,6 +6,7 @@
 #include "swing_ctrl.h"
 #include "swing_model.h"
 #include "swing_plant.h"
+#include "swing_stop.h"
 #include "swing_pset.h"
 #include "swing_report.h"
 #include "swing_spline.h"
@@ -103,6 +104,16 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
             if (fabs(cmd.tau_Nm[j]) > s.tau_peak_Nm[j])
                 s.tau_peak_Nm[j] = fabs(cmd.tau_Nm[j]);
         }
+        if (k == s.tf_ticks) {
+            /* release: the payload leaves the plant's arm at t_f (issue 12) */
+            for (j = 0; j < 4; j++)
+                s.release_x[j] = pl.x[j];
+            swing_task_model_after(task, &pl.o.model);
+            if (task->target_set) {
+                s.land_x_m = swing_throw_check(&pl.o.model, pl.x, task->target_xy_m[1], 1e-6, 0, 0);
+                s.land_err_m = fabs(s.land_x_m - task->target_xy_m[0]);
+            }
+        }
         /* a refused step leaves the state as it was; the controller's watchdog then acts */
         (void)swing_plant_step(&pl, cmd.tau_Nm, dt, SWING_REPORT_RK4_SUBSTEPS);
         s.final_status = pt->status;
@@ -110,8 +121,10 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
     s.ticks = n;
     s.sat_ticks = (int)ctl.d.sat_ticks;
     s.faults = ctl.d.faults;
-    for (j = 0; j < 2; j++)
+    for (j = 0; j < 2; j++) {
         s.final_err_rad[j] = ctl.c.hold_q_rad[j] - pts[n - 1].q_rad[j];
+        s.final_qd_rad_s[j] = pts[n - 1].qd_rad_s[j];
+    }
     if (sum)
         *sum = s;
     return SWING_STATUS_OK;

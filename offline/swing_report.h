@@ -45,7 +45,22 @@ typedef struct swing_report_sil_sum {
     double err_peak_tf_rad;     /* the same up to t_f */
     double tau_peak_Nm[2];      /* largest |tau command| per joint */
     double final_err_rad[2];    /* hold posture - q at the last tick */
+    double release_x[4];        /* plant state at the t_f tick (the payload leaves then: the
+                                   plant switches to the arm without it when released) */
+    double land_x_m, land_err_m; /* a target throw: the payload's landing x from the plant's
+                                   tip state at release (ballistic integration) and its error */
+    double final_qd_rad_s[2];   /* plant joint rates at the last tick */
 } swing_report_sil_sum;
+
+/* A throw to a target (issue 12): the release state and the free flight after it. */
+typedef struct swing_report_release {
+    double z[6];                /* q1, q2 [rad], qd1, qd2 [rad/s], qdd1, qdd2 at t_f */
+    double tip[4];              /* tip x, y [m], vx, vy [m/s] at release */
+    double speed_m_s;           /* |tip velocity| */
+    double flight_s;            /* to the line y = target y (ballistic integration) */
+    double land_x_m, err_m;     /* landing x and |land_x - target x| */
+    double target_xy_m[2];
+} swing_report_release;
 
 /* Everything the JSON summary of one run says. task_path may be NULL; sil may be NULL (no
  * closed-loop section). ok: the run met its limits and converged (the tool's exit status 0). */
@@ -58,6 +73,10 @@ typedef struct swing_report_run {
     const swing_opt_result *res;
     int ok;
     const swing_report_sil_sum *sil;
+    const swing_opt_result *stop;       /* the planned stop after t_f (NULL: none needed) */
+    const swing_task *stop_task;        /* its task (model after release, bounds) */
+    int stop_ok;                        /* it is within the limits */
+    const swing_report_release *release; /* a throw to a target (NULL: none) */
 } swing_report_run;
 
 /* One row of a control-point sweep. */

@@ -155,6 +155,10 @@ static void jw_task(jw *w, const swing_task *t, const char *path, uint64_t hash,
         jw_nums(w, "qd_max_rad_s", t->qd_max_rad_s, 2);
     jw_int(w, "tick_hz", t->tick_hz);
     jw_nums(w, "tau_sat_Nm", t->tau_sat_Nm, 2);
+    jw_num(w, "payload_kg", t->payload_kg);
+    jw_bool(w, "release", t->release);
+    if (t->target_set)
+        jw_nums(w, "target_m", t->target_xy_m, 2);
     jw_num(w, "watchdog_rad", t->watchdog_rad);
     jw_close(w, '}');
 }
@@ -250,6 +254,54 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
         jw_num(&w, "err_peak_to_tf_rad", s->err_peak_tf_rad);
         jw_nums(&w, "tau_peak_Nm", s->tau_peak_Nm, 2);
         jw_nums(&w, "final_err_rad", s->final_err_rad, 2);
+        jw_nums(&w, "final_qd_rad_s", s->final_qd_rad_s, 2);
+        jw_nums(&w, "release_state", s->release_x, 4);
+        if (t->target_set) {
+            jw_num(&w, "landing_x_m", s->land_x_m);
+            jw_num(&w, "landing_error_m", s->land_err_m);
+        }
+        jw_close(&w, '}');
+    }
+    if (run->release) {
+        const swing_report_release *rl = run->release;
+        jw_open(&w, "release", '{');
+        jw_nums(&w, "q_rad", rl->z, 2);
+        jw_nums(&w, "qd_rad_s", rl->z + 2, 2);
+        jw_nums(&w, "qdd_rad_s2", rl->z + 4, 2);
+        jw_nums(&w, "tip_m", rl->tip, 2);
+        jw_nums(&w, "tip_velocity_m_s", rl->tip + 2, 2);
+        jw_num(&w, "tip_speed_m_s", rl->speed_m_s);
+        jw_num(&w, "flight_s", rl->flight_s);
+        jw_num(&w, "landing_x_m", rl->land_x_m);
+        jw_nums(&w, "target_m", rl->target_xy_m, 2);
+        jw_num(&w, "landing_error_m", rl->err_m);
+        jw_str(&w, "landing_check", "ballistic integration, 1e-6 s steps, no drag");
+        jw_close(&w, '}');
+    }
+    if (run->stop && run->stop_task) {
+        const swing_opt_result *sr = run->stop;
+        double qe[2];
+        qe[0] = sr->P[0][sr->n_ctrl - 1];
+        qe[1] = sr->P[1][sr->n_ctrl - 1];
+        jw_open(&w, "stop", '{');
+        jw_str(&w, "status", swing_sqp_status_str(sr->status));
+        jw_bool(&w, "ok", run->stop_ok);
+        jw_str(&w, "model", run->task->release && run->task->payload_kg > 0
+                                ? "arm without the payload" : "the motion's");
+        jw_int(&w, "n_ctrl", sr->n_ctrl);
+        jw_num(&w, "duration_s", sr->tf_s);
+        jw_int(&w, "ticks_per_seg", (long)sr->ticks_per_seg);
+        jw_num(&w, "J_N2m2s", sr->J);
+        jw_nums(&w, "rest_q_rad", qe, 2);
+        jw_nums(&w, "tau_bound_Nm", run->stop_task->tau_max_Nm, 2);
+        jw_num(&w, "tau_margin_Nm", sr->verify.tau_margin_Nm);
+        jw_nums(&w, "tau_peak_Nm", sr->verify.tau_peak_Nm, 2);
+        jw_num(&w, "qd_margin_rad_s", sr->verify.qd_margin_rad_s);
+        jw_nums(&w, "qd_peak_rad_s", sr->verify.qd_peak_rad_s, 2);
+        jw_open(&w, "control_points_rad", '[');
+        for (j = 0; j < 2; j++)
+            jw_nums(&w, 0, sr->P[j], sr->n_ctrl);
+        jw_close(&w, ']');
         jw_close(&w, '}');
     }
     jw_open(&w, "control_points_rad", '[');

@@ -251,6 +251,18 @@ static void print_summary(FILE *o, const swing_task *task, const swing_opt_resul
 
 /* Throw to a target: the release state, the flight and its landing error, by an independent
  * ballistic integration (1e-6 s steps) from the spline's state at t_f. */
+static void fill_release(const swing_task *task, const swing_opt_result *res,
+                         swing_report_release *rl)
+{
+    swing_stop_release_state(res, rl->z);
+    rl->land_x_m = swing_throw_check(&task->model, rl->z, task->target_xy_m[1], 1e-6,
+                                     &rl->flight_s, rl->tip);
+    rl->speed_m_s = sqrt(rl->tip[2] * rl->tip[2] + rl->tip[3] * rl->tip[3]);
+    rl->target_xy_m[0] = task->target_xy_m[0];
+    rl->target_xy_m[1] = task->target_xy_m[1];
+    rl->err_m = fabs(rl->land_x_m - task->target_xy_m[0]);
+}
+
 static void print_release(const swing_task *task, const swing_opt_result *res)
 {
     double z[6], tip[4], tl, xl;
@@ -362,8 +374,10 @@ typedef struct cli {
 /* JSON, CSV and SVG of one run. Returns 0 or EXIT_IO / EXIT_INTERNAL. */
 static int write_reports(const cli *c, const swing_task *task, const swing_opt_opts *opts,
                          const swing_opt_result *res, const swing_header_input *hin, int ok,
-                         uint64_t hash)
+                         uint64_t hash, const swing_task *stop_task,
+                         const swing_opt_result *stop, int stop_ok)
 {
+    swing_report_release rel;
     swing_report_traj_pt *traj = 0;
     swing_report_sil_pt *sil = 0;
     swing_report_sil_sum sum;
@@ -405,6 +419,13 @@ static int write_reports(const cli *c, const swing_task *task, const swing_opt_o
         run.res = res;
         run.ok = ok;
         run.sil = have_sil ? &sum : 0;
+        run.stop = stop;
+        run.stop_task = stop_task;
+        run.stop_ok = stop_ok;
+        if (task->target_set) {
+            fill_release(task, res, &rel);
+            run.release = &rel;
+        }
         st = swing_report_write_json(c->json_path, &run, msg, sizeof(msg));
         rc |= wrote(st, c->json_path, msg, c->quiet);
     }
@@ -532,7 +553,8 @@ int main(int argc, char **argv)
 {
     const char *solver = "builtin";
     long starts = -1, seed = -1, threads = 2, n_ctrl = 0, sweep1 = 0, sweep2 = 0;
-    int continuation = 1, i, st, ok, rc, sweep = 0, stop_failed = 0;
+    int continuation = 1, i, st, ok, rc, sweep = 0, stop_failed = 0, have_stop = 0;
+    int stop_ok_all = 0;
     cli c;
     swing_task task;
     swing_task_error terr;
@@ -699,6 +721,8 @@ int main(int argc, char **argv)
                        c.quiet);
         if (rc)
             return rc;
+        have_stop = 1;
+        stop_ok_all = stop_ok;
         if (!stop_ok && !task.stop_optional)
             ok = 0, stop_failed = 1;
     }
@@ -724,7 +748,9 @@ int main(int argc, char **argv)
     }
     /* reports describe the run whatever its outcome (the JSON says "ok": false) */
     if (c.json_path || c.csv_dir || c.svg_dir) {
-        int rr = write_reports(&c, &task, &opts, &res, &hin, ok, hash);
+        int rr = write_reports(&c, &task, &opts, &res, &hin, ok, hash,
+                               have_stop ? &stop_task : 0, have_stop ? &stop_res : 0,
+                               stop_ok_all);
         if (rr && rc == EXIT_OK)
             rc = rr;
     }
