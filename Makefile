@@ -29,8 +29,10 @@ SRC_O     := $(SRC_C:%.c=$(B)/host/%.o)
 OFF_O     := $(OFF_C:%.c=$(B)/host/%.o)
 LIBSWING  := $(B)/host/libswing.a
 LIBOFF    := $(B)/host/liboffline.a
-# runtime library per scalar type: $(B)/rt-<scalar>/libswingrt.a
+# runtime library per scalar type: $(B)/rt-<scalar>/libswingrt.a. Its objects see only include/
+# and runtime/ (no -Isrc -Ioffline): a runtime file that includes a host header fails to compile.
 rtlib      = $(B)/rt-$(1)/libswingrt.a
+RT_CFLAGS  = $(WARN) $(CFLAGS) $(EXTRA_CFLAGS) -Iinclude -Iruntime
 
 ifeq ($(SOLVER),ipopt)
 IPOPT_OK  := $(shell pkg-config --exists ipopt && echo yes)
@@ -86,7 +88,7 @@ offline: $(TOOL)
 define RT_RULES
 $(B)/rt-$(1)/%.o: runtime/%.c
 	@mkdir -p $$(dir $$@)
-	$$(CC) $$(ALLCFLAGS) $$(SCALAR_DEF_$(1)) -Iruntime -MMD -MP -c $$< -o $$@
+	$$(CC) $$(RT_CFLAGS) $$(SCALAR_DEF_$(1)) -MMD -MP -c $$< -o $$@
 $(B)/rt-$(1)/libswingrt.a: $$(RT_C:runtime/%.c=$(B)/rt-$(1)/%.o)
 	@mkdir -p $$(dir $$@); rm -f $$@; printf '!<arch>\n' > $$@; $$(if $$^,$$(AR) rcs $$@ $$^,true)
 endef

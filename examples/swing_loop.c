@@ -222,7 +222,7 @@ static int run_scenario(scenario sc, const swing_params *params)
     }
     if (board_init(sc, (double)params->tick_hz, q0) != SWING_STATUS_OK)
         return 0;
-    max_ticks = ctl.c.n_seg * ctl.c.seg_ticks + ctl.c.tail_ticks + 2u * HOLD_AFTER_DONE_TICKS;
+    max_ticks = swing_ctrl_motion_ticks(&ctl) + 2u * HOLD_AFTER_DONE_TICKS;
     printf("  scenario: %s\n", scenario_name[sc]);
     control_loop(&ctl, &log, max_ticks);
     printf("    %u ticks: %u ok, %u saturated, %u done, %u efault, %u etracking; diag: "

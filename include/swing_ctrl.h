@@ -29,7 +29,8 @@ typedef struct swing_meas {
 #define SWING_CTRL_FLAG_SATURATED 0x1u /* a torque was clipped to +-tau_max_Nm this tick */
 #define SWING_CTRL_FLAG_DONE 0x2u      /* t >= t_f: braking tail or final hold */
 #define SWING_CTRL_FLAG_SAFE 0x4u      /* a latched fault: the safe command was issued */
-#define SWING_CTRL_FLAG_FIXOV 0x8u     /* q16: a fixed-point value saturated this tick */
+#define SWING_CTRL_FLAG_FIXOV 0x8u     /* q16: a fixed-point value saturated this tick (never,
+                                          by init's range proof; see diag.fixov_count) */
 #define SWING_CTRL_FLAG_STO 0x10u      /* safe torque off: zero torque, the sensor is not trusted */
 
 /* Command out, one per tick. */
@@ -50,7 +51,9 @@ typedef struct swing_cmd {
 typedef struct swing_ctrl_diag {
     uint32_t ticks;         /* steps since init/reset (saturates at UINT32_MAX) */
     uint32_t sat_ticks;     /* steps on which a torque was clipped */
-    uint32_t fixov_count;   /* fixed-point saturation events (q16 only; 0 in float/double) */
+    uint32_t fixov_count;   /* fixed-point saturation events: 0 in every build, because init's
+                               range proof refuses a set whose tick could saturate; counted
+                               only by the oracle test build (tests/rt_oracle.c) */
     uint32_t faults;        /* SWING_CTRL_FAULT_* bits */
     uint32_t fault_tick;    /* diag.ticks value of the step that latched the first fault */
     swing_real err_peak_rad; /* largest |q_d - q| seen on any joint while tracking */
@@ -176,6 +179,11 @@ int swing_ctrl_reset(swing_ctrl *ctl);
  * tau_max is the task's business: the command is clipped, the watchdog guards the rest
  * (docs/runtime.md has the throw task's figures). */
 int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd);
+
+/* Length of the planned motion in ticks: from tick 0 to the first tick of the final hold (the
+ * spline to t_f, then the braking tail). The reference is constant from this tick on. 0 when
+ * ctl is NULL or not initialised. */
+uint32_t swing_ctrl_motion_ticks(const swing_ctrl *ctl);
 
 /* The desired state at tick k (t = k / tick_hz) without stepping, for tests and SIL.
  * Any output may be NULL. Returns OK (k before t_f), DONE (k at/after t_f), EINVAL. */

@@ -27,6 +27,17 @@ static uint32_t rt_bits(swing_real x)
     return b.u[0] ^ b.u[1];
 }
 
+/* FNV-1a 32 over the 4 little-endian bytes of v (the command checksum) */
+static uint32_t rt_fnv(uint32_t h, uint32_t v)
+{
+    int i;
+    for (i = 0; i < 4; ++i) {
+        h ^= (v >> (8 * i)) & 0xFFu;
+        h *= 16777619u;
+    }
+    return h;
+}
+
 static void rt_line(char tag, uint32_t a, uint32_t b, uint32_t c, uint32_t d)
 {
     char s[48];
@@ -71,9 +82,9 @@ int rt_image_main(void)
         sum += dt;
         if (dt > worst)
             worst = dt;
-        h = swing_fnv1a_u32(h, rt_bits(cmd.tau_Nm[0]));
-        h = swing_fnv1a_u32(h, rt_bits(cmd.tau_Nm[1]));
-        h = swing_fnv1a_u32(h, (uint32_t)cmd.status);
+        h = rt_fnv(h, rt_bits(cmd.tau_Nm[0]));
+        h = rt_fnv(h, rt_bits(cmd.tau_Nm[1]));
+        h = rt_fnv(h, (uint32_t)cmd.status);
         if (k % 25u == 0u || k + 1u == RT_TICKS)
             rt_line('T', k, rt_bits(cmd.tau_Nm[0]), rt_bits(cmd.tau_Nm[1]), (uint32_t)st);
     }

@@ -41,7 +41,7 @@ QEMU_RUN = timeout 60 $(QEMU_ARM) -M $(1) -display none -monitor none -serial no
     -icount shift=$(ICOUNT_SHIFT) -kernel $(2)
 
 define MCU_RULES
-$(MCU)/$(1)/rt/%.o: runtime/%.c include/swing_scalar.h include/swing_ctrl.h include/swing_params.h mk/runtime.mk
+$(MCU)/$(1)/rt/%.o: runtime/%.c runtime/swing_arith.h include/swing_scalar.h include/swing_ctrl.h include/swing_params.h mk/runtime.mk
 	@mkdir -p $$(dir $$@)
 	$(ARM_CC) $(MCU_WARN) $(MCU_OPT_$(1)) $(MCU_COMMON) $(MCU_$(1)) -c $$< -o $$@
 $(MCU)/$(1)/img/%.o: mcu/%.c mcu/rt_image.h mcu/rt_vectors.h include/swing_ctrl.h mk/runtime.mk

@@ -3,6 +3,7 @@
  * No malloc, no stdio, bounded loops only; type-dependent arithmetic via swing_scalar.h. */
 #include <stddef.h>
 #include "swing_ctrl.h"
+#include "swing_arith.h"
 
 #define SWING_CTRL_MAGIC 0x5357434Cu /* "SWCL" */
 
@@ -63,10 +64,10 @@ SWING_SCALAR_TICK2 void swing_ctrl_form_eval(const swing_ctrl_form *f, swing_rea
                                              swing_real k1, swing_real k2, swing_real ref[3])
 {
     swing_real a = f->a, b = f->b, cd = f->cd, c0 = f->c0, base = f->base;
-    swing_real au = swing_r_mulu(a, u, 0);
-    swing_real y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 3)), u, 0);
-    swing_real yd = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 2)), u, 0);
-    y = swing_r_mulu(swing_r_add_fit(y, swing_r_scale_fit(cd, 3)), u, 0);
+    swing_real au = swing_r_mulu(a, u);
+    swing_real y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 3)), u);
+    swing_real yd = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 2)), u);
+    y = swing_r_mulu(swing_r_add_fit(y, swing_r_scale_fit(cd, 3)), u);
     ref[0] = swing_r_add_fit(base, swing_r_div6_fit(swing_r_add_fit(y, c0)));
     ref[1] = swing_r_mul_fit(swing_r_add_fit(yd, cd), k1);
     ref[2] = swing_r_mul_fit(swing_r_add_fit(au, b), k2);
@@ -160,6 +161,13 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
             qdd_rad_s2[j] = ref[j][2];
     }
     return seg >= c->n_seg ? SWING_STATUS_DONE : SWING_STATUS_OK;
+}
+
+uint32_t swing_ctrl_motion_ticks(const swing_ctrl *ctl)
+{
+    if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC)
+        return 0;
+    return ctl->c.n_seg * ctl->c.seg_ticks + ctl->c.tail_ticks;
 }
 
 static int swing_ctrl_check(const swing_params *p)
@@ -279,7 +287,7 @@ static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing
             bd[i] = x[i];
 }
 
-/* The range proof behind the tick's unsaturated arithmetic (swing_scalar.h, "tick
+/* The range proof behind the tick's unsaturated arithmetic (swing_arith.h, "tick
  * arithmetic"): bound every value and partial sum of a tick from the parameters and the
  * measurement limits; refuse (ERANGE) unless all are <= SWING_R_TICK_MAX. First every control
  * point |P| <= SWING_R_TICK_MAX / 8, so the segment sums (|a| <= 8 max |P|) are exact. With the
@@ -291,56 +299,88 @@ static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing
  *   |tau2| <= |g2| + M12 V1 + delta V2 + |beta| W W + |b2| W, and so every partial sum.
  * In bound arithmetic every value is >= 0 and monotone in its inputs, so a bound clipped at
  * the top of the q16 range stays above the limit and the set is refused.
- * The bounds after the forms' are a straight-line program over registers (the table below,
- * one loop: smaller than the code it replaces); every register it writes must pass. */
-#define SWING_CTRL_B_Q SWING_CTRL_NPV /* registers 0..19: |parameter block|, then: */
-#define SWING_CTRL_B_QD (SWING_CTRL_B_Q + 1)    /* reference bounds Q, QD, QDD */
-#define SWING_CTRL_B_QDD (SWING_CTRL_B_Q + 2)
-#define SWING_CTRL_B_ZERO (SWING_CTRL_B_Q + 3)
-#define SWING_CTRL_B_OUT (SWING_CTRL_B_Q + 4)   /* first register the program writes */
-#define SWING_CTRL_B_N (SWING_CTRL_B_OUT + 13) /* the program writes R_(0) .. R_(12) */
+ * The bounds after the forms' are a straight-line program over named registers (the table
+ * below, one loop: smaller than the code it replaces); every register it writes must pass.
+ * tests/rt_oracle.c checks the proof: swing_ctrl.c built with every unchecked tick operation
+ * replaced by a saturating, counting one, over adversarial sets at the edge of acceptance. */
+enum swing_ctrl_breg {
+    /* inputs: the absolute values of the parameter block (swing_ctrl_pv order) */
+    SWING_CTRL_BR_ALPHA, SWING_CTRL_BR_BETA, SWING_CTRL_BR_DELTA, /* |model[0..2]| [kg m^2] */
+    SWING_CTRL_BR_G1, SWING_CTRL_BR_G2, SWING_CTRL_BR_B1, SWING_CTRL_BR_B2, /* |model[3..6]| */
+    SWING_CTRL_BR_K1Q1, SWING_CTRL_BR_K1Q2, SWING_CTRL_BR_K1V1, SWING_CTRL_BR_K1V2, /* |K[0][]| */
+    SWING_CTRL_BR_K2Q1, SWING_CTRL_BR_K2Q2, SWING_CTRL_BR_K2V1, SWING_CTRL_BR_K2V2, /* |K[1][]| */
+    SWING_CTRL_BR_TAUMAX1, SWING_CTRL_BR_TAUMAX2, /* tau_max_Nm[] (unused by the program) */
+    SWING_CTRL_BR_ERR,  /* err_max_rad */
+    SWING_CTRL_BR_QM,   /* Qm = meas_q_max_rad */
+    SWING_CTRL_BR_W,    /* W = meas_qd_max_rad_s */
+    /* inputs: the reference bounds of every piece's form (swing_ctrl_form_bound), and 0 */
+    SWING_CTRL_BR_Q,    /* Q >= |q_d| and every partial sum of its evaluation */
+    SWING_CTRL_BR_QD,   /* QD >= |qd_d| */
+    SWING_CTRL_BR_QDD,  /* QDD >= |qdd_d| */
+    SWING_CTRL_BR_ZERO,
+    /* written by the program, each one checked <= SWING_R_TICK_MAX */
+    SWING_CTRL_BR_EQM,  /* Q + Qm >= |q_d - q| (e[0], e[1] before the watchdog) */
+    SWING_CTRL_BR_EQ,   /* E_q = min(Q + Qm, err_max) >= |e_q| in the law */
+    SWING_CTRL_BR_EQD,  /* E_qd = QD + W >= |e_qd| (tracking), >= |qd| (brake) */
+    SWING_CTRL_BR_W2,   /* 2W >= |2 qd1| */
+    SWING_CTRL_BR_W3,   /* 3W >= |2 qd1 + qd2| */
+    SWING_CTRL_BR_V1,   /* V1 >= |v1| = |qdd_d1 + K[0] e| and its partial sums */
+    SWING_CTRL_BR_V2,   /* V2 >= |v2| */
+    SWING_CTRL_BR_BETA2, /* 2 |beta| >= |beta2| = |2 beta| */
+    SWING_CTRL_BR_M11,  /* alpha + 2 |beta| >= |M11| */
+    SWING_CTRL_BR_M12,  /* delta + |beta| >= |M12| */
+    SWING_CTRL_BR_BW,   /* |beta| W >= |beta s2 qd| */
+    SWING_CTRL_BR_TAU1, /* >= |tau1| and its partial sums */
+    SWING_CTRL_BR_TAU2, /* >= |tau2| and its partial sums */
+    SWING_CTRL_BR_N
+};
+#define SWING_CTRL_B_IN SWING_CTRL_BR_Q       /* first register not read from the block */
+#define SWING_CTRL_B_OUT SWING_CTRL_BR_EQM    /* first register the program writes */
+typedef char swing_ctrl_breg_block_first[SWING_CTRL_B_IN == SWING_CTRL_NPV ? 1 : -1];
 /* operations: d = a + b, d = d + a b, d = min(a, b); {op | d, a, b} */
 #define SWING_CTRL_B_ADD 0x00u
 #define SWING_CTRL_B_MAC 0x40u
 #define SWING_CTRL_B_MIN 0x80u
 static const uint8_t swing_ctrl_bprog[][3] = {
-#define B_(op, d, a, b) {SWING_CTRL_B_##op | (SWING_CTRL_B_OUT + (d)), (a), (b)}
-#define R_(k) (SWING_CTRL_B_OUT + (k)) /* 0 |q_d - q|, 1 E_q, 2 E_qd, 3 2W, 4 3W, 5 V1, 6 V2, */
-#define AL 0                           /* 7 2|beta|, 8 M11, 9 M12, 10 |beta| W, 11 tau1, */
-#define BE 1                           /* 12 tau2 (registers 0..6 of the block: |model|, */
-#define DE 2                           /* 7..14 |K| row-major, 15..19 the limits) */
-#define ERR 17
-#define QM 18
-#define W 19
-#define ZR SWING_CTRL_B_ZERO
-    B_(ADD, 0, SWING_CTRL_B_Q, QM),     B_(MIN, 1, R_(0), ERR),    B_(ADD, 2, SWING_CTRL_B_QD, W),
-    B_(ADD, 3, W, W),                   B_(ADD, 4, R_(3), W),
-    B_(ADD, 5, SWING_CTRL_B_QDD, ZR),   B_(MAC, 5, 7, R_(1)),      B_(MAC, 5, 8, R_(1)),
-    B_(MAC, 5, 9, R_(2)),               B_(MAC, 5, 10, R_(2)),
-    B_(ADD, 6, SWING_CTRL_B_QDD, ZR),   B_(MAC, 6, 11, R_(1)),     B_(MAC, 6, 12, R_(1)),
-    B_(MAC, 6, 13, R_(2)),              B_(MAC, 6, 14, R_(2)),
-    B_(ADD, 7, BE, BE),                 B_(ADD, 8, AL, R_(7)),     B_(ADD, 9, DE, BE),
-    B_(ADD, 10, ZR, ZR),                B_(MAC, 10, BE, W),
-    B_(ADD, 11, 3, 4),                  B_(MAC, 11, R_(8), R_(5)), B_(MAC, 11, R_(9), R_(6)),
-    B_(MAC, 11, R_(10), R_(4)),         B_(MAC, 11, 5, W),
-    B_(ADD, 12, 4, ZR),                 B_(MAC, 12, R_(9), R_(5)), B_(MAC, 12, DE, R_(6)),
-    B_(MAC, 12, R_(10), W),             B_(MAC, 12, 6, W),
+#define B_(op, d, a, b) {SWING_CTRL_B_##op | SWING_CTRL_BR_##d, SWING_CTRL_BR_##a, SWING_CTRL_BR_##b}
+    B_(ADD, EQM, Q, QM),       /* |q_d - q| <= Q + Qm */
+    B_(MIN, EQ, EQM, ERR),     /* |e_q| <= min(Q + Qm, err_max) */
+    B_(ADD, EQD, QD, W),       /* |e_qd| <= QD + W */
+    B_(ADD, W2, W, W),         /* |2 qd1| <= 2W */
+    B_(ADD, W3, W2, W),        /* |2 qd1 + qd2| <= 3W */
+    B_(ADD, V1, QDD, ZERO),    /* v1 = qdd_d1 */
+    B_(MAC, V1, K1Q1, EQ),     /*    + K11 e_q1 */
+    B_(MAC, V1, K1Q2, EQ),     /*    + K12 e_q2 */
+    B_(MAC, V1, K1V1, EQD),    /*    + K13 e_qd1 */
+    B_(MAC, V1, K1V2, EQD),    /*    + K14 e_qd2 */
+    B_(ADD, V2, QDD, ZERO),    /* v2 = qdd_d2 */
+    B_(MAC, V2, K2Q1, EQ),     /*    + K21 e_q1 */
+    B_(MAC, V2, K2Q2, EQ),     /*    + K22 e_q2 */
+    B_(MAC, V2, K2V1, EQD),    /*    + K23 e_qd1 */
+    B_(MAC, V2, K2V2, EQD),    /*    + K24 e_qd2 */
+    B_(ADD, BETA2, BETA, BETA), /* |2 beta| */
+    B_(ADD, M11, ALPHA, BETA2), /* |M11| = |alpha + 2 beta c2| */
+    B_(ADD, M12, DELTA, BETA), /* |M12| = |delta + beta c2| */
+    B_(ADD, BW, ZERO, ZERO),   /* |beta s2 qd|: */
+    B_(MAC, BW, BETA, W),      /*    <= |beta| W */
+    B_(ADD, TAU1, G1, G2),     /* tau1 = g1 c1 + g2 c12 */
+    B_(MAC, TAU1, M11, V1),    /*    + M11 v1 */
+    B_(MAC, TAU1, M12, V2),    /*    + M12 v2 */
+    B_(MAC, TAU1, BW, W3),     /*    - beta s2 qd2 (2 qd1 + qd2) */
+    B_(MAC, TAU1, B1, W),      /*    + b1 qd1 */
+    B_(ADD, TAU2, G2, ZERO),   /* tau2 = g2 c12 */
+    B_(MAC, TAU2, M12, V1),    /*    + M12 v1 */
+    B_(MAC, TAU2, DELTA, V2),  /*    + delta v2 */
+    B_(MAC, TAU2, BW, W),      /*    + beta s2 qd1 qd1 */
+    B_(MAC, TAU2, B2, W),      /*    + b2 qd2 */
 #undef B_
-#undef R_
-#undef AL
-#undef BE
-#undef DE
-#undef ERR
-#undef QM
-#undef W
-#undef ZR
 };
 
 static int swing_ctrl_range_ok(const swing_ctrl_const *c)
 {
     const swing_params *p = c->p;
     swing_real bd[3] = {SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO};
-    swing_real rg[SWING_CTRL_B_N - SWING_CTRL_NPV]; /* registers from SWING_CTRL_B_Q on */
+    swing_real rg[SWING_CTRL_BR_N - SWING_CTRL_B_IN]; /* registers from SWING_CTRL_B_IN on */
     const swing_pval *pv = swing_ctrl_pv(p);
     uint32_t s;
     int i;
@@ -360,12 +400,12 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
     }
     for (i = 0; i < 3; ++i)
         rg[i] = bd[i];
-    rg[SWING_CTRL_B_ZERO - SWING_CTRL_NPV] = SWING_R_ZERO;
+    rg[SWING_CTRL_BR_ZERO - SWING_CTRL_B_IN] = SWING_R_ZERO;
     for (s = 0; s < sizeof swing_ctrl_bprog / sizeof swing_ctrl_bprog[0]; ++s) {
         const uint8_t *o = swing_ctrl_bprog[s];
-        swing_real *d = &rg[(o[0] & 0x3Fu) - SWING_CTRL_NPV];
-        swing_real x = o[1] < SWING_CTRL_NPV ? swing_r_abs(pv[o[1]]) : rg[o[1] - SWING_CTRL_NPV];
-        swing_real y = o[2] < SWING_CTRL_NPV ? swing_r_abs(pv[o[2]]) : rg[o[2] - SWING_CTRL_NPV];
+        swing_real *d = &rg[(o[0] & 0x3Fu) - SWING_CTRL_B_IN];
+        swing_real x = o[1] < SWING_CTRL_B_IN ? swing_r_abs(pv[o[1]]) : rg[o[1] - SWING_CTRL_B_IN];
+        swing_real y = o[2] < SWING_CTRL_B_IN ? swing_r_abs(pv[o[2]]) : rg[o[2] - SWING_CTRL_B_IN];
         if (o[0] & SWING_CTRL_B_MAC)
             *d = swing_r_badd(*d, swing_r_bmul(x, y));
         else if (o[0] & SWING_CTRL_B_MIN)
@@ -373,7 +413,7 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
         else
             *d = swing_r_badd(x, y);
     }
-    for (i = SWING_CTRL_B_OUT - SWING_CTRL_NPV; i < SWING_CTRL_B_N - SWING_CTRL_NPV; ++i)
+    for (i = SWING_CTRL_B_OUT - SWING_CTRL_B_IN; i < SWING_CTRL_BR_N - SWING_CTRL_B_IN; ++i)
         if (!(rg[i] <= SWING_R_TICK_MAX))
             return 0; /* Q, QD, QDD themselves: Q + Qm, QD + W and V_i pass only if they do */
     return 1;
@@ -628,6 +668,14 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
     }
     if (done)
         flags |= SWING_CTRL_FLAG_DONE;
+    {
+        /* 0 in every real build (the range proof); the oracle test build counts (swing_arith.h) */
+        uint32_t ov = SWING_ARITH_OV_TAKE();
+        if (ov) {
+            ctl->d.fixov_count += ov;
+            flags |= SWING_CTRL_FLAG_FIXOV;
+        }
+    }
     /* advance the integer clock: exact, no accumulated time */
     if (ctl->s.cur.len) {
         uint32_t r = ctl->s.r + 1u;

@@ -1,7 +1,7 @@
 /* swing_scalar.c - integer-only sine and cosine and the init-time multiply-divide for the q16
- * build (declared in swing_scalar.h). Compiled in every build (it tests no switch); only the q16
+ * build (declared in swing_arith.h). Compiled in every build (it tests no switch); only the q16
  * runtime references them. */
-#include "swing_scalar.h"
+#include "swing_arith.h"
 
 /* round(65536 sin(i pi/256) (1 + d^2/16)), d = pi/256, i = 0..127 (Q0.16). The factor lifts every
  * entry by half the worst chord error of linear interpolation (d^2/8 sin), which halves the

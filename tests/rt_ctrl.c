@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include "rt_fixture.h"
+#include "swing_arith.h" /* private (tests are built with -Iruntime) */
 #include "swing_test.h"
 
 /* Tolerances per scalar type, with the reason:
@@ -582,6 +583,11 @@ static void ctrl_should_brake_throw_to_rest_after_tf(void)
     CHECK_INT(swing_ctrl_reference(&ctl, kf + ctl.c.tail_ticks, qh, qdh, NULL),
               SWING_STATUS_DONE);
     CHECK(qdh[0] == SWING_R_ZERO && qdh[1] == SWING_R_ZERO);
+    /* the motion length query: t_f plus the tail; the reference is constant from there on */
+    CHECK_INT(swing_ctrl_motion_ticks(&ctl), kf + ctl.c.tail_ticks);
+    CHECK_INT(swing_ctrl_motion_ticks(NULL), 0);
+    swing_ctrl_reference(&ctl, swing_ctrl_motion_ticks(&ctl) - 1u, q0, qd0, NULL);
+    CHECK(qd0[0] != SWING_R_ZERO || qd0[1] != SWING_R_ZERO); /* still braking one tick before */
     st = closed_loop(&f, &ctl, kf + ctl.c.tail_ticks + 2000u, x, &peak);
     printf("  [%s] throw, tau_max 8: tail %u ticks, hold q_d = [%.3f %.3f], end q = [%.3f %.3f] "
            "qd = [%.2g %.2g], status %d, peak |tau|/tau_max %.2f, watchdog peak %.3f rad\n",

@@ -2,6 +2,7 @@
  * per scalar type: sin/cos error bounds against libm, fixed-point saturation, the u clock. */
 #include <stdio.h>
 #include "swing_ctrl.h"
+#include "swing_arith.h" /* private (tests are built with -Iruntime) */
 #include "swing_test.h"
 
 /* Worst-case sin/cos errors, stated in swing_scalar.h:
@@ -99,7 +100,7 @@ static void scalar_mulu_should_equal_int64_product(void)
         u = (swing_real)(SWING_R_FIXED ? (int32_t)((s >> 7) % 65537u) : 0);
         if (!SWING_R_FIXED)
             u = (swing_real)((double)((s >> 7) % 65537u) / 65536.0);
-        bad += swing_r_mulu(c, u, &ov) != swing_r_mul(c, u, &ov);
+        bad += swing_r_mulu(c, u) != swing_r_mul(c, u, &ov);
         if (SWING_R_FIXED) { /* swing_r_mul against the plain int64 formula, full range */
             uint32_t o2 = 0, t = s * 2654435761u;
             int64_t w = ((int64_t)(int32_t)s * (int32_t)(t >> (s & 15u)) + 0x8000) >> 16;

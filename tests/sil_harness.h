@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "swing_ctrl.h"
+#include "swing_arith.h" /* private (tests are built with -Iruntime) */
 #include "swing_header.h"
 #include "swing_lqr.h"
 #include "swing_model.h"
