@@ -15,7 +15,6 @@
 #ifndef SWING_CTRL_MAX_CTRL
 #define SWING_CTRL_MAX_CTRL SWING_PARAMS_MAX_CTRL
 #endif
-#define SWING_CTRL_MAX_SEG (SWING_CTRL_MAX_CTRL - 3)
 #define SWING_CTRL_MAX_TICK_HZ 100000u   /* tick_hz accepted by init: 1..this */
 #define SWING_CTRL_MAX_SEG_TICKS 65535u  /* ticks_per_seg accepted by init: 1..this */
 

@@ -1,8 +1,9 @@
 /* rt_image.c - the qemu test image's body, also built for the host: runs the runtime over the
- * recorded measurements of rt_vectors.h and reports every 25th command, a checksum of all
- * command bits and per-tick instruction counts (platform hooks in startup.c / host_main.c). */
+ * recorded measurements of rt_recording.h (generated into build/mcu by gen_vectors.py) and
+ * reports every 25th command, a checksum of all command bits and per-tick instruction counts
+ * (platform hooks in startup.c / host_main.c). */
 #include "rt_image.h"
-#include "rt_vectors.h"
+#include "rt_recording.h"
 
 static swing_ctrl rt_ctl;
 

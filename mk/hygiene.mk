@@ -12,11 +12,11 @@
 SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 sanitize:
 	@$(MAKE) --no-print-directory B=build/asan OPT=-O1 EXTRA_CFLAGS="$(SAN_FLAGS)" \
-	    MCU_SKIP=1 test
+	    test
 
 clang-test:
 	@if command -v clang >/dev/null 2>&1; then \
-	    $(MAKE) --no-print-directory B=build/clang CC=clang MCU_SKIP=1 test; \
+	    $(MAKE) --no-print-directory B=build/clang CC=clang test; \
 	else echo "skipped: clang not found"; fi
 
 valgrind: $(TOOL)

@@ -83,7 +83,7 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
         swing_cmd cmd;
         double e;
         pt->t_s = k * dt;
-        (void)swing_ctrl_reference(&ctl, (uint32_t)k, pt->qdes_rad, pt->qddes_rad_s, 0);
+        (void)swing_ctrl_reference(&ctl, (uint32_t)k, pt->qdes_rad, pt->qd_des_rad_s, 0);
         for (j = 0; j < 2; j++) {
             meas.q_rad[j] = pl.x[j];
             meas.qd_rad_s[j] = pl.x[2 + j];

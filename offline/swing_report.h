@@ -26,7 +26,7 @@ typedef struct swing_report_traj_pt {
  * of the task's model, torque held over the tick (zero-order hold). */
 typedef struct swing_report_sil_pt {
     double t_s;                       /* k / tick_hz */
-    double qdes_rad[2], qddes_rad_s[2]; /* the controller's reference at tick k */
+    double qdes_rad[2], qd_des_rad_s[2]; /* the controller's reference at tick k */
     double q_rad[2], qd_rad_s[2];     /* plant state measured at tick k */
     double tau_Nm[2];                 /* command issued at tick k */
     double err_rad[2];                /* qdes - q */

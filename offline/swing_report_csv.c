@@ -59,8 +59,8 @@ int swing_report_write_sil_csv(const char *path, const swing_report_sil_pt *pts,
         csv_num(a.f, p->t_s, 0);
         csv_num(a.f, p->qdes_rad[0], 0);
         csv_num(a.f, p->qdes_rad[1], 0);
-        csv_num(a.f, p->qddes_rad_s[0], 0);
-        csv_num(a.f, p->qddes_rad_s[1], 0);
+        csv_num(a.f, p->qd_des_rad_s[0], 0);
+        csv_num(a.f, p->qd_des_rad_s[1], 0);
         csv_num(a.f, p->q_rad[0], 0);
         csv_num(a.f, p->q_rad[1], 0);
         csv_num(a.f, p->qd_rad_s[0], 0);

@@ -78,12 +78,6 @@ static void check_clean(const sil_out *o)
     CHECK(o->dtau_max_Nm <= TOL_DTAU);
 }
 
-static void gains_w(double w, double K[2][4])
-{
-    const double q[4] = {w * w * w * w, w * w * w * w, 2 * w * w, 2 * w * w}, r[2] = {1, 1};
-    swing_lqr_error_gain(q, r, K);
-}
-
 /* ---- issue 2: nominal regression at 200 Hz, 1 kHz, 10 kHz ---------------------------------- */
 
 /* The closed loop reaches x_f with the optimiser's effort; no fault, no clipping, every tick
@@ -197,63 +191,58 @@ static void sil_feedforward_only_should_end_far_off(void)
 #define N_DRAWS 34
 static void sil_mismatch_should_end_near_final_posture(void)
 {
-    int t, d, g;
-    for (g = 0; g < 1; g++) /* g = 1 would repeat with explicit w = 30 gains: now the default */
-        for (t = 0; t < 2; t++) {
-            const sil_case *c = &cases[t][1];
-            double worst = 0.0, worst_eff = 0.0;
-            unsigned worst_sat = 0, n_over = 0;
-            sil_rng rng;
-            rng.s = 20240605u;
-            for (d = 0; d < N_DRAWS; d++) {
-                int before = swing_test_failures, j;
-                double lim = TGT_MISMATCH_RAD;
-                sil_scn s;
-                sil_out o;
-                scn_init(&s, g ? "mismatch w=30" : "mismatch", 20240605u);
-                if (g) {
-                    s.own_K = 1;
-                    gains_w(30.0, s.K);
+    int t, d;
+    for (t = 0; t < 2; t++) {
+        const sil_case *c = &cases[t][1];
+        double worst = 0.0, worst_eff = 0.0;
+        unsigned worst_sat = 0, n_over = 0;
+        sil_rng rng;
+        rng.s = 20240605u;
+        for (d = 0; d < N_DRAWS; d++) {
+            int before = swing_test_failures, j;
+            double lim = TGT_MISMATCH_RAD;
+            sil_scn s;
+            sil_out o;
+            scn_init(&s, "mismatch", 20240605u);
+            for (j = 0; j < 2; j++) {
+                if (d < 2) {
+                    double sg = d == 0 ? 1.0 : -1.0;
+                    s.m_scale[j] = s.I_scale[j] = 1.0 + 0.2 * sg;
+                    s.r_scale[j] = 1.0 + 0.1 * sg;
+                } else {
+                    s.m_scale[j] = 0.8 + 0.4 * sil_rng_uniform(&rng);
+                    s.I_scale[j] = 0.8 + 0.4 * sil_rng_uniform(&rng);
+                    s.r_scale[j] = 0.9 + 0.2 * sil_rng_uniform(&rng);
                 }
-                for (j = 0; j < 2; j++) {
-                    if (d < 2) {
-                        double sg = d == 0 ? 1.0 : -1.0;
-                        s.m_scale[j] = s.I_scale[j] = 1.0 + 0.2 * sg;
-                        s.r_scale[j] = 1.0 + 0.1 * sg;
-                    } else {
-                        s.m_scale[j] = 0.8 + 0.4 * sil_rng_uniform(&rng);
-                        s.I_scale[j] = 0.8 + 0.4 * sil_rng_uniform(&rng);
-                        s.r_scale[j] = 0.9 + 0.2 * sil_rng_uniform(&rng);
-                    }
-                }
-                s.b_Nms = 0.05;
-                s.tau_c_Nm = 0.05;
-                sil_run(c, &s, &o);
-                if (d < 2)
-                    sil_print(c, &s, &o);
-                if (eq_max(&o) >= TGT_MISMATCH_RAD)
-                    n_over++;
-                CHECK_INT(o.n_nonfinite, 0);
-                CHECK_INT(o.n_over_limit, 0);
-                CHECK_INT(o.faults, 0);
-                CHECK(eq_max(&o) < lim);
-                if (eq_max(&o) > worst)
-                    worst = eq_max(&o);
-                if (o.effort_rel > worst_eff)
-                    worst_eff = o.effort_rel;
-                if (o.sat_ticks > worst_sat)
-                    worst_sat = o.sat_ticks;
-                if (swing_test_failures != before)
-                    printf("  ^ FAILED: draw %d (m %.3f %.3f, I %.3f %.3f, r %.3f %.3f)\n", d,
-                           s.m_scale[0], s.m_scale[1], s.I_scale[0], s.I_scale[1],
-                           s.r_scale[0], s.r_scale[1]);
-                scn_done(c, &s, before);
             }
-            printf("  %-18s %-8s %-6s  %d draws (seed 20240605): worst |e_q| %.4f rad, %u of "
-                   "them >= 0.05 rad, effort up to %+.1f %%, up to %u saturated ticks\n",
-                   g ? "mismatch w=30" : "mismatch", c->task.name, SWING_SCALAR_NAME, N_DRAWS,
-                   worst, n_over, 100 * worst_eff, worst_sat);
+            s.b_Nms = 0.05;
+            s.tau_c_Nm = 0.05;
+            sil_run(c, &s, &o);
+            if (d < 2)
+                sil_print(c, &s, &o);
+            if (eq_max(&o) >= TGT_MISMATCH_RAD)
+                n_over++;
+            CHECK_INT(o.n_nonfinite, 0);
+            CHECK_INT(o.n_over_limit, 0);
+            CHECK_INT(o.faults, 0);
+            CHECK(eq_max(&o) < lim);
+            if (eq_max(&o) > worst)
+                worst = eq_max(&o);
+            if (o.effort_rel > worst_eff)
+                worst_eff = o.effort_rel;
+            if (o.sat_ticks > worst_sat)
+                worst_sat = o.sat_ticks;
+            if (swing_test_failures != before)
+                printf("  ^ FAILED: draw %d (m %.3f %.3f, I %.3f %.3f, r %.3f %.3f)\n", d,
+                       s.m_scale[0], s.m_scale[1], s.I_scale[0], s.I_scale[1],
+                       s.r_scale[0], s.r_scale[1]);
+            scn_done(c, &s, before);
         }
+        printf("  %-18s %-8s %-6s  %d draws (seed 20240605): worst |e_q| %.4f rad, %u of "
+               "them >= 0.05 rad, effort up to %+.1f %%, up to %u saturated ticks\n",
+               "mismatch", c->task.name, SWING_SCALAR_NAME, N_DRAWS,
+               worst, n_over, 100 * worst_eff, worst_sat);
+    }
 }
 
 /* ---- sensing ------------------------------------------------------------------------------ */
