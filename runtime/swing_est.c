@@ -3,6 +3,7 @@
  * controller's commanded acceleration. No malloc, no stdio, bounded loops only. */
 #include <stddef.h>
 #include "swing_est.h"
+#include "swing_arith.h"
 
 #define SWING_EST_MAGIC 0x53574553u /* "SWES" */
 #define SWING_EST_MIN_CPT 32u       /* counts per turn: rad per count < 0.25 (q16: Q0.32 < 2^30) */

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "swing_est.h"
 #include "swing_estdesign.h"
+#include "swing_arith.h" /* private (tests are built with -Iruntime) */
 #include "swing_test.h"
 
 #define PI 3.14159265358979323846
