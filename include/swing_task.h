@@ -27,6 +27,7 @@ typedef enum swing_objective {
 
 #define SWING_SMOOTH_START 1 /* smooth_ends: qdd = 0 at t = 0 */
 #define SWING_SMOOTH_END 2   /* qdd = 0 at t = t_f */
+#define SWING_TASK_MAX_KEYS 64      /* room for the key table (swing_task.c checks it) */
 
 typedef struct swing_task {
     char name[64];            /* file stem, e.g. "shoulder" */
@@ -81,6 +82,9 @@ typedef struct swing_task {
     int encoder_counts;       /* encoder counts per turn; 0: no estimator section (swing_est.h) */
     double encoder_noise;     /* rms count noise on top of the quantisation [counts] */
     int encoder_bits;         /* hardware counter width [bits], 8..32 */
+    double time_limit_s;      /* solve time limit [s]; 0 = none (default) */
+    int key_line[SWING_TASK_MAX_KEYS]; /* line each key was set on, 0 = default (by the key
+                                          table's order: use swing_task_key_line) */
 } swing_task;
 
 /* Where a parse error happened, for a message the user can act on. */
@@ -88,7 +92,7 @@ typedef struct swing_task_error {
     char file[256];
     int line;                 /* 1-based; 0 = whole file (e.g. missing key, cannot open) */
     char key[64];             /* "" if not key-specific */
-    char msg[256];            /* what was expected */
+    char msg[512];            /* what was expected */
 } swing_task_error;
 
 #define SWING_TASK_STOP_N_CTRL 8
@@ -108,6 +112,10 @@ void swing_task_defaults(swing_task *task);
  * task->name (its stem). Returns SWING_STATUS_OK or SWING_STATUS_EPARSE with *err filled. */
 int swing_task_parse(const char *text, size_t len, const char *fname, swing_task *task,
                      swing_task_error *err);
+
+/* The 1-based line of the task file that set key (e.g. "tick_hz"), 0 if the key took its
+ * default or is unknown. For messages about checks made after parsing (issue 10). */
+int swing_task_key_line(const swing_task *task, const char *key);
 
 /* Read and parse a file. Returns OK, EPARSE or EIO (err filled). */
 int swing_task_load(const char *path, swing_task *task, swing_task_error *err);

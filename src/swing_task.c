@@ -30,6 +30,7 @@ enum key_id {
     KEY_PAYLOAD_KG, KEY_RELEASE, KEY_STOP_N_CTRL, KEY_STOP_TF_MIN, KEY_STOP_TF_MAX,
     KEY_STOP_Q_MIN, KEY_STOP_Q_MAX, KEY_STOP_OPTIONAL,
     KEY_ENC_COUNTS, KEY_ENC_NOISE, KEY_ENC_BITS, KEY_TARGET, KEY_QF_MIN, KEY_QF_MAX,
+    KEY_TIME_LIMIT,
     KEY_COUNT
 };
 
@@ -75,7 +76,8 @@ static const key_def key_defs[KEY_COUNT] = {
     {"qd_mode", KIND_VEL_MODE, 1, 0.0, 0.0, 0, "hull, pointwise or none"},
     {"lqr_q", KIND_REAL, 4, 0.0, BIG, 0, "Q diagonal on e1 e2 e1_dot e2_dot"},
     {"lqr_r", KIND_REAL, 2, 0.0, BIG, 1, "R diagonal on joint 1, joint 2"},
-    {"tick_hz", KIND_INT, 1, 1.0, 1000000.0, 0, "control tick rate [Hz]"},
+    /* the runtime's range (SWING_CTRL_MAX_TICK_HZ, checked in offline/swing_gate.c) */
+    {"tick_hz", KIND_INT, 1, 1.0, 100000.0, 0, "control tick rate [Hz], the runtime's range"},
     {"tau_sat", KIND_REAL, 2, 0.0, BIG, 1, "joint 1, joint 2 runtime torque clip [N m]"},
     {"watchdog", KIND_REAL, 1, 0.0, BIG, 1, "tracking-error bound [rad]"},
     {"starts", KIND_INT, 1, 1.0, 100000.0, 0, "multi-start count"},
@@ -103,7 +105,10 @@ static const key_def key_defs[KEY_COUNT] = {
      "theta1_dot theta2_dot"},
     {"qf_max", KIND_REAL, 4, -BIG, BIG, 0, "upper bound of the release state theta1 theta2 "
      "theta1_dot theta2_dot"},
+    {"time_limit", KIND_REAL, 1, 0.0, 1e6, 1, "solve time limit [s]"},
 };
+
+typedef char swing_task_key_table_fits[KEY_COUNT <= SWING_TASK_MAX_KEYS ? 1 : -1];
 
 /* ---- errors --------------------------------------------------------------------------------- */
 
@@ -482,6 +487,7 @@ static void apply_numbers(swing_task *t, int id, const double *v)
     case KEY_TARGET: memcpy(t->target_xy_m, v, sizeof t->target_xy_m); t->target_set = 1; break;
     case KEY_QF_MIN: memcpy(t->qf_min, v, sizeof t->qf_min); break;
     case KEY_QF_MAX: memcpy(t->qf_max, v, sizeof t->qf_max); break;
+    case KEY_TIME_LIMIT: t->time_limit_s = v[0]; break;
     default: break;
     }
 }
@@ -898,6 +904,12 @@ int swing_task_needs_stop(const swing_task *task)
     return task->target_set || task->qf[2] != 0.0 || task->qf[3] != 0.0;
 }
 
+int swing_task_key_line(const swing_task *task, const char *key)
+{
+    int id = key ? find_key(key, strlen(key)) : -1;
+    return task && id >= 0 ? task->key_line[id] : 0;
+}
+
 /* ---- public API ------------------------------------------------------------------------------- */
 
 void swing_task_defaults(swing_task *task)
@@ -969,6 +981,9 @@ int swing_task_parse(const char *text, size_t len, const char *fname, swing_task
                     (unsigned long)len, TASK_MAX_FILE);
     if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
         pos = 3;   /* a UTF-8 byte-order mark some editors write */
+    if (len >= 6 && memcmp(text + 3, "\xEF\xBB\xBF", 3) == 0 && pos == 3)
+        return fail(err, 1, NULL, 0, "file starts with two UTF-8 byte-order marks (at most one "
+                    "is allowed): save it as plain ASCII or UTF-8 text");
     if (len >= 2 && (memcmp(text, "\xFF\xFE", 2) == 0 || memcmp(text, "\xFE\xFF", 2) == 0))
         return fail(err, 1, NULL, 0, "file is UTF-16 encoded (byte-order mark 0x%02X 0x%02X): "
                     "save it as plain ASCII or UTF-8 text", (unsigned char)text[0],
@@ -997,6 +1012,7 @@ int swing_task_parse(const char *text, size_t len, const char *fname, swing_task
     rc = finish(&ps);
     if (rc)
         return rc;
+    memcpy(ps.t.key_line, ps.line_of, sizeof ps.line_of);
     *task = ps.t;
     return SWING_STATUS_OK;
 }

@@ -120,8 +120,9 @@ static void every_key_should_be_settable(void)
         "m1=1\nm2=2\nl1=3\nl2=4\nr1=0\nr2=0.5\nI1=0.1\nI2=0\nb1=0.05\nb2=0.06\ng=0\n"
         "q0 = 1 2 3 4\nqf = 5 6 7 8\nn_ctrl = 32\ntf_guess = 3\ntf_min = 1\ntf_max = 4\n"
         "tau_max = 7 8\ntau_mode = soft\ntau_weight = 50\ntau_points = 200\n"
-        "qd_max = 9 10\nqd_mode = pointwise\nlqr_q = 1 2 3 4\nlqr_r = 5 6\ntick_hz = 1000000\n"
-        "tau_sat = 11 12\nwatchdog = 0.25\nstarts = 100000\nseed = 4294967295\n";
+        "qd_max = 9 10\nqd_mode = pointwise\nlqr_q = 1 2 3 4\nlqr_r = 5 6\ntick_hz = 100000\n"
+        "tau_sat = 11 12\nwatchdog = 0.25\nstarts = 100000\nseed = 4294967295\n"
+        "time_limit = 2.5\n";
     swing_task t;
     swing_task_error e;
     int rc = parse_str(text, &t, &e);
@@ -148,11 +149,17 @@ static void every_key_should_be_settable(void)
     CHECK_NEAR(t.qd_max_rad_s[0], 9.0, TOL_EXACT);
     CHECK_NEAR(t.lqr_q[2], 3.0, TOL_EXACT);
     CHECK_NEAR(t.lqr_r[0], 5.0, TOL_EXACT);
-    CHECK_INT(t.tick_hz, 1000000);
+    CHECK_INT(t.tick_hz, 100000);
     CHECK_NEAR(t.tau_sat_Nm[0], 11.0, TOL_EXACT);   /* explicit tau_sat wins over tau_max */
     CHECK_NEAR(t.watchdog_rad, 0.25, TOL_EXACT);
     CHECK_INT(t.starts, 100000);
     CHECK(t.seed == 4294967295UL);
+    CHECK_NEAR(t.time_limit_s, 2.5, TOL_EXACT);
+    /* the line of each key, for messages after parsing (the gate of issue 10) */
+    CHECK_INT(swing_task_key_line(&t, "m1"), 1);
+    CHECK_INT(swing_task_key_line(&t, "tick_hz"), 26);
+    CHECK_INT(swing_task_key_line(&t, "time_limit"), 31);
+    CHECK_INT(swing_task_key_line(&t, "no_such_key"), 0);
 }
 
 static void expressions_should_evaluate_like_c(void)
@@ -349,8 +356,12 @@ static void out_of_range_values_should_say_the_range(void)
     EXPECT_ERR("n_ctrl = 33\n", 1, "n_ctrl", "got 33");
     EXPECT_ERR("n_ctrl = 100000\n", 1, "n_ctrl", "expected an integer in 5..32");
     EXPECT_ERR("n_ctrl = 8.5\n", 1, "n_ctrl", "got 8.5");
-    EXPECT_ERR("tick_hz = 0\n", 1, "tick_hz", "expected an integer in 1..1000000");
-    EXPECT_ERR("tick_hz = -1000\n", 1, "tick_hz", "expected an integer in 1..1000000");
+    EXPECT_ERR("tick_hz = 0\n", 1, "tick_hz", "expected an integer in 1..100000");
+    EXPECT_ERR("tick_hz = -1000\n", 1, "tick_hz", "expected an integer in 1..100000");
+    /* the runtime's range (SWING_CTRL_MAX_TICK_HZ): issue 10 */
+    EXPECT_ERR("tick_hz = 1000000\n", 1, "tick_hz", "expected an integer in 1..100000");
+    EXPECT_ERR("time_limit = 0\n", 1, "time_limit", "expected > 0");
+    EXPECT_ERR("\xEF\xBB\xBF\xEF\xBB\xBFq0 = 0 0 0 0\n", 1, "", "two UTF-8 byte-order marks");
     EXPECT_ERR("tau_points = 1\n", 1, "tau_points", "2..200");
     EXPECT_ERR("starts = 0\n", 1, "starts", "1..100000");
     EXPECT_ERR("seed = -1\n", 1, "seed", "0..4294967295");
