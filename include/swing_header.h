@@ -31,7 +31,14 @@ typedef struct swing_header_input {
     double meas_qd_max_rad_s;   /* sensor-fault bound on |qd| */
     char summary[SWING_HEADER_MAX_SUMMARY]; /* optional comment text, lines split at '\n'
                                    (J, baseline, solver...); "" for none */
+    unsigned storages;          /* SWING_HEADER_STORAGE_* the header supports; 0 = all three.
+                                   Fewer: the header #errors in the other builds, and values
+                                   need fit only the storages given (issue 10) */
 } swing_header_input;
+
+#define SWING_HEADER_STORAGE_DOUBLE 0x1u
+#define SWING_HEADER_STORAGE_FLOAT 0x2u
+#define SWING_HEADER_STORAGE_Q16 0x4u
 
 /* FNV-1a 64-bit over len bytes (offset basis 0xcbf29ce484222325, prime 0x100000001b3). */
 uint64_t swing_header_hash64(const void *data, size_t len);

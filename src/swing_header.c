@@ -2,6 +2,7 @@
  * (swing_header.h): banner without timestamp, "%.17g" reals inside SWING_PVAL(), FNV-1a 32
  * checksums for double, float and Q16.16 storage exactly as swing_params.h defines them. */
 #include <errno.h>
+#include <float.h>
 #include <fcntl.h>
 #include <inttypes.h>
 #include <math.h>
@@ -139,6 +140,12 @@ static uint32_t fnv32_bytes(uint32_t h, uint64_t bits, int nbytes)
     return h;
 }
 
+/* Does the header support this storage (SWING_HEADER_STORAGE_*)? */
+static int stores(const swing_header_input *in, unsigned storage)
+{
+    return in->storages == 0 || (in->storages & storage) != 0;
+}
+
 static int check_input(const swing_header_input *in, value_list *vl, char *msg, size_t cap)
 {
     size_t i, nlen = strnlen(in->name, sizeof in->name);
@@ -177,7 +184,7 @@ static int check_input(const swing_header_input *in, value_list *vl, char *msg, 
             set_msg(msg, cap, "%s is not finite", name);
             return SWING_STATUS_ENONFINITE;
         }
-        if (q16_of(vl->v[k], &q)) {
+        if (stores(in, SWING_HEADER_STORAGE_Q16) && q16_of(vl->v[k], &q)) {
             set_msg(msg, cap, "%s = %g does not fit Q16.16 (-32768 .. 32767.99998)", name,
                     vl->v[k]);
             return SWING_STATUS_ERANGE;
@@ -221,7 +228,7 @@ int swing_header_checksums(const swing_header_input *in, uint32_t sums[3], char 
                 memcpy(&b, &x, sizeof b);
                 h = fnv32_bytes(h, b, 8);
             } else if (s == 1) {
-                float f = (float)x;
+                float f = fabs(x) <= (double)FLT_MAX ? (float)x : 0.0f; /* else: no float build */
                 uint32_t b;
                 memcpy(&b, &f, sizeof b);
                 h = fnv32_bytes(h, b, 4);
@@ -315,6 +322,34 @@ static void put_vals(sink *s, const double *v, int n, int last_group, int indent
     }
 }
 
+/* The storages the header supports as a compile-time guard: a build of another storage stops
+ * at #error (issue 10). Nothing when it supports all three. */
+static void render_storage_guard(const swing_header_input *in, sink *s)
+{
+    static const char *const name[3] = {"double", "float", "q16"};
+    static const char *const id[3] = {"SWING_SCALAR_ID_DOUBLE", "SWING_SCALAR_ID_FLOAT",
+                                      "SWING_SCALAR_ID_Q16"};
+    char list[32] = "";
+    int i, first = 1;
+    if ((in->storages & 0x7u) == 0x7u || in->storages == 0)
+        return;
+    for (i = 0; i < 3; i++)
+        if (in->storages & (1u << i)) {
+            strcat(list, first ? "" : ", ");
+            strcat(list, name[i]);
+            first = 0;
+        }
+    putf(s, "/* storage guard: this parameter set was checked (swingopt --storage) for %s only */\n"
+         "#if !defined(SWING_SCALAR_ID) || (", list);
+    for (i = 0, first = 1; i < 3; i++)
+        if (in->storages & (1u << i)) {
+            putf(s, "%sSWING_SCALAR_ID != %s", first ? "" : " && ", id[i]);
+            first = 0;
+        }
+    putf(s, ")\n#error \"swing_gen_%s.h supports %s storage only (swingopt --storage): "
+         "regenerate it for this build\"\n#endif\n\n", in->name, list);
+}
+
 static void render(const swing_header_input *in, const uint32_t sums[3], sink *s)
 {
     char up[64], r[40];
@@ -355,6 +390,7 @@ static void render(const swing_header_input *in, const uint32_t sums[3], sink *s
     PUTS(s, " */\n");
     putf(s, "#ifndef SWING_GEN_%s_H\n#define SWING_GEN_%s_H\n\n", up, up);
     PUTS(s, "#include \"swing_params.h\"\n\n");
+    render_storage_guard(in, s);
     putf(s, "#define SWING_GEN_%s_N_CTRL %d\n\n", up, n);
 
     PUTS(s, "/* ==== trajectory ========================================================="
