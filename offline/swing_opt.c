@@ -32,6 +32,11 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+double swing_opt_now_s(void)
+{
+    return now_s();
+}
+
 void swing_opt_defaults(const swing_task *task, swing_opt_opts *opts)
 {
     memset(opts, 0, sizeof(*opts));
@@ -286,6 +291,13 @@ static void solve_start(const swing_problem *pb, swing_problem *soft, double *x,
     r->f_evals += fev0;
 }
 
+/* The time-limit hook (issue 10): past opts.deadline_s no new start, round or continuation
+ * level begins (the first start of a round always runs, so a round always has a best point). */
+static int past_deadline(const swing_opt_opts *o)
+{
+    return o->deadline_s > 0.0 && now_s() >= o->deadline_s;
+}
+
 static void *ms_worker(void *arg)
 {
     ms_job *jb = (ms_job *)arg;
@@ -293,6 +305,14 @@ static void *ms_worker(void *arg)
     for (k = jb->tid; k < jb->nrec; k += jb->nthr) {
         start_rec *rc = &jb->mem->rec[k];
         double t0 = now_s();
+        if (k > 0 && past_deadline(jb->opts)) {
+            /* the time-limit hook (issue 10): this start is not run and cannot win */
+            rc->r.status = SWING_SQP_ITERLIMIT;
+            rc->r.f = rc->r.effort = rc->r.viol = rc->r.kkt = HUGE_VAL;
+            rc->r.iters = rc->r.qp_iters = rc->r.f_evals = 0;
+            rc->t_s = -1.0;
+            continue;
+        }
         if (rc->seeded == 1)
             run_solver(jb->pb, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
         else if (rc->seeded == 2) {
@@ -334,7 +354,7 @@ static int multistart(const swing_problem *pb, const swing_task *task, const swi
     ms_job jobs[MAX_THREADS];
     pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
     double Js[MAX_STARTS > 4096 ? 4096 : MAX_STARTS], ts[4096];
-    int T = nthreads(o), t, k, best = -1, done = 0, nJ = 0, nt = 0;
+    int T = nthreads(o), t, k, best = -1, done = 0, nJ = 0, nt = 0, cut = 0;
     if (T > nrec)
         T = nrec;
     for (t = 0; t < T; t++) {
@@ -366,6 +386,10 @@ static int multistart(const swing_problem *pb, const swing_task *task, const swi
     /* reduce in index order: ties keep the lower index, so thread count never matters */
     for (k = 0; k < nrec; k++) {
         const start_rec *r = &m->rec[k];
+        if (r->t_s < 0.0) {
+            cut++; /* skipped at the deadline */
+            continue;
+        }
         if (nt < 4096)
             ts[nt++] = r->t_s;
         if (rec_ok(r)) {
@@ -384,7 +408,8 @@ static int multistart(const swing_problem *pb, const swing_task *task, const swi
                 best = k;
         }
     memset(st, 0, sizeof(*st));
-    st->starts = nrec;
+    st->starts = nrec - cut;
+    st->n_cut = cut;
     st->n_converged = nJ;
     if (nJ > 0) {
         qsort(Js, (size_t)nJ, sizeof(double), cmp_double);
@@ -555,7 +580,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     memcpy(x, m->rec[best].x, sizeof(x));
     last = m->rec[best].r;
     res->stats.J_before_kicks = res->stats.J_best;
-    if (rec_ok(&m->rec[best]) && o->starts >= KICK_TOP * KICK_EACH) {
+    if (rec_ok(&m->rec[best]) && o->starts >= KICK_TOP * KICK_EACH && !past_deadline(o)) {
         /* basin hopping around the best distinct minima: cheap, from good points, and it finds
          * neighbouring better minima the random starts missed */
         double top[KICK_TOP][SWING_PROBLEM_MAX_NX], topf[KICK_TOP];
@@ -598,7 +623,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             res->stats.J_best = last.effort;
         }
     }
-    if (rec_ok(&m->rec[best]) && o->starts >= 2 * REG_MIN_STARTS) {
+    if (rec_ok(&m->rec[best]) && o->starts >= 2 * REG_MIN_STARTS && !past_deadline(o)) {
         /* torque-regularised round: fresh starts whose pre-phase penalises torque above 1.2x the
          * best's peak (soft, W = SOFT_WEIGHT), then the real problem. Low-torque motions have
          * low effort, and without a bound most starts wander off to big swings (shoulder
@@ -705,7 +730,7 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
      * splines nest; otherwise it is a least-squares fit, still a good start: without it J(n) was
      * not even monotone in n (throw: J(12) = 1.65 > J(9) = 0.49). */
     if (opts->continuation)
-        for (k = SWING_SPLINE_MIN_CTRL; k < n && nb < NSEEDS; k++) {
+        for (k = SWING_SPLINE_MIN_CTRL; k < n && nb < NSEEDS && !past_deadline(opts); k++) {
             swing_opt_result sub;
             swing_task tk = *task;
             swing_opt_opts o2 = *opts;

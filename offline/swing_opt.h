@@ -30,6 +30,11 @@ typedef struct swing_opt_opts {
     /* progress: called with (done, total) after each start, from worker threads under a lock */
     void (*progress)(void *ctx, int done, int total);
     void *progress_ctx;
+    /* time-limit hook (issue 10, --time-limit): 0 = none; else a swing_opt_now_s() time after
+     * which no further start begins (checked in ms_worker before each start; the first start
+     * of every multi-start round always runs, so there is a best point). Skipped starts count
+     * in stats.n_cut; the solve then finishes with the best point so far. */
+    double deadline_s;
 } swing_opt_opts;
 
 typedef struct swing_opt_stats {
@@ -40,6 +45,7 @@ typedef struct swing_opt_stats {
     int n_kicks;                 /* basin-hopping re-solves around the best minima */
     int n_regularised;           /* starts of the torque-regularised round */
     double J_before_kicks;       /* J_best of the random starts alone */
+    int n_cut;                   /* starts of the random round skipped at opts.deadline_s */
 } swing_opt_stats;
 
 typedef struct swing_opt_result {
@@ -89,5 +95,8 @@ void swing_opt_start_point(const swing_problem *pb, const swing_task *task, unsi
                            int k, double *x);
 
 int swing_opt_have_ipopt(void);
+
+/* Monotonic clock [s] of the time-limit hook (opts.deadline_s). */
+double swing_opt_now_s(void);
 
 #endif
