@@ -48,3 +48,21 @@ fuzz:
 	fi
 
 TEST_EXTRA += header-compile-test bad-input-test
+
+# ---- the runtime's own init as a check inside the tool (issue 10): the runtime built for each
+# storage plus offline/rtgate/swing_rtgate_rt.c, linked into one relocatable object whose only
+# global symbol is swing_rtgate_<storage> (objcopy --keep-global-symbol), so the double, float
+# and q16 runtimes coexist in build/swingopt (swing_rtgate.h).
+OBJCOPY ?= objcopy
+RTGATE_O := $(foreach s,double float q16,$(B)/rtgate/rtgate_$(s).o)
+define RTGATE_RULES
+$(B)/rtgate/$(1)/shim.o: offline/rtgate/swing_rtgate_rt.c offline/swing_rtgate.h
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(ALLCFLAGS) $$(SCALAR_DEF_$(1)) -DSWING_RTGATE_ENTRY=swing_rtgate_$(1) -Iruntime -c $$< -o $$@
+$(B)/rtgate/rtgate_$(1).o: $(B)/rtgate/$(1)/shim.o $$(RT_C:runtime/%.c=$(B)/rt-$(1)/%.o)
+	$$(LD) -r -o $$@.tmp $$^
+	$$(OBJCOPY) --keep-global-symbol=swing_rtgate_$(1) $$@.tmp $$@
+	@rm -f $$@.tmp
+endef
+$(foreach s,double float q16,$(eval $(call RTGATE_RULES,$(s))))
+$(TOOL): $(RTGATE_O)

@@ -1,14 +1,23 @@
 /* swingopt_main.c - the offline tool: task file -> optimised trajectory -> parameter header, and
  * on request a JSON summary, CSV time series, SVG figures, or a sweep over n_ctrl.
  * Exit status: 0 ok, 1 usage, 2 task-file error, 3 I/O error, 4 solver did not converge or the
- * limits cannot be met (no header written unless --force), 5 internal error. */
+ * limits cannot be met (no header written unless --force), 5 internal error.
+ * Order of a run (issue 10): read the task once (the bytes hashed are the bytes parsed), check it
+ * against everything the runtime will check (swing_gate.c), check every output location, solve,
+ * check the result (limits, swing_ctrl_init of each storage, the closed loop), write the
+ * reports, and write the header last: any exit other than 0 (or 4 with --force) leaves it as it
+ * was. */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include "swing_ctrl.h"
+#include "swing_gate.h"
 #include "swing_header.h"
 #include "swing_lqr.h"
 #include "swing_opt.h"
@@ -22,22 +31,36 @@
 
 #define SWINGOPT_VERSION "swingopt 0.1"
 #define MAX_TRAJ_SAMPLES 200001   /* trajectory CSV: one row per tick, at most this many */
+#define TASK_MAX_BYTES (1024L * 1024L) /* as swing_task.c */
+#define DEFAULT_MAX_SAT_SHARE 0.02     /* --max-saturation: share of the motion's ticks */
+#define MAX_OUTPUTS 12
 
 enum { EXIT_OK = 0, EXIT_USAGE = 1, EXIT_TASK = 2, EXIT_IO = 3, EXIT_SOLVER = 4, EXIT_INTERNAL = 5 };
+
+static FILE *info; /* progress and summaries: stdout, or stderr when the header goes to stdout */
 
 static void usage(FILE *f)
 {
     fprintf(f,
             "usage: swingopt TASK_FILE -o HEADER [options]\n"
             "       swingopt TASK_FILE --sweep N1..N2 [options]\n"
-            "  -o HEADER          generated parameter header to write (atomically)\n"
+            "  TASK_FILE          a task file, a FIFO, or - for standard input (read once)\n"
+            "  -o HEADER          generated parameter header to write (atomically, last); - writes\n"
+            "                     it to standard output (no atomic replace there)\n"
+            "  --storage S        double, float, q16 or all (default): the builds the header must\n"
+            "                     be accepted by (checked with their swing_ctrl_init); others #error\n"
+            "  --name NAME        task name (C identifier; default: the file name's stem, 'stdin')\n"
             "  --solver NAME      builtin (default) or ipopt (if built with Ipopt)\n"
             "  --starts N         multi-start count (default: task 'starts', 96)\n"
-            "  --seed S           multi-start seed (default: task 'seed', 1)\n"
+            "  --seed S           multi-start seed 0..4294967295 (default: task 'seed', 1)\n"
             "  --threads T        worker threads (default 2; the result does not depend on it)\n"
             "  --n-ctrl N         override the task's control points per joint\n"
+            "  --time-limit SEC   stop starting new multi-starts after SEC s (task 'time_limit');\n"
+            "                     the best point so far is checked like any other\n"
+            "  --max-saturation F the closed-loop run may clip the torque on at most this share\n"
+            "                     of the motion's ticks (default %g)\n"
             "  --no-continuation  do not seed from the optima of smaller splines\n"
-            "  --force            write the header even if the solver failed (exit status stays 4)\n"
+            "  --force            write the header even if a check failed (exit status stays 4)\n"
             "  --json FILE        JSON summary of the run (or of the sweep)\n"
             "  --csv DIR          CSV time series: DIR/<task>_traj.csv (optimised trajectory),\n"
             "                     DIR/<task>_sil.csv (closed loop: runtime + plant); sweep:\n"
@@ -49,8 +72,9 @@ static void usage(FILE *f)
             "  -q                 quiet: print errors only (progress is shown only on a terminal)\n"
             "  --help, --version\n"
             "exit status: 0 ok, 1 usage, 2 task-file error, 3 I/O error,\n"
-            "             4 solver failed / limits not met (header not written), 5 internal error\n",
-            SWING_PARAMS_MIN_CTRL, SWING_PARAMS_MAX_CTRL);
+            "             4 solver failed / limits or checks not met (header not written),\n"
+            "             5 internal error\n",
+            DEFAULT_MAX_SAT_SHARE, SWING_PARAMS_MIN_CTRL, SWING_PARAMS_MAX_CTRL);
 }
 
 static int parse_long(const char *s, long lo, long hi, long *out)
@@ -60,6 +84,18 @@ static int parse_long(const char *s, long lo, long hi, long *out)
     errno = 0;
     v = strtol(s, &end, 10);
     if (errno || end == s || *end || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static int parse_real(const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(s, &end);
+    if (errno || end == s || *end || !(v > lo) || !(v <= hi))
         return -1;
     *out = v;
     return 0;
@@ -83,7 +119,55 @@ static int parse_range(const char *s, long lo, long hi, long *a, long *b)
     return 0;
 }
 
-/* The output folder must exist and be a directory before we spend time solving. */
+/* ---- input: read once --------------------------------------------------------------------- */
+
+/* The whole task (a file, a FIFO or standard input), at most TASK_MAX_BYTES + 1 bytes read so
+ * "too large" is seen. The same bytes are parsed and hashed. Returns 0, or EXIT_IO / EXIT_TASK
+ * with the message printed. */
+static int read_task(const char *path, const char *shown, char *buf, size_t *n_out)
+{
+    FILE *fp = strcmp(path, "-") ? fopen(path, "rb") : stdin;
+    size_t n = 0;
+    int read_err, saved;
+    if (!fp) {
+        fprintf(stderr, "%s: cannot open: %s\n", shown, strerror(errno));
+        return EXIT_IO;
+    }
+    while (n < (size_t)TASK_MAX_BYTES + 1) {
+        size_t got = fread(buf + n, 1, (size_t)TASK_MAX_BYTES + 1 - n, fp);
+        if (got == 0)
+            break;
+        n += got;
+    }
+    read_err = ferror(fp);
+    saved = errno;
+    if (fp != stdin)
+        fclose(fp);
+    if (read_err) {
+        fprintf(stderr, "%s: cannot read: %s\n", shown, strerror(saved));
+        return EXIT_IO;
+    }
+    if (n > (size_t)TASK_MAX_BYTES) {
+        fprintf(stderr, "%s: file is larger than %ld bytes (1 MiB): not a task file?\n", shown,
+                TASK_MAX_BYTES);
+        return EXIT_TASK;
+    }
+    *n_out = n;
+    return 0;
+}
+
+static void print_task_error(const swing_task_error *e)
+{
+    if (e->line > 0)
+        fprintf(stderr, "%s:%d: %s%s%s\n", e->file, e->line, e->key, e->key[0] ? ": " : "",
+                e->msg);
+    else
+        fprintf(stderr, "%s: %s%s%s\n", e->file, e->key, e->key[0] ? ": " : "", e->msg);
+}
+
+/* ---- outputs: checked before the solve -------------------------------------------------- */
+
+/* The output folder must exist and be a writable directory before we spend time solving. */
 static int check_out_dir(const char *path, char *msg, size_t cap)
 {
     char dir[4096];
@@ -114,6 +198,55 @@ static int check_out_dir(const char *path, char *msg, size_t cap)
     return 0;
 }
 
+/* An output file: a regular file (replaced atomically) or a new name in a writable folder; never
+ * the task file itself. */
+static int check_out_file(const char *opt, const char *path, const struct stat *task_st,
+                          char *msg, size_t cap)
+{
+    struct stat st;
+    if (lstat(path, &st) == 0) {
+        if (!S_ISREG(st.st_mode)) {
+            snprintf(msg, cap, "%s %s: exists and is not a regular file (%s): give a file name "
+                     "to create or replace", opt, path,
+                     S_ISDIR(st.st_mode) ? "a folder" : S_ISLNK(st.st_mode) ? "a symbolic link"
+                     : S_ISFIFO(st.st_mode) ? "a FIFO" : "a device or socket");
+            return -1;
+        }
+        if (task_st && st.st_dev == task_st->st_dev && st.st_ino == task_st->st_ino) {
+            snprintf(msg, cap, "%s %s: is the task file itself: refusing to replace the input",
+                     opt, path);
+            return -1;
+        }
+    }
+    if (check_out_dir(path, msg, cap) != 0) {
+        char inner[1200];
+        snprintf(inner, sizeof inner, "%.1100s", msg);
+        snprintf(msg, cap, "%s %s", opt, inner);
+        return -1;
+    }
+    return 0;
+}
+
+/* A path's identity for "two outputs are one file": the resolved folder plus the last name. */
+static void out_identity(const char *path, char *buf, size_t cap)
+{
+    char dir[PATH_MAX], res[PATH_MAX];
+    const char *slash = strrchr(path, '/');
+    if (slash) {
+        size_t n = (size_t)(slash - path);
+        if (n >= sizeof dir)
+            n = sizeof dir - 1;
+        memcpy(dir, path, n);
+        dir[n] = '\0';
+        if (n == 0)
+            strcpy(dir, "/");
+    } else
+        strcpy(dir, ".");
+    if (!realpath(dir, res))
+        snprintf(res, sizeof res, "%s", dir);
+    snprintf(buf, cap, "%s/%s", res, slash ? slash + 1 : path);
+}
+
 /* --csv / --svg folder: created (one level) if missing, must be a writable folder. */
 static int ensure_dir(const char *opt, const char *dir, char *msg, size_t cap)
 {
@@ -140,18 +273,25 @@ static void out_path(char *buf, size_t cap, const char *dir, const char *task, c
     snprintf(buf, cap, "%s%s%s%s", dir, (n && dir[n - 1] == '/') ? "" : "/", task, suffix);
 }
 
-/* Progress on a terminal (stderr): "<prefix>multi-start done/total". */
+/* ---- progress with an estimate ------------------------------------------------------------ */
+
 typedef struct progress_ctx {
     char prefix[64];
     int clear_at_end;
+    double t0;
 } progress_ctx;
 
 static void progress_cb(void *ctx, int done, int total)
 {
     const progress_ctx *pc = (const progress_ctx *)ctx;
-    fprintf(stderr, "\r%smulti-start %d/%d   ", pc ? pc->prefix : "  ", done, total);
+    double el = swing_opt_now_s() - (pc ? pc->t0 : 0.0);
+    if (pc && done >= 2 && done < total)
+        fprintf(stderr, "\r%smulti-start %d/%d, about %.0f s to go   ", pc->prefix, done, total,
+                el / done * (total - done));
+    else
+        fprintf(stderr, "\r%smulti-start %d/%d   ", pc ? pc->prefix : "  ", done, total);
     if (done == total && (!pc || pc->clear_at_end))
-        fprintf(stderr, "\r%60s\r", "");
+        fprintf(stderr, "\r%70s\r", "");
     fflush(stderr);
 }
 
@@ -186,9 +326,9 @@ static int solve(const char *task_path, const swing_task *task, const swing_opt_
     st = swing_opt_solve(task, opts, work, res);
     free(work);
     if (st != SWING_STATUS_OK) {
-        fprintf(stderr, "%s: tick_hz: the tick rate %d Hz gives no whole tick per spline segment "
-                        "within [tf_min, tf_max] (or bad options): %s\n",
-                task_path, task->tick_hz, swing_status_str(st));
+        /* the gate (swing_gate_task) has checked the tick grid: this is a bad option set */
+        fprintf(stderr, "%s: the solver refused the task and options (%s)\n", task_path,
+                swing_status_str(st));
         return st == SWING_STATUS_EINVAL ? EXIT_TASK : EXIT_INTERNAL;
     }
     return 0;
@@ -224,6 +364,9 @@ static void print_summary(FILE *o, const swing_task *task, const swing_opt_resul
                "worst %.4g\n", res->stats.starts, res->stats.n_converged,
             res->stats.n_within_1pct, task->objective == SWING_OBJ_EFFORT ? "J" : "objective",
             res->stats.J_median, res->stats.J_worst);
+    if (res->stats.n_cut > 0)
+        fprintf(o, "  CUT at the time limit: %d of %d random starts not run\n",
+                res->stats.n_cut, res->stats.n_cut + res->stats.starts);
     if (res->stats.n_kicks > 0)
         fprintf(o, "  then %d kicked re-solves around the best minima and %d torque-regularised "
                    "starts: %s %.6g -> %.6g\n", res->stats.n_kicks, res->stats.n_regularised,
@@ -268,7 +411,7 @@ static void print_release(const swing_task *task, const swing_opt_result *res)
     double z[6], tip[4], tl, xl;
     swing_stop_release_state(res, z);
     xl = swing_throw_check(&task->model, z, task->target_xy_m[1], 1e-6, &tl, tip);
-    printf("  release at t_f: q = (%.5f, %.5f) rad, qd = (%.5f, %.5f) rad/s; tip at (%.4f, %.4f) m, "
+    fprintf(info, "  release at t_f: q = (%.5f, %.5f) rad, qd = (%.5f, %.5f) rad/s; tip at (%.4f, %.4f) m, "
            "%.4f m/s\n    flight %.4f s, lands at x = %.5f m on y = %g m: error %.3g mm "
            "(target x = %g m; ballistic integration)\n", z[0], z[1], z[2], z[3], tip[0], tip[1],
            sqrt(tip[2] * tip[2] + tip[3] * tip[3]), tl, xl, task->target_xy_m[1],
@@ -300,7 +443,7 @@ static int plan_stop(const char *task_path, const swing_task *task, const swing_
     }
     *ok_out = swing_stop_ok(st, sres);
     if (!quiet || !*ok_out)
-        fprintf(*ok_out ? stdout : stderr,
+        fprintf(*ok_out ? info : stderr,
                 "  planned stop (%s, n_ctrl %d, model %s): J = %.6g N^2 m^2 s over %.6g s "
                 "(%u ticks/segment), at rest at (%.4f, %.4f) rad\n"
                 "    stop limits (every tick + %d points/segment): torque margin %.3g N m "
@@ -322,8 +465,9 @@ static int plan_stop(const char *task_path, const swing_task *task, const swing_
 }
 
 static void fill_header(swing_header_input *hin, const swing_opt_result *res,
-                        const swing_opt_opts *opts, uint64_t hash)
+                        const swing_opt_opts *opts, uint64_t hash, unsigned storages)
 {
+    char list[32];
     int j, k;
     for (j = 0; j < 2; j++)
         for (k = 0; k < SWING_PARAMS_MAX_CTRL; k++)
@@ -332,26 +476,18 @@ static void fill_header(swing_header_input *hin, const swing_opt_result *res,
     hin->tf_s = res->tf_s;
     hin->ticks_per_seg = res->ticks_per_seg;
     hin->input_hash = hash;
+    hin->storages = storages == SWING_RTGATE_ALL ? 0u : storages;
     snprintf(hin->tool_version, sizeof(hin->tool_version), "%s", SWINGOPT_VERSION);
     snprintf(hin->summary, sizeof(hin->summary),
-             "effort J = %.10g N^2 m^2 s at t_f = %.10g s (solver %s, %d starts, seed %lu)\n"
+             "effort J = %.10g N^2 m^2 s at t_f = %.10g s (solver %s, %d starts%s, seed %lu)\n"
              "free-t_f optimum %.10g s (%s); cubic baseline J = %.10g at t_f = %.10g s\n"
-             "worst torque margin %.3g N m, worst velocity margin %.3g rad/s (every tick + %d/seg)",
-             res->J, res->tf_s, res->solver_name, res->stats.starts, opts->seed, res->tf_free_s,
+             "worst torque margin %.3g N m, worst velocity margin %.3g rad/s (every tick + %d/seg)\n"
+             "accepted by swing_ctrl_init of: %s",
+             res->J, res->tf_s, res->solver_name, res->stats.starts,
+             res->stats.n_cut ? ", cut at the time limit" : "", opts->seed, res->tf_free_s,
              bound_str(res->tf_at_bound), res->baseline_J, res->baseline_tf_s,
-             res->verify.tau_margin_Nm, res->verify.qd_margin_rad_s, SWING_OPT_VERIFY_PER_SEG);
-}
-
-static uint64_t hash_file(const char *path)
-{
-    static char buf[1 << 20];
-    FILE *tf = fopen(path, "rb");
-    size_t n;
-    if (!tf)
-        return 0;
-    n = fread(buf, 1, sizeof(buf), tf);
-    fclose(tf);
-    return swing_header_hash64(buf, n);
+             res->verify.tau_margin_Nm, res->verify.qd_margin_rad_s, SWING_OPT_VERIFY_PER_SEG,
+             swing_gate_storage_list(storages, list, sizeof list));
 }
 
 /* One written report file: note it, or report the failure. Returns 0 or EXIT_IO. */
@@ -362,28 +498,102 @@ static int wrote(int st, const char *path, const char *msg, int quiet)
         return EXIT_IO;
     }
     if (!quiet)
-        printf("  wrote %s\n", path);
+        fprintf(info, "  wrote %s\n", path);
     return 0;
 }
 
 typedef struct cli {
-    const char *task_path, *header_path, *json_path, *csv_dir, *svg_dir;
-    int quiet, force;
+    const char *task_path, *header_path, *json_path, *csv_dir, *svg_dir, *name;
+    const char *shown;        /* task path in messages ("<stdin>" for -) */
+    int quiet, force, header_stdout;
+    unsigned storages;
+    double max_sat_share;
 } cli;
+
+/* The closed loop of one parameter set (double runtime + plant): run once, judged, reported. */
+typedef struct loop_run {
+    swing_report_sil_pt *pts;
+    swing_report_sil_sum sum;
+    int n, have;
+    int st;                   /* swing_report_sil_len / swing_report_sil status */
+} loop_run;
+
+static int run_loop(const swing_header_input *hin, const swing_task *task, loop_run *lr)
+{
+    memset(lr, 0, sizeof *lr);
+    lr->st = swing_report_sil_len(hin, &lr->n);
+    if (lr->st != SWING_STATUS_OK)
+        return 0;
+    lr->pts = malloc((size_t)lr->n * sizeof(*lr->pts));
+    if (!lr->pts)
+        return -1;
+    lr->st = swing_report_sil(hin, task, lr->n, lr->pts, &lr->sum);
+    lr->have = lr->st == SWING_STATUS_OK;
+    return 0;
+}
+
+/* Does the header carry a planned stop after t_f (format v2, SWING_PARAMS_SEC_STOP)? Until the
+ * v2 writer lands no header does, so faults after t_f are reported but not judged (README,
+ * "Failures"): the motion 0..t_f always is. */
+static int header_has_stop(const swing_header_input *hin)
+{
+    (void)hin;
+    return 0;
+}
+
+/* The tool's own closed-loop run as a check: no fault during the motion (or after it, when the
+ * header plans the stop), saturation on at most max_share of the motion's ticks. Returns 0 if
+ * it passes, else -1 with why filled; note gets what is reported but not judged. */
+static int judge_loop(const loop_run *lr, const swing_header_input *hin, double max_share,
+                      char *why, size_t cap, char *note, size_t ncap)
+{
+    const swing_report_sil_sum *s = &lr->sum;
+    const double dt = 1.0 / hin->tick_hz;
+    int k, sat = 0, motion = s->tf_ticks > 0 ? s->tf_ticks : 1, stop = header_has_stop(hin);
+    note[0] = '\0';
+    for (k = 0; k < s->tf_ticks && k < lr->n; k++)
+        if (lr->pts[k].status == SWING_STATUS_SATURATED)
+            sat++;
+    if (s->fault_tick >= 0 && s->fault_tick <= s->tf_ticks) {
+        snprintf(why, cap, "the tool's closed-loop run (double runtime + plant) latched '%s' at "
+                 "t = %.4g s, during the motion (t_f = %.4g s): peak tracking error %.3g rad, "
+                 "torque clipped on %d of %d motion ticks", swing_status_str(
+                     lr->pts[s->fault_tick].status), s->fault_tick * dt, s->tf_ticks * dt,
+                 s->err_peak_tf_rad, sat, s->tf_ticks);
+        return -1;
+    }
+    if ((double)sat > max_share * motion) {
+        snprintf(why, cap, "the tool's closed-loop run clipped the torque (tau_sat) on %d of %d "
+                 "motion ticks (%.1f %%; --max-saturation %g allows %.1f %%)", sat, s->tf_ticks,
+                 100.0 * sat / motion, max_share, 100.0 * max_share);
+        return -1;
+    }
+    if (s->fault_tick > s->tf_ticks) {
+        if (stop) {
+            snprintf(why, cap, "the tool's closed-loop run latched '%s' at t = %.4g s, in the "
+                     "planned stop after t_f = %.4g s", swing_status_str(
+                         lr->pts[s->fault_tick].status), s->fault_tick * dt, s->tf_ticks * dt);
+            return -1;
+        }
+        snprintf(note, ncap, "note: the closed-loop run latched '%s' at t = %.4g s, after t_f = "
+                 "%.4g s; the header has no planned stop, so the runtime's braking tail decides "
+                 "what happens after t_f (not judged: README, \"Failures\")",
+                 swing_status_str(lr->pts[s->fault_tick].status), s->fault_tick * dt,
+                 s->tf_ticks * dt);
+    }
+    return 0;
+}
 
 /* JSON, CSV and SVG of one run. Returns 0 or EXIT_IO / EXIT_INTERNAL. */
 static int write_reports(const cli *c, const swing_task *task, const swing_opt_opts *opts,
-                         const swing_opt_result *res, const swing_header_input *hin, int ok,
-                         uint64_t hash, const swing_task *stop_task,
-                         const swing_opt_result *stop, int stop_ok)
+                         const swing_opt_result *res, const loop_run *lr, int ok, uint64_t hash,
+                         const swing_task *stop_task, const swing_opt_result *stop, int stop_ok)
 {
     swing_report_release rel;
     swing_report_traj_pt *traj = 0;
-    swing_report_sil_pt *sil = 0;
-    swing_report_sil_sum sum;
     swing_report_run run;
     char path[4200], msg[600];
-    int nt, ns = 0, st, rc = 0, have_sil = 0;
+    int nt, rc = 0;
 
     nt = (int)floor(res->tf_s * task->tick_hz + 0.5) + 1;
     if (nt < 2)
@@ -391,19 +601,8 @@ static int write_reports(const cli *c, const swing_task *task, const swing_opt_o
     if (nt > MAX_TRAJ_SAMPLES)
         nt = MAX_TRAJ_SAMPLES;
     traj = malloc((size_t)nt * sizeof(*traj));
-    st = swing_report_sil_len(hin, &ns);
-    if (st == SWING_STATUS_OK) {
-        sil = malloc((size_t)ns * sizeof(*sil));
-        if (sil && swing_report_sil(hin, task, ns, sil, &sum) == SWING_STATUS_OK)
-            have_sil = 1;
-    } else {
-        fprintf(stderr, "swingopt: no closed-loop run: the runtime rejects this parameter set "
-                        "(%s)\n", swing_status_str(st));
-    }
-    if (!traj || (st == SWING_STATUS_OK && !sil)) {
+    if (!traj) {
         fprintf(stderr, "swingopt: out of memory\n");
-        free(traj);
-        free(sil);
         return EXIT_INTERNAL;
     }
     (void)swing_report_traj(task, res, nt, traj);
@@ -412,13 +611,13 @@ static int write_reports(const cli *c, const swing_task *task, const swing_opt_o
     if (c->json_path) {
         memset(&run, 0, sizeof(run));
         run.tool_version = SWINGOPT_VERSION;
-        run.task_path = c->task_path;
+        run.task_path = c->shown;
         run.input_hash = hash;
         run.task = task;
         run.opts = opts;
         run.res = res;
         run.ok = ok;
-        run.sil = have_sil ? &sum : 0;
+        run.sil = lr->have ? &lr->sum : 0;
         run.stop = stop;
         run.stop_task = stop_task;
         run.stop_ok = stop_ok;
@@ -426,17 +625,17 @@ static int write_reports(const cli *c, const swing_task *task, const swing_opt_o
             fill_release(task, res, &rel);
             run.release = &rel;
         }
-        st = swing_report_write_json(c->json_path, &run, msg, sizeof(msg));
-        rc |= wrote(st, c->json_path, msg, c->quiet);
+        rc |= wrote(swing_report_write_json(c->json_path, &run, msg, sizeof(msg)), c->json_path,
+                    msg, c->quiet);
     }
     if (c->csv_dir) {
         out_path(path, sizeof(path), c->csv_dir, task->name, "_traj.csv");
         rc |= wrote(swing_report_write_traj_csv(path, traj, nt, msg, sizeof(msg)), path, msg,
                     c->quiet);
-        if (have_sil) {
+        if (lr->have) {
             out_path(path, sizeof(path), c->csv_dir, task->name, "_sil.csv");
-            rc |= wrote(swing_report_write_sil_csv(path, sil, ns, msg, sizeof(msg)), path, msg,
-                        c->quiet);
+            rc |= wrote(swing_report_write_sil_csv(path, lr->pts, lr->n, msg, sizeof(msg)), path,
+                        msg, c->quiet);
         }
     }
     if (c->svg_dir) {
@@ -449,23 +648,83 @@ static int write_reports(const cli *c, const swing_task *task, const swing_opt_o
         out_path(path, sizeof(path), c->svg_dir, task->name, "_arm.svg");
         rc |= wrote(swing_report_svg_arm(path, task, traj, nt, msg, sizeof(msg)), path, msg,
                     c->quiet);
-        if (have_sil) {
+        if (lr->have) {
             out_path(path, sizeof(path), c->svg_dir, task->name, "_sil.svg");
-            rc |= wrote(swing_report_svg_sil(path, task, sil, ns, res->tf_s, msg, sizeof(msg)),
-                        path, msg, c->quiet);
+            rc |= wrote(swing_report_svg_sil(path, task, lr->pts, lr->n, res->tf_s, msg,
+                                             sizeof(msg)), path, msg, c->quiet);
         }
     }
-    if (have_sil && !c->quiet)
-        printf("  closed loop (runtime + plant, %d ticks): peak tracking error %.3g rad, "
-               "%d saturated ticks, final status %s\n", sum.ticks, sum.err_peak_rad,
-               sum.sat_ticks, swing_status_str(sum.final_status));
     free(traj);
-    free(sil);
     return rc ? EXIT_IO : 0;
 }
 
+/* Every output location, before the solve: folders exist and are writable, files are regular
+ * files or new names, none is the task file, no two are the same file. */
+static int check_outputs(const cli *c, const char *name, int sweep, const struct stat *task_st)
+{
+    const char *paths[MAX_OUTPUTS], *opts[MAX_OUTPUTS];
+    static char bufs[MAX_OUTPUTS][4200];
+    char msg[4600], id_a[PATH_MAX + 256], id_b[PATH_MAX + 256];
+    int n = 0, i, j;
+    static const char *const csv_one[] = {"_traj.csv", "_sil.csv"};
+    static const char *const svg_one[] = {"_traj.svg", "_baseline.svg", "_arm.svg", "_sil.svg"};
+    static const char *const csv_sweep[] = {"_sweep.csv"};
+    static const char *const svg_sweep[] = {"_sweep.svg"};
+
+    if ((c->csv_dir && ensure_dir("--csv", c->csv_dir, msg, sizeof(msg)) != 0)
+        || (c->svg_dir && ensure_dir("--svg", c->svg_dir, msg, sizeof(msg)) != 0)) {
+        fprintf(stderr, "swingopt: %s\n", msg);
+        return EXIT_IO;
+    }
+    if (c->header_path && !c->header_stdout) {
+        opts[n] = "-o";
+        paths[n++] = c->header_path;
+    }
+    if (c->json_path) {
+        opts[n] = "--json";
+        paths[n++] = c->json_path;
+    }
+    for (i = 0; c->csv_dir && i < (sweep ? 1 : 2); i++) {
+        out_path(bufs[n], sizeof bufs[n], c->csv_dir, name, sweep ? csv_sweep[i] : csv_one[i]);
+        opts[n] = "--csv";
+        paths[n] = bufs[n];
+        n++;
+    }
+    for (i = 0; c->svg_dir && i < (sweep ? 1 : 4); i++) {
+        out_path(bufs[n], sizeof bufs[n], c->svg_dir, name, sweep ? svg_sweep[i] : svg_one[i]);
+        opts[n] = "--svg";
+        paths[n] = bufs[n];
+        n++;
+    }
+    for (i = 0; i < n; i++) {
+        if (check_out_file(opts[i], paths[i], task_st, msg, sizeof msg) != 0) {
+            fprintf(stderr, "swingopt: %s\n", msg);
+            return EXIT_IO;
+        }
+        if (strcmp(c->task_path, "-")) {
+            out_identity(paths[i], id_a, sizeof id_a);
+            out_identity(c->task_path, id_b, sizeof id_b);
+            if (!strcmp(id_a, id_b)) {
+                fprintf(stderr, "swingopt: %s %s: is the task file itself: refusing to replace "
+                        "the input\n", opts[i], paths[i]);
+                return EXIT_IO;
+            }
+        }
+        for (j = 0; j < i; j++) {
+            out_identity(paths[i], id_a, sizeof id_a);
+            out_identity(paths[j], id_b, sizeof id_b);
+            if (!strcmp(id_a, id_b)) {
+                fprintf(stderr, "swingopt: %s %s and %s %s are the same file: give each output "
+                        "its own name\n", opts[j], paths[j], opts[i], paths[i]);
+                return EXIT_USAGE;
+            }
+        }
+    }
+    return 0;
+}
+
 static int run_sweep(const cli *c, const swing_task *task0, const swing_opt_opts *opts0, long n1,
-                     long n2)
+                     long n2, double deadline)
 {
     swing_report_sweep_row rows[SWING_PARAMS_MAX_CTRL + 1];
     progress_ctx pc;
@@ -474,31 +733,45 @@ static int run_sweep(const cli *c, const swing_task *task0, const swing_opt_opts
     swing_task task;
     char path[4200], msg[600];
     double baseline_J = (double)NAN;
-    int nrows = 0, all_ok = 1, rc = 0, tty = !c->quiet && isatty(2);
+    int nrows = 0, all_ok = 1, rc = 0, tty = !c->quiet && isatty(2), cut = 0;
     long n;
 
     memset(rows, 0, sizeof(rows));
     if (!c->quiet)
-        printf("swingopt: task %s, sweep n_ctrl %ld..%ld, solver %s, %d starts, seed %lu\n"
+        fprintf(info, "swingopt: task %s, sweep n_ctrl %ld..%ld, solver %s, %d starts, seed %lu\n"
                "  %4s  %14s  %9s  %-10s  %9s  %5s  %s\n", task0->name, n1, n2,
                opts.solver == SWING_OPT_IPOPT ? "ipopt" : "builtin", opts.starts, opts.seed,
                "n", "J* [N^2m^2s]", "t_f [s]", "t_f bound", "solve [s]", "iters", "status");
-    fflush(stdout);
+    fflush(info);
     for (n = n1; n <= n2; n++) {
         swing_report_sweep_row *r = &rows[nrows];
+        swing_header_input hin;
+        swing_task_error terr;
+        char note[300];
         int st;
+        if (deadline > 0.0 && swing_opt_now_s() >= deadline) {
+            cut = 1;
+            break;
+        }
         task = *task0;
         task.n_ctrl = (int)n;
+        memset(&terr, 0, sizeof terr);
+        snprintf(terr.file, sizeof terr.file, "%s", c->shown);
+        if (swing_gate_task(&task, c->storages, &hin, &terr, note, sizeof note) != 0) {
+            print_task_error(&terr);
+            return EXIT_TASK;
+        }
         if (tty) {
             snprintf(pc.prefix, sizeof(pc.prefix), "  sweep n_ctrl %d (%d of %d): ", (int)n,
                      (int)(n - n1 + 1), (int)(n2 - n1 + 1)); /* n1, n2 are in 5..32 */
             pc.clear_at_end = 1;
+            pc.t0 = swing_opt_now_s();
             opts.progress = progress_cb;
             opts.progress_ctx = &pc;
         } else {
             opts.progress = 0;
         }
-        st = solve(c->task_path, &task, &opts, &res);
+        st = solve(c->shown, &task, &opts, &res);
         if (st)
             return st;
         r->n_ctrl = res.n_ctrl;
@@ -516,19 +789,26 @@ static int run_sweep(const cli *c, const swing_task *task0, const swing_opt_opts
         r->tau_margin_Nm = res.verify.tau_margin_Nm;
         r->qd_margin_rad_s = res.verify.qd_margin_rad_s;
         baseline_J = res.baseline_J;
+        if (res.stats.n_cut)
+            cut = 1;
         if (!r->ok)
             all_ok = 0;
         if (!c->quiet) {
-            printf("  %4d  %14.6g  %9.5g  %-10s  %9.3f  %5d  %s%s\n", r->n_ctrl, r->J, r->tf_s,
-                   r->tf_at_bound < 0 ? "tf_min" : (r->tf_at_bound > 0 ? "tf_max" : "interior"),
-                   r->time_s, r->iters, swing_sqp_status_str(r->status),
-                   r->ok ? "" : " (limits not met)");
-            fflush(stdout);
+            fprintf(info, "  %4d  %14.6g  %9.5g  %-10s  %9.3f  %5d  %s%s%s\n", r->n_ctrl, r->J,
+                    r->tf_s, r->tf_at_bound < 0 ? "tf_min" : (r->tf_at_bound > 0 ? "tf_max"
+                                                                                 : "interior"),
+                    r->time_s, r->iters, swing_sqp_status_str(r->status),
+                    r->ok ? "" : " (limits not met)",
+                    res.stats.n_cut ? " (cut at the time limit)" : "");
+            fflush(info);
         }
         nrows++;
     }
+    if (cut)
+        fprintf(stderr, "swingopt: the sweep was cut at the time limit: %d of %ld rows%s\n",
+                nrows, n2 - n1 + 1, nrows < n2 - n1 + 1 ? " (the rest not solved)" : "");
     if (!c->quiet)
-        printf("  baseline (cubic polynomial): J = %.6g\n", baseline_J);
+        fprintf(info, "  baseline (cubic polynomial): J = %.6g\n", baseline_J);
     msg[0] = '\0';
     if (c->json_path)
         rc |= wrote(swing_report_write_sweep_json(c->json_path, SWINGOPT_VERSION, task0, &opts,
@@ -539,22 +819,63 @@ static int run_sweep(const cli *c, const swing_task *task0, const swing_opt_opts
         rc |= wrote(swing_report_write_sweep_csv(path, rows, nrows, msg, sizeof(msg)), path, msg,
                     c->quiet);
     }
-    if (c->svg_dir) {
+    if (c->svg_dir && nrows > 0) {
         out_path(path, sizeof(path), c->svg_dir, task0->name, "_sweep.svg");
         rc |= wrote(swing_report_svg_sweep(path, task0, rows, nrows, baseline_J, msg,
                                            sizeof(msg)), path, msg, c->quiet);
     }
     if (rc)
         return EXIT_IO;
-    return all_ok ? EXIT_OK : EXIT_SOLVER;
+    return all_ok && !cut ? EXIT_OK : EXIT_SOLVER;
+}
+
+/* Write the header: atomically to a file, or to standard output (-o -). Returns 0 or EXIT_IO. */
+static int write_header(const cli *c, const swing_header_input *hin)
+{
+    char msg[600];
+    if (c->header_stdout) {
+        size_t len = 0;
+        char *buf;
+        int st = swing_header_render(hin, 0, 0, &len, msg, sizeof msg);
+        if (st != SWING_STATUS_OK && st != SWING_STATUS_ENOMEM) {
+            fprintf(stderr, "swingopt: -o -: %s\n", msg);
+            return EXIT_SOLVER;
+        }
+        buf = malloc(len + 1);
+        if (!buf) {
+            fprintf(stderr, "swingopt: out of memory\n");
+            return EXIT_INTERNAL;
+        }
+        st = swing_header_render(hin, buf, len + 1, &len, msg, sizeof msg);
+        if (st == SWING_STATUS_OK && (fwrite(buf, 1, len, stdout) != len || fflush(stdout))) {
+            snprintf(msg, sizeof msg, "-o -: cannot write to standard output: %s",
+                     strerror(errno));
+            st = SWING_STATUS_EIO;
+        }
+        free(buf);
+        if (st != SWING_STATUS_OK) {
+            fprintf(stderr, "swingopt: %s\n", msg);
+            return EXIT_IO;
+        }
+        return 0;
+    }
+    if (swing_header_write(c->header_path, hin, msg, sizeof(msg)) != SWING_STATUS_OK) {
+        fprintf(stderr, "swingopt: %s\n", msg);
+        return EXIT_IO;
+    }
+    if (!c->quiet)
+        fprintf(info, "  wrote %s\n", c->header_path);
+    return 0;
 }
 
 int main(int argc, char **argv)
 {
     const char *solver = "builtin";
-    long starts = -1, seed = -1, threads = 2, n_ctrl = 0, sweep1 = 0, sweep2 = 0;
-    int continuation = 1, i, st, ok, rc, sweep = 0, stop_failed = 0, have_stop = 0;
-    int stop_ok_all = 0;
+    long starts = -1, threads = 2, n_ctrl = 0, sweep1 = 0, sweep2 = 0;
+    unsigned long seed = 0;
+    int have_seed = 0, continuation = 1, i, st, ok, rc, sweep = 0, j, fail = 0;
+    double time_limit = -1.0, deadline = 0.0;
+    int have_stop = 0, stop_ok_all = 0;
     cli c;
     swing_task task;
     swing_task_error terr;
@@ -564,10 +885,18 @@ int main(int argc, char **argv)
     swing_opt_result stop_res;
     swing_header_input hin;
     progress_ctx pc;
+    struct stat task_st;
+    int have_task_st = 0;
     uint64_t hash;
-    char msg[512];
+    char *text;
+    size_t text_len = 0;
+    char note[400], why[600];
+    loop_run lr;
 
+    info = stdout;
     memset(&c, 0, sizeof(c));
+    c.storages = SWING_RTGATE_ALL;
+    c.max_sat_share = DEFAULT_MAX_SAT_SHARE;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = (i + 1 < argc) ? argv[i + 1] : 0;
@@ -589,6 +918,17 @@ int main(int argc, char **argv)
         } else if (!strcmp(a, "--svg") && v) {
             c.svg_dir = v;
             i++;
+        } else if (!strcmp(a, "--name") && v) {
+            c.name = v;
+            i++;
+        } else if (!strcmp(a, "--storage") && v) {
+            c.storages = swing_gate_storage_mask(v);
+            if (!c.storages) {
+                fprintf(stderr, "swingopt: --storage expects double, float, q16 or all, got "
+                                "'%s'\n", v);
+                return EXIT_USAGE;
+            }
+            i++;
         } else if (!strcmp(a, "--sweep") && v) {
             if (parse_range(v, SWING_PARAMS_MIN_CTRL, SWING_PARAMS_MAX_CTRL, &sweep1, &sweep2)) {
                 fprintf(stderr, "swingopt: --sweep expects N1..N2 with %d <= N1 <= N2 <= %d, "
@@ -607,14 +947,36 @@ int main(int argc, char **argv)
             }
             i++;
         } else if (!strcmp(a, "--seed") && v) {
-            if (parse_long(v, 0, 2147483647L, &seed)) {
-                fprintf(stderr, "swingopt: --seed expects an integer >= 0, got '%s'\n", v);
+            /* the task key's range: 0..4294967295 */
+            char *end;
+            unsigned long long x;
+            errno = 0;
+            x = strtoull(v, &end, 10);
+            if (errno || end == v || *end || v[0] == '-' || x > 4294967295ull) {
+                fprintf(stderr, "swingopt: --seed expects an integer 0..4294967295, got '%s'\n",
+                        v);
                 return EXIT_USAGE;
             }
+            seed = (unsigned long)x;
+            have_seed = 1;
             i++;
         } else if (!strcmp(a, "--threads") && v) {
             if (parse_long(v, 1, 16, &threads)) {
                 fprintf(stderr, "swingopt: --threads expects an integer 1..16, got '%s'\n", v);
+                return EXIT_USAGE;
+            }
+            i++;
+        } else if (!strcmp(a, "--time-limit") && v) {
+            if (parse_real(v, 0.0, 1e6, &time_limit)) {
+                fprintf(stderr, "swingopt: --time-limit expects seconds > 0 and <= 1e6, got "
+                                "'%s'\n", v);
+                return EXIT_USAGE;
+            }
+            i++;
+        } else if (!strcmp(a, "--max-saturation") && v) {
+            if (parse_real(v, -1e-300, 1.0, &c.max_sat_share)) {
+                fprintf(stderr, "swingopt: --max-saturation expects a share 0..1 of the motion's "
+                                "ticks, got '%s'\n", v);
                 return EXIT_USAGE;
             }
             i++;
@@ -661,98 +1023,173 @@ int main(int argc, char **argv)
                         "and rebuild)\n");
         return EXIT_USAGE;
     }
+    c.header_stdout = c.header_path && !strcmp(c.header_path, "-");
+    if (c.header_stdout)
+        info = stderr;
+    if (c.header_stdout && c.json_path && !strcmp(c.json_path, "-")) {
+        fprintf(stderr, "swingopt: --json - and -o - cannot both use standard output\n");
+        return EXIT_USAGE;
+    }
+    c.shown = strcmp(c.task_path, "-") ? c.task_path : "<stdin>";
 
-    st = swing_task_load(c.task_path, &task, &terr);
+    /* read once: the bytes parsed are the bytes hashed (a FIFO or stdin cannot be re-read) */
+    text = malloc((size_t)TASK_MAX_BYTES + 1);
+    if (!text) {
+        fprintf(stderr, "swingopt: out of memory\n");
+        return EXIT_INTERNAL;
+    }
+    rc = read_task(c.task_path, c.shown, text, &text_len);
+    if (rc) {
+        free(text);
+        return rc;
+    }
+    if (strcmp(c.task_path, "-") && stat(c.task_path, &task_st) == 0)
+        have_task_st = 1;
+    hash = swing_header_hash64(text, text_len);
+    st = swing_task_parse(text, text_len, c.shown, &task, &terr);
+    free(text);
     if (st != SWING_STATUS_OK) {
-        if (terr.line > 0)
-            fprintf(stderr, "%s:%d: %s%s%s\n", terr.file, terr.line, terr.key,
-                    terr.key[0] ? ": " : "", terr.msg);
-        else
-            fprintf(stderr, "%s: %s%s%s\n", terr.file, terr.key, terr.key[0] ? ": " : "",
-                    terr.msg);
-        return st == SWING_STATUS_EIO ? EXIT_IO : EXIT_TASK;
-    }
-    if (n_ctrl)
-        task.n_ctrl = (int)n_ctrl;
-    /* every output location is checked before the solve: no time spent for nothing */
-    if ((c.header_path && check_out_dir(c.header_path, msg, sizeof(msg)) != 0)
-        || (c.json_path && check_out_dir(c.json_path, msg, sizeof(msg)) != 0)
-        || (c.csv_dir && ensure_dir("--csv", c.csv_dir, msg, sizeof(msg)) != 0)
-        || (c.svg_dir && ensure_dir("--svg", c.svg_dir, msg, sizeof(msg)) != 0)) {
-        fprintf(stderr, "swingopt: %s\n", msg);
-        return EXIT_IO;
-    }
-
-    swing_header_input_from_task(&task, &hin);
-    if (swing_lqr_error_gain(task.lqr_q, task.lqr_r, hin.K) != SWING_STATUS_OK) {
-        fprintf(stderr, "%s: lqr_q/lqr_r: the Riccati equation has no stabilising solution for "
-                        "these weights\n", c.task_path);
+        print_task_error(&terr);
         return EXIT_TASK;
     }
+    if (c.name)
+        snprintf(task.name, sizeof task.name, "%s", c.name);
+    else if (!strcmp(c.task_path, "-"))
+        snprintf(task.name, sizeof task.name, "stdin");
+    if (n_ctrl)
+        task.n_ctrl = (int)n_ctrl;
+    if (time_limit < 0.0 && task.time_limit_s > 0.0)
+        time_limit = task.time_limit_s;
+
+    /* the gate: everything the runtime checks that the task already decides (exit 2) */
+    if (!sweep) {
+        memset(&terr, 0, sizeof terr);
+        snprintf(terr.file, sizeof terr.file, "%s", c.shown);
+        if (swing_gate_task(&task, c.storages, &hin, &terr, note, sizeof note) != 0) {
+            print_task_error(&terr);
+            return EXIT_TASK;
+        }
+        if (note[0] && !c.quiet)
+            fprintf(info, "swingopt: %s\n", note);
+    }
+    /* every output location is checked before the solve: no time spent for nothing */
+    rc = check_outputs(&c, task.name, sweep, have_task_st ? &task_st : 0);
+    if (rc)
+        return rc;
 
     swing_opt_defaults(&task, &opts);
     if (starts > 0)
         opts.starts = (int)starts;
-    if (seed >= 0)
-        opts.seed = (unsigned long)seed;
+    if (have_seed)
+        opts.seed = seed;
     opts.threads = (int)threads;
     opts.continuation = continuation;
     opts.solver = strcmp(solver, "ipopt") ? SWING_OPT_BUILTIN : SWING_OPT_IPOPT;
+    if (time_limit > 0.0)
+        deadline = opts.deadline_s = swing_opt_now_s() + time_limit;
     if (sweep)
-        return run_sweep(&c, &task, &opts, sweep1, sweep2);
+        return run_sweep(&c, &task, &opts, sweep1, sweep2, deadline);
 
     if (!c.quiet && isatty(2)) {
         snprintf(pc.prefix, sizeof(pc.prefix), "  ");
         pc.clear_at_end = 1;
+        pc.t0 = swing_opt_now_s();
         opts.progress = progress_cb;
         opts.progress_ctx = &pc;
     }
-    rc = solve(c.task_path, &task, &opts, &res);
+    rc = solve(c.shown, &task, &opts, &res);
     if (rc)
         return rc;
     ok = result_ok(&task, &res);
+    fill_header(&hin, &res, &opts, hash, c.storages);
     if (!c.quiet || !ok)
-        print_summary(ok ? stdout : stderr, &task, &res);
+        print_summary(ok ? info : stderr, &task, &res);
     if (task.target_set && !c.quiet)
         print_release(&task, &res);
+    if (!ok) {
+        fprintf(stderr, "swingopt: the solver did not meet the task (%s, max violation %.3g)\n",
+                swing_sqp_status_str(res.status), res.viol);
+        fail = 1;
+    }
     if (ok && swing_task_needs_stop(&task)) {
         int stop_ok = 0;
-        rc = plan_stop(c.task_path, &task, &opts, &res, &stop_task, &stop_res, &stop_ok,
-                       c.quiet);
+        rc = plan_stop(c.shown, &task, &opts, &res, &stop_task, &stop_res, &stop_ok, c.quiet);
         if (rc)
             return rc;
         have_stop = 1;
         stop_ok_all = stop_ok;
-        if (!stop_ok && !task.stop_optional)
-            ok = 0, stop_failed = 1;
+        if (!stop_ok && !task.stop_optional) {
+            fprintf(stderr, "swingopt: no planned stop within the limits (stop_optional = yes "
+                    "allows it)\n");
+            fail = 1;
+        }
     }
-    hash = hash_file(c.task_path);
-    fill_header(&hin, &res, &opts, hash);
-    if (!ok && !c.force) {
-        if (stop_failed)
-            fprintf(stderr, "swingopt: %s: no header written (no planned stop within the limits; "
-                            "stop_optional = yes allows it); --force writes it anyway\n",
-                    c.header_path);
-        else
-            fprintf(stderr, "swingopt: %s: no header written (%s, max violation %.3g); "
-                            "--force writes the best point anyway\n",
-                    c.header_path, swing_sqp_status_str(res.status), res.viol);
-        rc = EXIT_SOLVER;
-    } else if (swing_header_write(c.header_path, &hin, msg, sizeof(msg)) != SWING_STATUS_OK) {
-        fprintf(stderr, "swingopt: %s\n", msg);
-        return EXIT_IO;
-    } else {
+    if (res.stats.n_cut > 0)
+        fprintf(stderr, "swingopt: the solve was cut at the time limit (%g s): the best point of "
+                "%d starts is checked like any other\n", time_limit, res.stats.starts);
+
+    /* the runtime's clip against the trajectory's own torque (eq. A.6 along the spline) */
+    for (j = 0; j < 2; j++)
+        if (res.verify.tau_peak_Nm[j] > task.tau_sat_Nm[j] * (1.0 + 1e-9)) {
+            fprintf(stderr, "swingopt: joint %d: the trajectory needs |tau| = %.4g N m, beyond "
+                    "the runtime's clip tau_sat = %g N m\n", j + 1, res.verify.tau_peak_Nm[j],
+                    task.tau_sat_Nm[j]);
+            fail = 1;
+        }
+    /* swing_ctrl_init of every storage the header is for, on its exact values */
+    {
+        swing_rtgate_why w;
+        int s = 0;
+        if (swing_gate_params(&hin, c.storages, &s, &w) != 0) {
+            fprintf(stderr, "swingopt: the %s runtime (swing_ctrl_init: %s) refuses this "
+                    "parameter set: %s\n", swing_rtgate_name(s), swing_status_str(w.status),
+                    w.what);
+            fail = 1;
+        }
+    }
+    /* the tool's own closed loop (double runtime + plant) */
+    if (run_loop(&hin, &task, &lr) != 0) {
+        fprintf(stderr, "swingopt: out of memory\n");
+        return EXIT_INTERNAL;
+    }
+    if (lr.have) {
         if (!c.quiet)
-            printf("  wrote %s\n", c.header_path);
-        rc = ok ? EXIT_OK : EXIT_SOLVER;
+            fprintf(info, "  closed loop (runtime + plant, %d ticks): peak tracking error %.3g "
+                    "rad, %d saturated ticks, final status %s\n", lr.sum.ticks,
+                    lr.sum.err_peak_rad, lr.sum.sat_ticks, swing_status_str(lr.sum.final_status));
+        if (judge_loop(&lr, &hin, c.max_sat_share, why, sizeof why, note, sizeof note) != 0) {
+            fprintf(stderr, "swingopt: %s\n", why);
+            fail = 1;
+        } else if (note[0] && !c.quiet) {
+            fprintf(info, "  %s\n", note);
+        }
+    } else if (!fail) {
+        fprintf(stderr, "swingopt: no closed-loop run: the double runtime rejects this "
+                "parameter set (%s)\n", swing_status_str(lr.st));
+        fail = 1;
     }
-    /* reports describe the run whatever its outcome (the JSON says "ok": false) */
+    rc = fail ? EXIT_SOLVER : EXIT_OK;
+
+    /* reports describe the run whatever its outcome (the JSON says "ok": false); they come
+     * before the header, so a report that cannot be written leaves the header untouched */
     if (c.json_path || c.csv_dir || c.svg_dir) {
-        int rr = write_reports(&c, &task, &opts, &res, &hin, ok, hash,
+        int rr = write_reports(&c, &task, &opts, &res, &lr, !fail, hash,
                                have_stop ? &stop_task : 0, have_stop ? &stop_res : 0,
                                stop_ok_all);
-        if (rr && rc == EXIT_OK)
-            rc = rr;
+        if (rr) {
+            fprintf(stderr, "swingopt: %s: not written (a report failed)\n", c.header_path);
+            free(lr.pts);
+            return rr;
+        }
     }
+    free(lr.pts);
+    if (fail && !c.force) {
+        fprintf(stderr, "swingopt: %s: no header written; --force writes the best point anyway\n",
+                c.header_stdout ? "standard output" : c.header_path);
+        return EXIT_SOLVER;
+    }
+    st = write_header(&c, &hin);
+    if (st)
+        return st == EXIT_SOLVER && fail ? EXIT_SOLVER : st;
     return rc;
 }
