@@ -27,11 +27,13 @@ printf '/* a pre-existing header: any failed run must leave it byte-for-byte int
 pass=0
 fail=0
 
-# check NAME TASK-PATH STATUS MESSAGE [OUTPUT-PATH]
+# check NAME TASK-PATH STATUS MESSAGE [OUTPUT-PATH]; $xargs: more arguments (word-split)
+xargs=
 check() {
     name=$1 path=$2 want=$3 msg=$4 target=${5:-$hdr}
     cp "$golden" "$hdr"
-    $TIMEOUT "$TOOL" "$path" -o "$target" -q >"$tmp/log" 2>&1
+    # shellcheck disable=SC2086
+    $TIMEOUT "$TOOL" "$path" -o "$target" -q $xargs >"$tmp/log" 2>&1
     got=$?
     ok=1
     if [ "$got" -ne "$want" ]; then
@@ -114,6 +116,112 @@ if ! cmp -s "$golden" "$tmp/golden.h"; then
 fi
 
 if [ $STANDIN -eq 0 ]; then
+    # ---- issue 10: the gate (tasks the parser takes but the runtime would refuse) ----------
+    while IFS='|' read -r file status msg; do
+        case $file in '#'* | '') continue ;; esac
+        rows=$((rows + 1))
+        check "$file" "$DIR/$file" "$status" "$DIR/$file$msg"
+    done <"$DIR/EXPECT_GATE"
+
+    # ---- issue 10: checks after the solve: exit 4 with the figure, header untouched --------
+    clip=$tmp/clip_below_need.task
+    printf 'q0 = 0 0 0 0\nqf = pi/2 0 0 0\nn_ctrl = 5\nstarts = 2\ntau_sat = 0.1 0.1\n' >"$clip"
+    check tau_sat_below_need "$clip" 4 "joint 1: the trajectory needs |tau| = "
+    check tau_sat_closed_loop "$clip" 4 "the tool's closed-loop run (double runtime + plant) latched 'tracking-error watchdog tripped'"
+    short=$tmp/short_motion.task
+    printf 'q0 = 0 0 0 0\nqf = pi/2 0 0 0\nn_ctrl = 5\nstarts = 2\ntf_min = 0.1\ntf_max = 0.1\ntf_guess = 0.1\n' >"$short"
+    check q16_refuses_after_solve "$short" 4 "the q16 runtime (swing_ctrl_init: value out of range) refuses this parameter set: the reference"
+    # --storage float: the q16 refusal is not asked for; the header then #errors in q16
+    xargs="--storage float"
+    check storage_float_accepts "$DIR/gate_lqr_q_1e8.task" 0 ""
+    xargs=
+    cp "$DIR/gate_lqr_q_1e8.task" "$tmp/lqrq.task"
+    if "$TOOL" "$tmp/lqrq.task" -o "$tmp/swing_gen_lqrq.h" -q --storage float &&
+        printf '#include "swing_gen_lqrq.h"\nint main(void) { return (int)swing_gen_lqrq.n_ctrl - 5; }\n' >"$tmp/g.c" &&
+        cc -DSWING_SCALAR_FLOAT -Iinclude -I"$tmp" "$tmp/g.c" -o "$tmp/g" &&
+        ! cc -DSWING_SCALAR_Q16 -Iinclude -I"$tmp" "$tmp/g.c" -o "$tmp/g" 2>"$tmp/cc.log" &&
+        grep -q 'supports float storage only' "$tmp/cc.log"; then
+        pass=$((pass + 1))
+        echo "ok   storage_guard                    the float-only header compiles as float, #errors as q16"
+    else
+        fail=$((fail + 1))
+        echo "FAIL storage_guard: --storage float header not guarded"
+    fi
+    rm -f "$tmp/lqrq.task" "$tmp/swing_gen_lqrq.h" "$tmp/g.c" "$tmp/g" "$tmp/cc.log"
+
+    # ---- issue 10: read once (FIFO, stdin), outputs checked before the solve -----------------
+    "$TOOL" "$quick" -o "$tmp/ref.h" -q
+    refhash=$(grep 'FNV-1a 64' "$tmp/ref.h")
+    rm -f "$tmp/fifo"
+    mkfifo "$tmp/fifo"
+    (cat "$quick" >"$tmp/fifo" &)
+    cp "$golden" "$hdr"
+    if $TIMEOUT "$TOOL" "$tmp/fifo" -o "$hdr" -q && [ "$(grep 'FNV-1a 64' "$hdr")" = "$refhash" ]; then
+        pass=$((pass + 1))
+        echo "ok   fifo_read_once                   exit 0, banner hash of the bytes solved"
+    else
+        fail=$((fail + 1))
+        echo "FAIL fifo_read_once"
+    fi
+    if $TIMEOUT "$TOOL" - -o "$hdr" -q <"$quick" && [ "$(grep 'FNV-1a 64' "$hdr")" = "$refhash" ] &&
+        grep -q 'swing_gen_stdin' "$hdr"; then
+        pass=$((pass + 1))
+        echo "ok   stdin_dash                       exit 0, same hash, task name 'stdin'"
+    else
+        fail=$((fail + 1))
+        echo "FAIL stdin_dash"
+    fi
+    rm -f "$hdr" "$tmp/fifo"
+    if "$TOOL" "$quick" -o - -q >"$tmp/stdout.h" && cmp -s "$tmp/stdout.h" "$tmp/ref.h"; then
+        pass=$((pass + 1))
+        echo "ok   header_to_stdout                 -o - writes the same header to standard output"
+    else
+        fail=$((fail + 1))
+        echo "FAIL header_to_stdout"
+    fi
+    rm -f "$tmp/stdout.h" "$tmp/ref.h"
+    cp "$quick" "$tmp/keep.task"
+    check output_is_the_task "$tmp/keep.task" 3 "is the task file itself: refusing to replace the input" "$tmp/keep.task"
+    cmp -s "$quick" "$tmp/keep.task" || { fail=$((fail + 1)); echo "FAIL output_is_the_task: the task was changed"; }
+    ln -f "$tmp/keep.task" "$tmp/link.h"
+    check output_is_a_link_to_task "$tmp/keep.task" 3 "is the task file itself" "$tmp/link.h"
+    rm -f "$tmp/link.h" "$tmp/keep.task"
+    check output_is_dev_stdout "$quick" 3 "-o /dev/stdout: exists and is not a regular file" "/dev/stdout"
+    [ -L /dev/stdout ] || [ ! -e /dev/stdout ] || { fail=$((fail + 1)); echo "FAIL: /dev/stdout is no longer a link"; }
+    xargs="--json $hdr"
+    check json_equals_header "$quick" 1 "are the same file: give each output its own name"
+    xargs="--json $tmp/adir"
+    check json_is_a_folder "$quick" 3 "--json $tmp/adir: exists and is not a regular file (a folder)"
+    mkdir -p "$tmp/svg/quick_arm.svg"
+    xargs="--svg $tmp/svg"
+    check svg_file_is_a_folder "$quick" 3 "--svg $tmp/svg/quick_arm.svg: exists and is not a regular file"
+    rm -rf "$tmp/svg"
+    xargs="--seed 4294967295"
+    check seed_as_wide_as_the_key "$quick" 0 ""
+    xargs="--seed 4294967296"
+    check seed_beyond_the_key "$quick" 1 "--seed expects an integer 0..4294967295"
+
+    # ---- issue 10: bounded work -------------------------------------------------------------
+    huge=$tmp/huge.task
+    printf 'q0 = 0 0 0 0\nqf = pi/2 0 0 0\nn_ctrl = 32\nstarts = 100000\n' >"$huge"
+    xargs="--time-limit 0.3"
+    check time_limit_cuts_the_starts "$huge" 0 "the solve was cut at the time limit (0.3 s)"
+    xargs=
+    printf 'q0 = 0 0 0 0\nqf = pi/2 0 0 0\nn_ctrl = 32\nstarts = 100000\ntime_limit = 0.3\n' >"$huge"
+    check time_limit_task_key "$huge" 0 "the solve was cut at the time limit (0.3 s)"
+    cp "$golden" "$hdr"
+    $TIMEOUT "$TOOL" "$quick" --sweep 5..32 --starts 4 --time-limit 0.5 -q >"$tmp/log" 2>&1
+    got=$?
+    if [ $got -eq 4 ] && grep -q 'the sweep was cut at the time limit' "$tmp/log"; then
+        pass=$((pass + 1))
+        echo "ok   sweep_time_limit                 exit 4: $(head -n 1 "$tmp/log" | cut -c1-80)"
+    else
+        fail=$((fail + 1))
+        echo "FAIL sweep_time_limit: exit $got"
+        sed -n '1,3s/^/     | /p' "$tmp/log"
+    fi
+    xargs=
+
     tiny=$tmp/tiny_torque.task
     printf 'q0 = 0 0 0 0\nqf = pi/2 0 0 0\nn_ctrl = 6\ntau_max = 0.01 0.01\nstarts = 2\n' >"$tiny"
     # 0.01 N m cannot even hold the arm against gravity: infeasible, status 4, nothing written
