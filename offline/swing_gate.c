@@ -146,7 +146,7 @@ static int blame_rtgate(swing_task_error *err, const swing_task *t, const swing_
     case SWING_RTGATE_F_STORE:
         if (i >= 0 && i < 2 * n) {
             int j = i / n;
-            const char *k = fabs(t->q0[j]) >= fabs(t->qf[j]) ? "q0" : "qf";
+            const char *k = (t->target_set || fabs(t->q0[j]) >= fabs(t->qf[j])) ? "q0" : "qf";
             return blame(err, t, k, "theta%d = %g rad: the %s runtime cannot store it (%s)",
                          j + 1, j ? h->ctrl[1][0] : h->ctrl[0][0], sn, w->what);
         }
@@ -287,7 +287,7 @@ int swing_gate_task(swing_task *t, unsigned storages, swing_header_input *hin,
 
     /* the final posture must be holdable within the runtime's clip (rest-to-rest: after t_f the
      * runtime holds qf, so tau_sat >= |G(qf)|) */
-    if (t->qf[2] == 0.0 && t->qf[3] == 0.0) {
+    if (t->qf[2] == 0.0 && t->qf[3] == 0.0 && !t->target_set) { /* target: qf is free */
         swing_model_inverse(&t->model, t->qf, zero, zero, G);
         for (j = 0; j < 2; j++)
             if (fabs(G[j]) > t->tau_sat_Nm[j])
@@ -302,7 +302,8 @@ int swing_gate_task(swing_task *t, unsigned storages, swing_header_input *hin,
     hin->ticks_per_seg = (uint32_t)nhi;
     hin->tf_s = nhi * (double)nseg / (double)t->tick_hz;
     for (j = 0; j < 2; j++) {
-        double q = fabs(t->q0[j]) >= fabs(t->qf[j]) ? t->q0[j] : t->qf[j];
+        /* with a target the release state is free: only q0 is certain */
+        double q = (t->target_set || fabs(t->q0[j]) >= fabs(t->qf[j])) ? t->q0[j] : t->qf[j];
         for (s = 0; s < t->n_ctrl; s++)
             hin->ctrl[j][s] = q;
     }
