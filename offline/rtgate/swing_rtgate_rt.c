@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "swing_arith.h" /* the runtime's own helpers: the same arithmetic as its init */
 #include "swing_ctrl.h"
 #include "swing_rtgate.h"
 
