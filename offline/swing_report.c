@@ -44,8 +44,8 @@ int swing_report_sil_len(const swing_header_input *hin, int *n_out)
                                                             : swing_ctrl_init(&ctl, &p);
     if (st != SWING_STATUS_OK)
         return st;
-    ticks = (double)ctl.c.n_seg * ctl.c.seg_ticks + ctl.c.tail_ticks
-            + ceil(SWING_REPORT_SIL_HOLD_S * hin->tick_hz) + 1.0;
+    ticks = (double)swing_ctrl_motion_ticks(&ctl) + ceil(SWING_REPORT_SIL_HOLD_S * hin->tick_hz)
+            + 1.0;
     *n_out = (int)ticks;
     return SWING_STATUS_OK;
 }
@@ -59,7 +59,7 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
     swing_plant_opts po;
     swing_plant pl;
     swing_report_sil_sum s;
-    double dt;
+    double dt, hold_q[2];
     int st, k, j;
 
     if (!hin || !task || !pts || n < 1)
@@ -70,7 +70,8 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
     if (st != SWING_STATUS_OK)
         return st;
     memset(&s, 0, sizeof(s));
-    s.tf_ticks = (int)(ctl.c.n_seg * ctl.c.seg_ticks);
+    /* t_f in ticks, as the parameter set defines it (swing_params.h) */
+    s.tf_ticks = (int)(hin->ticks_per_seg * (uint32_t)(hin->n_ctrl - 3));
     dt = 1.0 / hin->tick_hz;
     swing_plant_opts_default(&po, &task->model);
     st = swing_plant_init(&pl, &po, task->q0);
@@ -121,8 +122,10 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
     s.ticks = n;
     s.sat_ticks = (int)ctl.d.sat_ticks;
     s.faults = ctl.d.faults;
+    /* the hold posture: the reference is constant from the end of the motion on */
+    (void)swing_ctrl_reference(&ctl, swing_ctrl_motion_ticks(&ctl), hold_q, 0, 0);
     for (j = 0; j < 2; j++) {
-        s.final_err_rad[j] = ctl.c.hold_q_rad[j] - pts[n - 1].q_rad[j];
+        s.final_err_rad[j] = hold_q[j] - pts[n - 1].q_rad[j];
         s.final_qd_rad_s[j] = pts[n - 1].qd_rad_s[j];
     }
     if (sum)
