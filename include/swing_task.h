@@ -117,6 +117,9 @@ int swing_task_parse(const char *text, size_t len, const char *fname, swing_task
  * default or is unknown. For messages about checks made after parsing (issue 10). */
 int swing_task_key_line(const swing_task *task, const char *key);
 
+/* How many numbers a key takes (1..4), 0 for a key that takes a word, -1 for no such key. */
+int swing_task_key_numbers(const char *key);
+
 /* Read and parse a file. Returns OK, EPARSE or EIO (err filled). */
 int swing_task_load(const char *path, swing_task *task, swing_task_error *err);
 

@@ -769,6 +769,18 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
             swing_spline_refit(bestn[i], bestP[i][j], n, besttf[i], m.pb->bc[j], P[j]);
         swing_problem_pack(m.pb, P, besttf[i], seeds[ns++]);
     }
+    if (opts->warm && opts->warm->n_ctrl >= SWING_SPLINE_MIN_CTRL && ns < NSEEDS) {
+        /* a sweep's neighbour: continuation along the swept key */
+        double P[2][SWING_SPLINE_MAX_CTRL], tfw = opts->warm->tf_s;
+        int j;
+        if (tfw < task->tf_min_s)
+            tfw = task->tf_min_s;
+        if (tfw > task->tf_max_s)
+            tfw = task->tf_max_s;
+        for (j = 0; j < 2; j++)
+            swing_spline_refit(opts->warm->n_ctrl, opts->warm->P[j], n, tfw, m.pb->bc[j], P[j]);
+        swing_problem_pack(m.pb, P, tfw, seeds[ns++]);
+    }
     st = solve_n(task, opts, &m, seeds, ns, res);
     if (st != SWING_STATUS_OK)
         return st;

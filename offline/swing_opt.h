@@ -27,6 +27,9 @@ typedef struct swing_opt_opts {
     int snap_tf;                 /* 1: snap t_f so a segment is a whole number of ticks (1) */
     int solver;                  /* swing_opt_solver */
     swing_sqp_opts sqp;
+    /* warm start (a sweep's neighbouring value, issue 13): this earlier result, refitted to
+     * the task's n_ctrl and boundary states, joins the starts; NULL: none */
+    const struct swing_opt_result *warm;
     /* progress: called with (done, total) after each start, from worker threads under a lock */
     void (*progress)(void *ctx, int done, int total);
     void *progress_ctx;

@@ -27,6 +27,7 @@
 #include "swing_report_json.h"
 #include "swing_report_svg.h"
 #include "swing_status.h"
+#include "swing_sweep.h"
 #include "swing_task.h"
 
 #define SWINGOPT_VERSION "swingopt 0.1"
@@ -44,6 +45,7 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: swingopt TASK_FILE -o HEADER [options]\n"
             "       swingopt TASK_FILE --sweep N1..N2 [options]\n"
+            "       swingopt TASK_FILE --sweep KEY=A..B:N [options]\n"
             "  TASK_FILE          a task file, a FIFO, or - for standard input (read once)\n"
             "  -o HEADER          generated parameter header to write (atomically, last); - writes\n"
             "                     it to standard output (no atomic replace there)\n"
@@ -68,6 +70,9 @@ static void usage(FILE *f)
             "  --svg DIR          SVG figures: DIR/<task>_traj.svg, _baseline.svg, _arm.svg,\n"
             "                     _sil.svg; sweep: DIR/<task>_sweep.svg\n"
             "  --sweep N1..N2     solve for every n_ctrl in N1..N2 (%d..%d), print one table;\n"
+            "  --sweep KEY=A..B:N N values of any numeric task key (KEY[i]: one of its numbers,\n"
+            "                     e.g. qf[1]), each warm-started from its neighbour: one table,\n"
+            "                     DIR/<task>_sweep_<KEY>.csv and .svg (J, t_f, peak torque);\n"
             "                     writes no header (-o is not accepted)\n"
             "  -q                 quiet: print errors only (progress is shown only on a terminal)\n"
             "  --help, --version\n"
@@ -868,6 +873,117 @@ static int write_header(const cli *c, const swing_header_input *hin)
     return 0;
 }
 
+/* --sweep KEY=A..B:N (issue 13): the task re-read for each value, solved warm from its
+ * neighbour; one table, a CSV and an SVG figure. */
+static int run_key_sweep(const cli *c, const swing_sweep_spec *sp, const char *text,
+                         size_t text_len, const swing_opt_opts *opts0, int starts_cli,
+                         int seed_cli, int n_ctrl)
+{
+    static swing_sweep_row rows[SWING_SWEEP_MAX];
+    static swing_opt_result res[2];
+    progress_ctx pc;
+    swing_task task;
+    swing_task_error terr;
+    char path[4200], msg[600], kl[80], name[64] = "";
+    int k, all_ok = 1, rc = 0, tty = !c->quiet && isatty(2);
+    if (sp->index > 0)
+        snprintf(kl, sizeof(kl), "%s[%d]", sp->key, sp->index);
+    else
+        snprintf(kl, sizeof(kl), "%s", sp->key);
+    for (k = 0; k < sp->n; k++) {
+        const double v = swing_sweep_value(sp, k);
+        swing_opt_opts o = *opts0;
+        swing_opt_result *r = &res[k & 1];
+        swing_sweep_row *row = &rows[k];
+        double K[2][4];
+        int st = swing_sweep_parse_task(text, text_len, c->shown, sp, v, &task, &terr);
+        if (st != SWING_STATUS_OK) {
+            fprintf(stderr, "%s:%d: %s%s%s (--sweep %s = %.17g)\n", terr.file, terr.line,
+                    terr.key, terr.key[0] ? ": " : "", terr.msg, kl, v);
+            return st == SWING_STATUS_EIO ? EXIT_IO : EXIT_TASK;
+        }
+        if (n_ctrl)
+            task.n_ctrl = n_ctrl;
+        if (c->name)
+            snprintf(task.name, sizeof task.name, "%s", c->name);
+        else if (!strcmp(c->task_path, "-"))
+            snprintf(task.name, sizeof task.name, "stdin");
+        if (swing_lqr_error_gain(task.lqr_q, task.lqr_r, K) != SWING_STATUS_OK) {
+            fprintf(stderr, "%s: lqr_q/lqr_r: no stabilising Riccati solution (--sweep %s = "
+                            "%.17g)\n", c->shown, kl, v);
+            return EXIT_TASK;
+        }
+        if (!starts_cli)
+            o.starts = task.starts;
+        if (!seed_cli)
+            o.seed = task.seed;
+        o.warm = k > 0 && rows[k - 1].ok ? &res[(k - 1) & 1] : 0;
+        if (k == 0) {
+            snprintf(name, sizeof(name), "%s", task.name);
+            if (!c->quiet)
+                printf("swingopt: task %s, sweep %s = %.6g..%.6g (%d values), solver %s, %d "
+                       "starts, seed %lu\n  %12s  %12s  %9s  %9s  %10s  %9s  %s\n", task.name,
+                       kl, sp->a, sp->b, sp->n,
+                       o.solver == SWING_OPT_IPOPT ? "ipopt" : "builtin", o.starts, o.seed, kl,
+                       "J [N^2m^2s]", "t_f [s]", "|tau| [Nm]", "|dtau| [Nm/s]", "solve [s]",
+                       "status");
+        }
+        if (tty) {
+            snprintf(pc.prefix, sizeof(pc.prefix), "  sweep %.20s %d of %d: ", kl, k + 1, sp->n);
+            pc.clear_at_end = 1;
+            o.progress = progress_cb;
+            o.progress_ctx = &pc;
+        } else {
+            o.progress = 0;
+        }
+        st = solve(c->shown, &task, &o, r);
+        if (st)
+            return st;
+        memset(row, 0, sizeof(*row));
+        row->value = v;
+        row->status = r->status;
+        row->ok = result_ok(&task, r);
+        row->iters = r->iters;
+        row->tf_at_bound = r->tf_at_bound;
+        row->J = r->J;
+        row->f = r->f;
+        row->tf_s = r->tf_s;
+        row->tf_free_s = r->tf_free_s;
+        row->tau_peak_Nm = fmax(r->verify.tau_peak_Nm[0], r->verify.tau_peak_Nm[1]);
+        row->taud_peak_Nm_s = fmax(r->verify.taud_peak_Nm_s[0], r->verify.taud_peak_Nm_s[1]);
+        row->qd_peak_rad_s = fmax(r->verify.qd_peak_rad_s[0], r->verify.qd_peak_rad_s[1]);
+        row->time_s = r->time_s;
+        if (!row->ok)
+            all_ok = 0;
+        if (!c->quiet) {
+            printf("  %12.6g  %12.6g  %9.5g  %9.4g  %10.4g  %9.3f  %s%s\n", v, row->J, row->tf_s,
+                   row->tau_peak_Nm, row->taud_peak_Nm_s, row->time_s,
+                   swing_sqp_status_str(row->status), row->ok ? "" : " (limits not met)");
+            fflush(stdout);
+        }
+    }
+    msg[0] = '\0';
+    if (c->csv_dir) {
+        char suf[120];
+        snprintf(suf, sizeof(suf), "_sweep_%s.csv", kl);
+        out_path(path, sizeof(path), c->csv_dir, name, suf);
+        rc |= wrote(swing_sweep_write_csv(path, sp, rows, sp->n, msg, sizeof(msg)), path, msg,
+                    c->quiet);
+    }
+    if (c->svg_dir) {
+        char suf[120];
+        snprintf(suf, sizeof(suf), "_sweep_%s.svg", kl);
+        out_path(path, sizeof(path), c->svg_dir, name, suf);
+        rc |= wrote(swing_sweep_write_svg(path, name, sp, rows, sp->n, msg, sizeof(msg)), path,
+                    msg, c->quiet);
+    }
+    if (c->json_path)
+        fprintf(stderr, "swingopt: --json is not written for a key sweep (use --csv)\n");
+    if (rc)
+        return EXIT_IO;
+    return all_ok ? EXIT_OK : EXIT_SOLVER;
+}
+
 int main(int argc, char **argv)
 {
     const char *solver = "builtin";
@@ -876,6 +992,8 @@ int main(int argc, char **argv)
     int have_seed = 0, continuation = 1, i, st, ok, rc, sweep = 0, j, fail = 0;
     double time_limit = -1.0, deadline = 0.0;
     int have_stop = 0, stop_ok_all = 0;
+    swing_sweep_spec kspec;
+    char *sweep_text = 0;
     cli c;
     swing_task task;
     swing_task_error terr;
@@ -928,6 +1046,14 @@ int main(int argc, char **argv)
                                 "'%s'\n", v);
                 return EXIT_USAGE;
             }
+            i++;
+        } else if (!strcmp(a, "--sweep") && v && strchr(v, '=')) {
+            char smsg[256];
+            if (swing_sweep_parse(v, &kspec, smsg, sizeof(smsg))) {
+                fprintf(stderr, "swingopt: --sweep: %s\n", smsg);
+                return EXIT_USAGE;
+            }
+            sweep = 2;
             i++;
         } else if (!strcmp(a, "--sweep") && v) {
             if (parse_range(v, SWING_PARAMS_MIN_CTRL, SWING_PARAMS_MAX_CTRL, &sweep1, &sweep2)) {
@@ -1004,7 +1130,15 @@ int main(int argc, char **argv)
             return EXIT_USAGE;
         }
     }
-    if (sweep && (c.header_path || n_ctrl)) {
+    if (sweep == 2 && c.header_path) {
+        fprintf(stderr, "swingopt: --sweep writes no header: drop -o\n");
+        return EXIT_USAGE;
+    }
+    if (sweep == 2 && n_ctrl && !strcmp(kspec.key, "n_ctrl")) {
+        fprintf(stderr, "swingopt: --sweep n_ctrl=... sets n_ctrl itself: drop --n-ctrl\n");
+        return EXIT_USAGE;
+    }
+    if (sweep == 1 && (c.header_path || n_ctrl)) {
         fprintf(stderr, "swingopt: --sweep writes no header and sets n_ctrl itself: drop %s "
                         "(to get a header, run again with --n-ctrl N -o HEADER)\n",
                 c.header_path ? "-o" : "--n-ctrl");
@@ -1047,7 +1181,10 @@ int main(int argc, char **argv)
         have_task_st = 1;
     hash = swing_header_hash64(text, text_len);
     st = swing_task_parse(text, text_len, c.shown, &task, &terr);
-    free(text);
+    if (sweep == 2 && st == SWING_STATUS_OK)
+        sweep_text = text; /* a key sweep parses it again for every value */
+    else
+        free(text);
     if (st != SWING_STATUS_OK) {
         print_task_error(&terr);
         return EXIT_TASK;
@@ -1087,6 +1224,12 @@ int main(int argc, char **argv)
     opts.solver = strcmp(solver, "ipopt") ? SWING_OPT_BUILTIN : SWING_OPT_IPOPT;
     if (time_limit > 0.0)
         deadline = opts.deadline_s = swing_opt_now_s() + time_limit;
+    if (sweep == 2) {
+        rc = run_key_sweep(&c, &kspec, sweep_text, text_len, &opts, starts > 0, have_seed,
+                           (int)n_ctrl);
+        free(sweep_text);
+        return rc;
+    }
     if (sweep)
         return run_sweep(&c, &task, &opts, sweep1, sweep2, deadline);
 

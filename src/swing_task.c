@@ -1017,6 +1017,15 @@ int swing_task_parse(const char *text, size_t len, const char *fname, swing_task
     return SWING_STATUS_OK;
 }
 
+int swing_task_key_numbers(const char *key)
+{
+    int id = key ? find_key(key, strlen(key)) : -1;
+    if (id < 0)
+        return -1;
+    return (key_defs[id].kind == KIND_REAL || key_defs[id].kind == KIND_INT) ? key_defs[id].count
+                                                                             : 0;
+}
+
 int swing_task_load(const char *path, swing_task *task, swing_task_error *err)
 {
     swing_task_error dummy;

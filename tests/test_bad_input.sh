@@ -233,6 +233,27 @@ if [ $STANDIN -eq 0 ]; then
     cp "$stp" "$tmp/stop_optional.task"
     printf 'stop_optional = yes\n' >>"$tmp/stop_optional.task"
     check stop_optional "$tmp/stop_optional.task" 0 "stop_optional = yes: going on without it"
+    # --sweep KEY=A..B:N (issue 13): usage errors exit 1, a swept value the task file would
+    # refuse exits 2 with the task-file message and the value
+    check_sweep() {
+        name=$1 arg=$2 want=$3 msg=$4
+        $TIMEOUT "$TOOL" "$quick" --sweep "$arg" -q >"$tmp/log" 2>&1
+        got=$?
+        if [ "$got" -eq "$want" ] && grep -F -q -- "$msg" "$tmp/log"; then
+            pass=$((pass + 1))
+            printf 'ok   %-32s exit %d: %s\n' "$name" "$got" "$(head -n 1 "$tmp/log" | cut -c1-110)"
+        else
+            fail=$((fail + 1))
+            echo "FAIL $name: exit $got (expected $want), output: $(head -n 2 "$tmp/log")"
+        fi
+    }
+    check_sweep sweep_unknown_key 'tau_mx=1..2:3' 1 "'tau_mx' is not a task key"
+    check_sweep sweep_word_key 'tau_mode=1..2:3' 1 "'tau_mode' takes a word"
+    check_sweep sweep_index_range 'b1[2]=0..1:3' 1 "b1 has 1 number: index 2 is out of range"
+    check_sweep sweep_bad_range 'b1=0..x:3' 1 "expected a number B in b1=A..B:N, got 'x'"
+    check_sweep sweep_bad_count 'b1=0..1:0' 1 "expected N = 1..1000 values"
+    check_sweep sweep_value_refused 'b1=-1..0:2' 2 "b1: value -1 out of range: expected >= 0 (joint 1 viscous damping [N m s/rad]) (--sweep b1 = -1)"
+    check_sweep sweep_unit_in_value 'tau_max=1N..2:2' 1 "expected a number A in tau_max=A..B:N, got '1N'"
 else
     echo "skip torque_bound_unmeetable (cli-only: needs the optimiser)"
 fi
