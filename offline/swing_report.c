@@ -26,6 +26,23 @@ int swing_report_traj(const swing_task *task, const swing_opt_result *res, int n
             swing_spline_eval(res->n_ctrl, res->P[j], res->tf_s, p->t_s, &p->q_rad[j],
                               &p->qd_rad_s[j], &p->qdd_rad_s2[j]);
         swing_model_inverse(&task->model, p->q_rad, p->qd_rad_s, p->qdd_rad_s2, p->tau_Nm);
+        {
+            /* dtau/dt = dtau/dq qd + dtau/dqd qdd + M jerk, jerk = (-p_s + 3p_s+1 - 3p_s+2 +
+             * p_s+3) / h^3 on segment s (eq. 1.20 differentiated three times) */
+            double Jq[2][2], Jv[2][2], Ja[2][2], jk[2], u, h = res->tf_s / (res->n_ctrl - 3);
+            int s, i;
+            swing_spline_locate(res->n_ctrl, res->tf_s, p->t_s, &s, &u);
+            for (j = 0; j < 2; j++) {
+                const double *P = res->P[j];
+                jk[j] = (-P[s] + 3.0 * P[s + 1] - 3.0 * P[s + 2] + P[s + 3]) / (h * h * h);
+            }
+            swing_model_inverse_jac(&task->model, p->q_rad, p->qd_rad_s, p->qdd_rad_s2, 0, Jq,
+                                    Jv, Ja);
+            for (i = 0; i < 2; i++)
+                p->taud_Nm_s[i] = Jq[i][0] * p->qd_rad_s[0] + Jq[i][1] * p->qd_rad_s[1]
+                                  + Jv[i][0] * p->qdd_rad_s2[0] + Jv[i][1] * p->qdd_rad_s2[1]
+                                  + Ja[i][0] * jk[0] + Ja[i][1] * jk[1];
+        }
     }
     return SWING_STATUS_OK;
 }

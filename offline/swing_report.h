@@ -20,6 +20,8 @@ typedef struct swing_report_traj_pt {
     double t_s;
     double q_rad[2], qd_rad_s[2], qdd_rad_s2[2];  /* joint 1, joint 2 */
     double tau_Nm[2];
+    double taud_Nm_s[2];         /* torque rate dtau/dt (the segment's jerk; right limit at a knot,
+                                    left at t_f) */
 } swing_report_traj_pt;
 
 /* One control tick of the closed-loop simulation: runtime controller (double build) + RK4 plant

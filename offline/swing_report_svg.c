@@ -39,7 +39,7 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
     st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
-    swing_svg_begin(a.f, W, TOP + 3 * PH + 2 * GAP + 55);
+    swing_svg_begin(a.f, W, TOP + 4 * PH + 3 * GAP + 55);
     snprintf(title, sizeof(title), "Task %s: optimised trajectory, t_f = %.4g s",
              task->name, pts[n - 1].t_s);
     fig_title(a.f, W, title);
@@ -110,6 +110,32 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
         swing_svg_line(a.f, &p, t, TRAJ_STRIDE, &pts[0].tau_Nm[j], TRAJ_STRIDE, n, j ? C_J2 : C_J1,
                        2.0, 0);
     swing_svg_legend(a.f, PX + PW - 6, TOP + 2 * (PH + GAP) + 6, leg, nleg);
+
+    /* torque rates (issue 13): jumps at the knots, the spline's jerk is piecewise constant */
+    lo = 1e300;
+    hi = -1e300;
+    swing_svg_range_of(&lo, &hi, &pts[0].taud_Nm_s[0], TRAJ_STRIDE, n);
+    swing_svg_range_of(&lo, &hi, &pts[0].taud_Nm_s[1], TRAJ_STRIDE, n);
+    nleg = 2;
+    if (task->taud_max_Nm_s[0] > 0) {
+        for (j = 0; j < 2; j++) {
+            swing_svg_range_add(&lo, &hi, task->taud_max_Nm_s[j]);
+            swing_svg_range_add(&lo, &hi, -task->taud_max_Nm_s[j]);
+        }
+        nleg = 3;
+    }
+    swing_svg_panel_begin(a.f, &p, 4, PX, TOP + 3 * (PH + GAP), PW, PH, 0, pts[n - 1].t_s, 1, lo,
+                          hi, 0, "time t [s]", "torque rate [N m/s]",
+                          "Torque rates d\xcf\x84/dt (jumps at the knots: piecewise-constant jerk)");
+    if (task->taud_max_Nm_s[0] > 0)
+        for (j = 0; j < 2; j++) {
+            swing_svg_hline(a.f, &p, task->taud_max_Nm_s[j], C_LIM, DASH_LIM);
+            swing_svg_hline(a.f, &p, -task->taud_max_Nm_s[j], C_LIM, DASH_LIM);
+        }
+    for (j = 0; j < 2; j++)
+        swing_svg_line(a.f, &p, t, TRAJ_STRIDE, &pts[0].taud_Nm_s[j], TRAJ_STRIDE, n,
+                       j ? C_J2 : C_J1, 2.0, 0);
+    swing_svg_legend(a.f, PX + PW - 6, TOP + 3 * (PH + GAP) + 6, leg, nleg);
     swing_svg_end(a.f);
     return swing_afile_commit(&a, 0, msg, msg_cap);
 }
