@@ -57,7 +57,8 @@ static int cmp_double(const void *a, const void *b)
 }
 
 typedef struct run_out {
-    int ok;          /* converged, feasible */
+    int ok;          /* some start converged: x, J hold the best free-t_f point */
+    int delivered;   /* the final (snapped, verified) solve converged */
     int status;
     double J, time_s, x[SWING_PROBLEM_MAX_NX];
     int nx, starts;
@@ -80,8 +81,17 @@ static int run_default(const swing_task *t, int starts, int threads, int snap, r
         return -1;
     }
     free(work);
+    if (getenv("BENCH_RANDOM_VERBOSE"))
+        fprintf(stderr, "  status %s, %d of %d converged, J_free %.9g, refound %d, random starts "
+                "%d, kicks %d, regularised %d, refine rounds %d, %.3f s\n",
+                swing_sqp_status_str(r.status), r.stats.n_converged, r.stats.starts, r.J_free,
+                r.stats.refound, r.stats.random_starts, r.stats.n_kicks, r.stats.n_regularised,
+                r.refine_rounds, r.time_s);
     ro->status = r.status;
-    ro->ok = r.status == SWING_SQP_CONVERGED && r.stats.n_converged > 0;
+    /* x_free is the best converged start (offer() re-checks its feasibility); the delivered
+     * result (status) must have converged too, or the user was told "infeasible" */
+    ro->ok = r.stats.n_converged > 0;
+    ro->delivered = r.status == SWING_SQP_CONVERGED;
     ro->J = r.J_free;
     ro->time_s = r.time_s;
     ro->nx = r.nx_free;
@@ -131,7 +141,7 @@ static void ipopt_polish(unsigned long seed, rc_cell *c, const double *x0)
 static swing_problem pb_pk;
 
 static int make_ref(const char *path, unsigned long seed, int ncells, int deep, int threads,
-                    int argc, char **argv)
+                    int from, int to, int argc, char **argv)
 {
     static rc_set set;
     int i, a;
@@ -141,12 +151,13 @@ static int make_ref(const char *path, unsigned long seed, int ncells, int deep, 
     len += (size_t)snprintf(set.command, sizeof(set.command), "./build/bench/bench_random");
     for (a = 1; a < argc && len < sizeof(set.command); a++)
         len += (size_t)snprintf(set.command + len, sizeof(set.command) - len, " %s", argv[a]);
-    for (i = 0; i < set.ncells; i++) {
+    for (i = from; i < set.ncells && i < to; i++) {
         rc_cell *c = &set.c[i];
         swing_task t;
         run_out ro;
         double tpk[2], hpk[2];
         int j;
+        snprintf(c->how, sizeof(c->how), "no-feasible"); /* computed; replaced when found */
         if (c->lim == RC_TAU) {
             const rc_cell *u = &set.c[i - 1];
             if (!u->have_ref) {
@@ -196,6 +207,7 @@ static int make_ref(const char *path, unsigned long seed, int ncells, int deep, 
             c->frac = f1;
         }
         rc_task(seed, c, &t);
+        memset(&ro, 0, sizeof(ro));
         if (run_default(&t, deep * t.starts, threads, 0, &ro) == 0 && ro.ok)
             offer(seed, c, ro.x, ro.nx, "deep-builtin");
 #ifdef SWING_HAVE_IPOPT
@@ -213,11 +225,44 @@ static int make_ref(const char *path, unsigned long seed, int ncells, int deep, 
     return 0;
 }
 
+/* Merge reference files of the same seed and cell count (e.g. made for disjoint --range
+ * parts): per cell the computed entry with the lowest feasible J. */
+static int merge_refs(const char *outp, int nin, char **in)
+{
+    static rc_set acc, one;
+    int f, i;
+    for (f = 0; f < nin; f++) {
+        int rc = rc_read(f ? &one : &acc, in[f]);
+        if (rc != 0) {
+            fprintf(stderr, "bench_random: %s:%d: cannot read\n", in[f], rc < 0 ? 0 : rc);
+            return 2;
+        }
+        if (!f)
+            continue;
+        if (one.seed != acc.seed || one.ncells != acc.ncells) {
+            fprintf(stderr, "bench_random: %s: seed or cell count differs\n", in[f]);
+            return 2;
+        }
+        for (i = 0; i < acc.ncells; i++) {
+            rc_cell *a = &acc.c[i];
+            const rc_cell *b = &one.c[i];
+            const int a_done = strcmp(a->how, "-") != 0, b_done = strcmp(b->how, "-") != 0;
+            if ((b_done && !a_done) || (b->have_ref && (!a->have_ref || b->J_ref < a->J_ref)))
+                *a = *b;
+        }
+        snprintf(acc.command + strlen(acc.command), sizeof(acc.command) - strlen(acc.command),
+                 " + %s", one.command);
+    }
+    return rc_write(&acc, outp) == 0 ? 0 : 3;
+}
+
 static int usage(void)
 {
     printf("usage: bench_random [--ref FILE] [--update] [-o MD] [--starts N] [--threads T]\n"
            "                    [--only I,J,...]\n"
-           "       bench_random --make-ref FILE [--seed S] [--cells N] [--deep K] [--threads T]\n");
+           "       bench_random --make-ref FILE [--seed S] [--cells N] [--deep K] [--threads T]\n"
+           "                    [--range A-B]   (cells A..B-1 only, A a multiple of 3)\n"
+           "       bench_random --merge OUT IN1 IN2 ...\n");
     return 1;
 }
 
@@ -229,6 +274,7 @@ int main(int argc, char **argv)
     const char *ref = "bench/random_ref.txt", *mkref = 0, *mdpath = 0;
     unsigned long seed = 1;
     int ncells = 60, deep = 16, threads = 2, starts = 0, update = 0, i, rc, any_only = 0;
+    int from = 0, to = RC_MAX_CELLS;
     int n_run = 0, n_t = 0, n_l = 0, n_false_inf = 0, n_improved = 0, n_noref = 0, n_both_inf = 0;
     double times[RC_MAX_CELLS], ratio[RC_MAX_CELLS], t_begin = now_s();
     int order[RC_MAX_CELLS];
@@ -250,6 +296,11 @@ int main(int argc, char **argv)
             threads = atoi(argv[++i]);
         else if (!strcmp(a, "--starts") && v)
             starts = atoi(argv[++i]);
+        else if (!strcmp(a, "--range") && v) {
+            if (sscanf(argv[++i], "%d-%d", &from, &to) != 2 || from < 0 || from % 3 || to <= from)
+                return usage();
+        } else if (!strcmp(a, "--merge") && v)
+            return merge_refs(v, argc - i - 2, argv + i + 2);
         else if (!strcmp(a, "--update"))
             update = 1;
         else if (!strcmp(a, "--only") && v) {
@@ -270,7 +321,7 @@ int main(int argc, char **argv)
     if (ncells < 3 || ncells > RC_MAX_CELLS || deep < 1 || threads < 1)
         return usage();
     if (mkref)
-        return make_ref(mkref, seed, ncells, deep, threads, argc, argv);
+        return make_ref(mkref, seed, ncells, deep, threads, from, to, argc, argv);
 
     rc = rc_read(&set, ref);
     if (rc != 0) {
@@ -296,6 +347,7 @@ int main(int argc, char **argv)
         ro[i].nx = ro[i].ok ? ro[i].nx : 0;
         if (ro[i].ok && offer(set.seed, c, ro[i].x, ro[i].nx, "default"))
             n_improved++;
+        ro[i].ok = ro[i].ok && ro[i].delivered;
     }
 
     out("## Randomised task bench (`make bench-random`)\n\n");

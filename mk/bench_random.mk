@@ -21,3 +21,16 @@ bench-random-ref: $(BENCH_RND)
 	./$(BENCH_RND) --make-ref bench/random_ref.txt --seed 1 --cells 60 --deep 16
 
 BENCH_EXTRA += bench-random
+
+# "make bench-sweep": J(n) for the shoulder task at n_ctrl 6..32 next to a fine reference
+# (the n = 32 optimum refined exactly to 61 points and re-optimised by both backends).
+.PHONY: bench-sweep
+BENCH_SWP := $(B)/bench/bench_sweep
+$(BENCH_SWP): bench/bench_sweep.c $(LIBOFF) $(LIBSWING)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALLCFLAGS) $(IPOPT_DEF) -o $@ $< $(LIBOFF) $(LIBSWING) $(IPOPT_LIBS) $(LDLIBS) -lpthread
+
+bench-sweep: $(BENCH_SWP)
+	./$(BENCH_SWP) -o $(B)/bench_sweep.md
+
+BENCH_EXTRA += bench-sweep

@@ -15,6 +15,16 @@
 
 #define MAX_THREADS 16
 #define MAX_STARTS 100000
+#define NTOPO 8      /* topology starts: a joint swung once around (2 pi), each way (below) */
+#define HOMO_TOP 4   /* limited problems: the best distinct minima of the relaxed problem ... */
+#define HOMO_STEPS 4 /* ... each walked to the real bounds in this many tightening steps */
+#define RESCUE 4     /* near-feasible unconverged ends re-solved from where they stopped */
+#define RESCUE_VIOL 1e-3
+#define NEXTRA (NTOPO + HOMO_TOP + RESCUE)
+#define ADAPT_MIN 48   /* adaptive stop: at least this many random starts ... */
+#define ADAPT_BATCH 16 /* ... then batches of this many ... */
+#define ADAPT_K 6      /* ... until the best has been found this many times (or the cap) */
+#define ADAPT_REL 1e-7 /* "the same minimum": f within this, relative */
 
 int swing_opt_have_ipopt(void)
 {
@@ -174,6 +184,39 @@ void swing_opt_start_point(const swing_problem *pb, const swing_task *task, unsi
     swing_problem_pack(pb, P, tf, x);
 }
 
+/* Topology start number k (0..NTOPO-1): the cubic fit at a log-uniform t_f in [tf_guess,
+ * 3 tf_guess] plus one half-sine of amplitude 2 pi on joint 1, joint 2 or both (same or opposite
+ * ways), each way round: the joint swings once around instead of back and forth. The random
+ * starts stay within +-3 rad of the cubic, so they rarely reach such minima. */
+static void topo_start(const swing_problem *pb, const swing_task *task, unsigned long seed, int k,
+                       double *x)
+{
+    static const double amp[NTOPO][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+                                         {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+    double P[2][SWING_SPLINE_MAX_CTRL], tf = task->tf_guess_s;
+    uint64_t s = (uint64_t)seed * 0x94D049BB133111EBull + 0x70707070ull + (uint64_t)(unsigned)k;
+    int j, f;
+    if (!pb->tf_free)
+        tf = pb->tf_fixed_s;
+    else {
+        double lo = task->tf_guess_s, hi = task->tf_guess_s * 3.0;
+        if (lo < task->tf_min_s)
+            lo = task->tf_min_s;
+        if (hi > task->tf_max_s)
+            hi = task->tf_max_s;
+        if (lo > hi)
+            lo = hi;
+        tf = exp(log(lo) + (log(hi) - log(lo)) * uniform01(&s));
+    }
+    for (j = 0; j < 2; j++) {
+        swing_spline_fit_cubic(pb->n_ctrl, tf, pb->bc[j], P[j]);
+        for (f = 0; f < pb->n_ctrl; f++)
+            P[j][f] += amp[k % NTOPO][j] * 2.0 * 3.14159265358979323846
+                       * sin(3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
+    }
+    swing_problem_pack(pb, P, tf, x);
+}
+
 /* ---- workspace ------------------------------------------------------------------------------ */
 
 typedef struct start_rec {
@@ -181,7 +224,8 @@ typedef struct start_rec {
     swing_sqp_result r;
     double t_s;
     int seeded;               /* 0: soft phase first (hard bounds); 1: a seed or kick, solved
-                                 directly; 2: the torque-regularised round, pre-phase on m->pre */
+                                 directly; 2: the torque-regularised round, pre-phase on m->pre;
+                                 3: a relaxed minimum walked to the bounds (homotopy) */
 } start_rec;
 
 typedef struct opt_mem {
@@ -222,7 +266,7 @@ static size_t sqp_bytes_max(const swing_task *task)
 size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts)
 {
     const size_t pbb = (sizeof(swing_problem) + 63) / 64 * 64;
-    const size_t recb = (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS) + 63) / 64 * 64;
+    const size_t recb = (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS + NEXTRA) + 63) / 64 * 64;
     return 2 * pbb + recb + (size_t)nthreads(opts) * (pbb + sqp_bytes_max(task));
 }
 
@@ -235,7 +279,7 @@ static void carve(const swing_task *task, const swing_opt_opts *opts, void *work
     m->pre = (swing_problem *)p;
     p += (sizeof(swing_problem) + 63) / 64 * 64;
     m->rec = (start_rec *)p;
-    p += (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS) + 63) / 64 * 64;
+    p += (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS + NEXTRA) + 63) / 64 * 64;
     m->sqpw_bytes = sqp_bytes_max(task);
     for (t = 0; t < nthreads(opts); t++) {
         m->sqpw[t] = p;
@@ -262,7 +306,7 @@ typedef struct ms_job {
     const swing_task *task;
     const swing_opt_opts *opts;
     opt_mem *mem;
-    int nrec, tid, nthr;
+    int lo, nrec, tid, nthr;    /* this call runs records [lo, nrec) */
     pthread_mutex_t *lock;
     int *done;
 } ms_job;
@@ -298,11 +342,46 @@ static int past_deadline(const swing_opt_opts *o)
     return o->deadline_s > 0.0 && now_s() >= o->deadline_s;
 }
 
+/* Seeding across limit sets, a homotopy on the bounds: x is a minimum of the problem without
+ * limits; its torque and hull-speed peaks P are the starting bounds, moved to the real bounds B
+ * in HOMO_STEPS hard solves (bound P + (B - P) s, s = 1/HOMO_STEPS .. 1), each from the last.
+ * The final solve is the real problem. A bound the relaxed minimum already meets stays as is. */
+static void homotopy(const swing_problem *pb, swing_problem *tmp, double *x,
+                     const swing_opt_opts *o, swing_sqp_result *r, void *w)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf, h, tpk[2], vpk[2];
+    swing_verify v;
+    int j, i, st, it = 0;
+    swing_problem_verify(pb, x, 0, SWING_OPT_VERIFY_PER_SEG, &v);
+    tf = swing_problem_expand(pb, x, P);
+    h = tf / pb->nseg;
+    for (j = 0; j < 2; j++) {
+        tpk[j] = v.tau_peak_Nm[j];
+        vpk[j] = 0.0;
+        for (i = 0; i + 1 < pb->n_ctrl; i++)
+            if (fabs(P[j][i + 1] - P[j][i]) / h > vpk[j])
+                vpk[j] = fabs(P[j][i + 1] - P[j][i]) / h;
+    }
+    for (st = 1; st <= HOMO_STEPS; st++) {
+        const double sfr = (double)st / HOMO_STEPS;
+        *tmp = *pb;
+        for (j = 0; j < 2 && st < HOMO_STEPS; j++) {
+            if (pb->tau_mode == SWING_TAU_HARD && tpk[j] > pb->tau_max_Nm[j])
+                tmp->tau_max_Nm[j] = tpk[j] + (pb->tau_max_Nm[j] - tpk[j]) * sfr;
+            if (pb->vel_mode == SWING_VEL_HULL && vpk[j] > pb->qd_max_rad_s[j])
+                tmp->qd_max_rad_s[j] = vpk[j] + (pb->qd_max_rad_s[j] - vpk[j]) * sfr;
+        }
+        run_solver(st < HOMO_STEPS ? tmp : pb, x, o, r, w);
+        it += r->iters;
+    }
+    r->iters = it;
+}
+
 static void *ms_worker(void *arg)
 {
     ms_job *jb = (ms_job *)arg;
     int k;
-    for (k = jb->tid; k < jb->nrec; k += jb->nthr) {
+    for (k = jb->lo + jb->tid; k < jb->nrec; k += jb->nthr) {
         start_rec *rc = &jb->mem->rec[k];
         double t0 = now_s();
         if (k > 0 && past_deadline(jb->opts)) {
@@ -315,6 +394,9 @@ static void *ms_worker(void *arg)
         }
         if (rc->seeded == 1)
             run_solver(jb->pb, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
+        else if (rc->seeded == 3)
+            homotopy(jb->pb, jb->mem->soft[jb->tid], rc->x, jb->opts, &rc->r,
+                     jb->mem->sqpw[jb->tid]);
         else if (rc->seeded == 2) {
             int it0;
             run_solver(jb->mem->pre, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
@@ -346,22 +428,25 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Runs records [0, nrec) (x already holds the start), returns the index of the best. */
-static int multistart(const swing_problem *pb, const swing_task *task, const swing_opt_opts *o,
-                      opt_mem *m, int nrec, swing_opt_stats *st)
+/* Runs records [lo, nrec) (x already holds the start; [0, lo) were run before), returns the
+ * index of the best of [0, nrec), stats over [0, nrec). */
+static int multistart_range(const swing_problem *pb, const swing_task *task,
+                            const swing_opt_opts *o, opt_mem *m, int lo, int nrec,
+                            swing_opt_stats *st)
 {
     pthread_t th[MAX_THREADS];
     ms_job jobs[MAX_THREADS];
     pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
     double Js[MAX_STARTS > 4096 ? 4096 : MAX_STARTS], ts[4096];
     int T = nthreads(o), t, k, best = -1, done = 0, nJ = 0, nt = 0, cut = 0;
-    if (T > nrec)
-        T = nrec;
+    if (T > nrec - lo)
+        T = nrec - lo > 0 ? nrec - lo : 1;
     for (t = 0; t < T; t++) {
         jobs[t].pb = pb;
         jobs[t].task = task;
         jobs[t].opts = o;
         jobs[t].mem = m;
+        jobs[t].lo = lo;
         jobs[t].nrec = nrec;
         jobs[t].tid = t;
         jobs[t].nthr = T;
@@ -425,6 +510,12 @@ static int multistart(const swing_problem *pb, const swing_task *task, const swi
         st->t_start_median_s = ts[nt / 2];
     }
     return best;
+}
+
+static int multistart(const swing_problem *pb, const swing_task *task, const swing_opt_opts *o,
+                      opt_mem *m, int nrec, swing_opt_stats *st)
+{
+    return multistart_range(pb, task, o, m, 0, nrec, st);
 }
 
 /* ---- verification and refinement ------------------------------------------------------------ */
@@ -522,6 +613,39 @@ static void kick_point(const swing_problem *pb, const swing_task *task, const do
     swing_problem_pack(pb, P, tf, x);
 }
 
+/* The best distinct (by f, 1e-6 relative) converged minima among records [0, nrec), at most K,
+ * best first, into top[] / topf[]; returns how many. */
+static int top_distinct(const opt_mem *m, int nrec, int K, double top[][SWING_PROBLEM_MAX_NX],
+                        double *topf)
+{
+    int nt = 0, i, k;
+    for (i = 0; i < K; i++)
+        topf[i] = HUGE_VAL;
+    for (k = 0; k < nrec; k++) {
+        const start_rec *r = &m->rec[k];
+        int pos, dup = 0;
+        if (!rec_ok(r))
+            continue;
+        for (i = 0; i < nt; i++)
+            if (fabs(r->r.f - topf[i]) <= 1e-6 * (1.0 + topf[i]))
+                dup = 1;
+        if (dup)
+            continue;
+        for (pos = nt < K ? nt : K; pos > 0 && r->r.f < topf[pos - 1]; pos--)
+            if (pos < K) {
+                topf[pos] = topf[pos - 1];
+                memcpy(top[pos], top[pos - 1], sizeof(top[0]));
+            }
+        if (pos < K) {
+            topf[pos] = r->r.f;
+            memcpy(top[pos], r->x, sizeof(top[0]));
+            if (nt < K)
+                nt++;
+        }
+    }
+    return nt;
+}
+
 #define REG_MIN_STARTS 8 /* the torque-regularised round needs starts >= 2 x this */
 #define KICK_TOP 4   /* basin hopping: the best distinct minima of the multi-start ... */
 #define KICK_EACH 8  /* ... each kicked this many times and re-solved */
@@ -537,13 +661,16 @@ static void refine_limits(swing_problem *pb, double *x, const swing_task *task,
     res->refine_rounds = 0;
     if (pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_POINTWISE || pb->taud_on)
         for (round = 0; round < 8; round++) {
-            int tau_bad, vel_bad, taud_bad, added;
+            int tau_bad, vel_bad, taud_bad, added, np0;
+            double xs[SWING_PROBLEM_MAX_NX];
             swing_problem_verify(pb, x, task->tick_hz, SWING_OPT_VERIFY_PER_SEG, &res->verify);
             tau_bad = pb->tau_mode == SWING_TAU_HARD && res->verify.tau_margin_Nm < 0.0;
             vel_bad = pb->vel_mode == SWING_VEL_POINTWISE && res->verify.qd_margin_rad_s < 0.0;
             taud_bad = pb->taud_on && res->verify.taud_margin_Nm_s < 0.0;
             if ((!tau_bad && !vel_bad && !taud_bad) || res->status != SWING_SQP_CONVERGED)
                 break;
+            np0 = pb->npts;
+            memcpy(xs, x, sizeof(xs));
             added = round < 4 ? refine_grid(pb, x, task->tick_hz) : 0;
             if (added == 0 && tau_bad) {
                 /* the grid alone did not do it: tighten the bound by what is still missing */
@@ -553,6 +680,18 @@ static void refine_limits(swing_problem *pb, double *x, const swing_task *task,
                                                                      SWING_OPT_VERIFY_PER_SEG) == 0))
                 pb->taud_shrink_Nm_s += 1.5 * -res->verify.taud_margin_Nm_s;
             run_solver(pb, x, o, &last, m->sqpw[0]);
+            if (last.status != SWING_SQP_CONVERGED && last.viol <= RESCUE_VIOL)
+                run_solver(pb, x, o, &last, m->sqpw[0]); /* once more from where it stopped */
+            if (last.status != SWING_SQP_CONVERGED && tau_bad && added > 0) {
+                /* the grown grid made the solve fail: back to the last point and torque grid,
+                 * tighten the bound by the violation instead */
+                memcpy(x, xs, sizeof(xs));
+                pb->npts = np0;
+                pb->tau_shrink_Nm += 1.5 * -res->verify.tau_margin_Nm;
+                run_solver(pb, x, o, &last, m->sqpw[0]);
+                if (last.status != SWING_SQP_CONVERGED && last.viol <= RESCUE_VIOL)
+                    run_solver(pb, x, o, &last, m->sqpw[0]);
+            }
             res->status = last.status;
             res->refine_rounds++;
         }
@@ -564,19 +703,98 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
                    double seeds[][SWING_PROBLEM_MAX_NX], int ns, swing_opt_result *res)
 {
     swing_problem *pb = m->pb;
-    const int nrec = o->starts + ns;
-    int k, best;
-    double x[SWING_PROBLEM_MAX_NX];
+    int nrec = o->starts + ns;
+    int k, best, nh = 0;
+    double x[SWING_PROBLEM_MAX_NX], hx[HOMO_TOP][SWING_PROBLEM_MAX_NX], hf[HOMO_TOP];
     swing_sqp_result last;
-    for (k = 0; k < o->starts; k++) {
-        swing_opt_start_point(pb, task, o->seed, k, m->rec[k].x);
-        m->rec[k].seeded = 0;
+    const int limited = pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_HULL;
+    if (limited && o->starts >= 16 && !past_deadline(o)) {
+        /* the relaxed problem (no torque or speed bound) from a quarter of the starts: its best
+         * minima, walked to the bounds, join the round below (seeding across limit sets) */
+        swing_opt_stats st0;
+        const int nrel = o->starts / 4;
+        *m->pre = *pb;
+        m->pre->tau_mode = SWING_TAU_NONE;
+        m->pre->vel_mode = SWING_VEL_NONE;
+        for (k = 0; k < nrel; k++) {
+            swing_opt_start_point(m->pre, task, o->seed, k, m->rec[k].x);
+            m->rec[k].seeded = 0;
+        }
+        multistart(m->pre, task, o, m, nrel, &st0);
+        nh = top_distinct(m, nrel, HOMO_TOP, hx, hf);
     }
+    /* the round: seeds (continuation), topology starts and homotopy walks first, then the
+     * random starts in batches until the best has been re-found ADAPT_K times (at least
+     * ADAPT_MIN of the starts, at most all opts->starts: the cap) */
+    nrec = 0;
     for (k = 0; k < ns; k++) {
-        memcpy(m->rec[o->starts + k].x, seeds[k], sizeof(double) * (size_t)pb->nx);
-        m->rec[o->starts + k].seeded = 1;
+        memcpy(m->rec[nrec].x, seeds[k], sizeof(double) * (size_t)pb->nx);
+        m->rec[nrec++].seeded = 1;
     }
-    best = multistart(pb, task, o, m, nrec, &res->stats);
+    if (o->starts >= 16)
+        for (k = 0; k < NTOPO; k++) {
+            topo_start(pb, task, o->seed, k, m->rec[nrec].x);
+            m->rec[nrec++].seeded = 0;
+        }
+    for (k = 0; k < nh; k++) {
+        memcpy(m->rec[nrec].x, hx[k], sizeof(double) * (size_t)pb->nx);
+        m->rec[nrec++].seeded = 3;
+    }
+    {
+        int lo = 0, kr = 0, batch = o->starts < ADAPT_MIN ? o->starts : ADAPT_MIN;
+        for (;;) {
+            int refound = 0;
+            for (k = 0; k < batch && kr < o->starts; k++, kr++) {
+                swing_opt_start_point(pb, task, o->seed, kr, m->rec[nrec].x);
+                m->rec[nrec++].seeded = 0;
+            }
+            best = multistart_range(pb, task, o, m, lo, nrec, &res->stats);
+            lo = nrec;
+            if (rec_ok(&m->rec[best]))
+                for (k = 0; k < nrec; k++)
+                    if (rec_ok(&m->rec[k])
+                        && m->rec[k].r.f <= m->rec[best].r.f + ADAPT_REL * (1.0 + fabs(m->rec[best].r.f)))
+                        refound++;
+            res->stats.refound = refound;
+            res->stats.random_starts = kr;
+            if (kr >= o->starts || refound >= ADAPT_K || past_deadline(o))
+                break;
+            batch = ADAPT_BATCH;
+        }
+    }
+    {
+        /* rescue: a start that stopped just short of the tolerances (violation a few 1e-8, or
+         * out of iterations) below the best converged f is re-solved from where it stopped;
+         * without this the round can end "infeasible" beside a feasible optimum */
+        int cand[RESCUE], nc = 0, i;
+        const double fb = rec_ok(&m->rec[best]) ? m->rec[best].r.f : HUGE_VAL;
+        for (k = 0; k < nrec; k++) {
+            const start_rec *r = &m->rec[k];
+            int pos;
+            if (rec_ok(r) || !(r->r.viol <= RESCUE_VIOL) || !isfinite(r->r.f) || !(r->r.f < fb))
+                continue;
+            for (pos = nc < RESCUE ? nc : RESCUE; pos > 0 && r->r.f < m->rec[cand[pos - 1]].r.f; pos--)
+                if (pos < RESCUE)
+                    cand[pos] = cand[pos - 1];
+            if (pos < RESCUE) {
+                cand[pos] = k;
+                if (nc < RESCUE)
+                    nc++;
+            }
+        }
+        if (nc > 0) {
+            const int lo = nrec;
+            for (i = 0; i < nc; i++) {
+                memcpy(m->rec[nrec].x, m->rec[cand[i]].x, sizeof(m->rec[0].x));
+                m->rec[nrec++].seeded = 1;
+            }
+            const int rs = res->stats.random_starts, rf = res->stats.refound;
+            best = multistart_range(pb, task, o, m, lo, nrec, &res->stats);
+            res->stats.random_starts = rs;
+            res->stats.refound = rf;
+            res->stats.n_rescued = nc;
+        }
+    }
     memcpy(x, m->rec[best].x, sizeof(x));
     last = m->rec[best].r;
     res->stats.J_before_kicks = res->stats.J_best;
@@ -585,31 +803,8 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
          * neighbouring better minima the random starts missed */
         double top[KICK_TOP][SWING_PROBLEM_MAX_NX], topf[KICK_TOP];
         swing_opt_stats st2;
-        int nt = 0, i, b2;
-        for (i = 0; i < KICK_TOP; i++)
-            topf[i] = HUGE_VAL;
-        for (k = 0; k < nrec; k++) {
-            const start_rec *r = &m->rec[k];
-            int pos, dup = 0;
-            if (!rec_ok(r))
-                continue;
-            for (i = 0; i < nt; i++)
-                if (fabs(r->r.f - topf[i]) <= 1e-6 * (1.0 + topf[i]))
-                    dup = 1;
-            if (dup)
-                continue;
-            for (pos = nt < KICK_TOP ? nt : KICK_TOP; pos > 0 && r->r.f < topf[pos - 1]; pos--)
-                if (pos < KICK_TOP) {
-                    topf[pos] = topf[pos - 1];
-                    memcpy(top[pos], top[pos - 1], sizeof(top[0]));
-                }
-            if (pos < KICK_TOP) {
-                topf[pos] = r->r.f;
-                memcpy(top[pos], r->x, sizeof(top[0]));
-                if (nt < KICK_TOP)
-                    nt++;
-            }
-        }
+        const int nt = top_distinct(m, nrec, KICK_TOP, top, topf);
+        int b2;
         for (k = 0; k < nt * KICK_EACH; k++) {
             kick_point(pb, task, top[k / KICK_EACH], o->seed, k, m->rec[k].x);
             m->rec[k].seeded = 1;
@@ -686,11 +881,32 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             N = floor(res->tf_free_s / per + 0.5);
         if (N < 1.0 || (pb->tf_free && N * per > task->tf_max_s) || N > 4294967295.0)
             return SWING_STATUS_EINVAL;
-        res->ticks_per_seg = (uint32_t)N;
-        swing_problem_expand(pb, x, P);
-        swing_problem_fix_tf(pb, N * per);
-        swing_problem_pack(pb, P, N * per, x);
-        run_solver(pb, x, o, &last, m->sqpw[0]);
+        {
+            /* the snapped solve from the free optimum; should it stop short (a hull bound can
+             * turn a hair infeasible at the rounded t_f), once more from where it stopped, then
+             * the neighbouring tick counts */
+            static const int dN[5] = {0, 1, -1, 2, -2};
+            double x0[SWING_PROBLEM_MAX_NX];
+            int a;
+            memcpy(x0, x, sizeof(x0));
+            swing_problem_expand(pb, x0, P);
+            for (a = 0; a < 5; a++) {
+                const double Na = N + dN[a];
+                if (!pb->tf_free && a > 0)
+                    break; /* tf = value: that t_f and no other */
+                if (Na < 1.0 || (pb->tf_free && (Na * per > task->tf_max_s
+                                                 || Na * per < task->tf_min_s)))
+                    continue;
+                swing_problem_fix_tf(pb, Na * per);
+                swing_problem_pack(pb, P, Na * per, x);
+                run_solver(pb, x, o, &last, m->sqpw[0]);
+                if (last.status != SWING_SQP_CONVERGED && last.viol <= RESCUE_VIOL)
+                    run_solver(pb, x, o, &last, m->sqpw[0]);
+                res->ticks_per_seg = (uint32_t)Na;
+                if (last.status == SWING_SQP_CONVERGED)
+                    break;
+            }
+        }
         res->status = last.status;
     }
     /* gridded limits: verify at every tick and densely; refine the grid where violated */

@@ -49,6 +49,10 @@ typedef struct swing_opt_stats {
     int n_regularised;           /* starts of the torque-regularised round */
     double J_before_kicks;       /* J_best of the random starts alone */
     int n_cut;                   /* starts of the random round skipped at opts.deadline_s */
+    int random_starts;           /* random starts run (adaptive: stops once the best minimum
+                                    was found ADAPT_K times, at most opts.starts) */
+    int n_rescued;               /* near-feasible unconverged ends re-solved (rescue) */
+    int refound;                 /* how many starts of the round ended in the best minimum */
 } swing_opt_stats;
 
 typedef struct swing_opt_result {
