@@ -50,6 +50,13 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static double cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static int cmp_double(const void *a, const void *b)
 {
     const double x = *(const double *)a, y = *(const double *)b;
@@ -60,7 +67,7 @@ typedef struct run_out {
     int ok;          /* some start converged: x, J hold the best free-t_f point */
     int delivered;   /* the final (snapped, verified) solve converged */
     int status;
-    double J, time_s, x[SWING_PROBLEM_MAX_NX];
+    double J, time_s, cpu_s, x[SWING_PROBLEM_MAX_NX];
     int nx, starts;
 } run_out;
 
@@ -69,6 +76,7 @@ static int run_default(const swing_task *t, int starts, int threads, int snap, r
     swing_opt_opts o;
     static swing_opt_result r;
     void *work;
+    double c0 = cpu_s();
     swing_opt_defaults(t, &o);
     if (starts > 0)
         o.starts = starts;
@@ -81,6 +89,7 @@ static int run_default(const swing_task *t, int starts, int threads, int snap, r
         return -1;
     }
     free(work);
+    ro->cpu_s = cpu_s() - c0;
     if (getenv("BENCH_RANDOM_VERBOSE"))
         fprintf(stderr, "  status %s, %d of %d converged, J_free %.9g, refound %d, random starts "
                 "%d, kicks %d, regularised %d, refine rounds %d, %.3f s\n",
@@ -94,6 +103,7 @@ static int run_default(const swing_task *t, int starts, int threads, int snap, r
     ro->delivered = r.status == SWING_SQP_CONVERGED;
     ro->J = r.J_free;
     ro->time_s = r.time_s;
+    ro->cpu_s = cpu_s() - c0;
     ro->nx = r.nx_free;
     ro->starts = r.stats.starts + r.stats.n_kicks + r.stats.n_regularised;
     memcpy(ro->x, r.x_free, sizeof(ro->x));
@@ -276,7 +286,7 @@ int main(int argc, char **argv)
     int ncells = 60, deep = 16, threads = 2, starts = 0, update = 0, i, rc, any_only = 0;
     int from = 0, to = RC_MAX_CELLS;
     int n_run = 0, n_t = 0, n_l = 0, n_false_inf = 0, n_improved = 0, n_noref = 0, n_both_inf = 0;
-    double times[RC_MAX_CELLS], ratio[RC_MAX_CELLS], t_begin = now_s();
+    double times[RC_MAX_CELLS], cpus[RC_MAX_CELLS], ratio[RC_MAX_CELLS], t_begin = now_s();
     int order[RC_MAX_CELLS];
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : 0;
@@ -356,8 +366,8 @@ int main(int argc, char **argv)
         "effort on the 10-points-per-segment grid (the formulation of the reference), "
         "J_ref = the lowest feasible J known (deep reference or any run since).\n\n",
         set.ncells, set.seed, ref, set.command, starts > 0 ? "forced" : "task default", threads);
-    out("| cell | tau_max [N m] | qd_max [rad/s] | J_ref | J_default | ratio | time [s] | starts | ref by |\n");
-    out("|---|---|---|---|---|---|---|---|---|\n");
+    out("| cell | tau_max [N m] | qd_max [rad/s] | J_ref | J_default | ratio | time [s] | CPU [s] | starts | ref by |\n");
+    out("|---|---|---|---|---|---|---|---|---|---|\n");
     for (i = 0; i < set.ncells; i++) {
         const rc_cell *c = &set.c[i];
         char tb[48] = "-", qb[48] = "-", jr[32] = "none", jd[32], ra[32] = "-";
@@ -392,8 +402,9 @@ int main(int argc, char **argv)
             n_t++;
         if (ratio[i] <= Q_LOOSE)
             n_l++;
-        out("| %s | %s | %s | %s | %s | %s | %.3f | %d | %s |\n", c->name, tb, qb, jr, jd, ra,
-            ro[i].time_s, ro[i].starts, c->how);
+        out("| %s | %s | %s | %s | %s | %s | %.3f | %.3f | %d | %s |\n", c->name, tb, qb, jr, jd,
+            ra, ro[i].time_s, ro[i].cpu_s, ro[i].starts, c->how);
+        cpus[n_run] = ro[i].cpu_s;
         n_run++;
     }
     /* worst cells */
@@ -407,6 +418,7 @@ int main(int argc, char **argv)
             }
     }
     qsort(times, (size_t)n_run, sizeof(double), cmp_double);
+    qsort(cpus, (size_t)n_run, sizeof(double), cmp_double);
     out("\n### Distribution of J_default / J_ref\n\n");
     out("| figure | value | target |\n|---|---|---|\n");
     out("| cells | %d | >= 60 |\n", n_run);
@@ -416,6 +428,8 @@ int main(int argc, char **argv)
     out("| infeasible in both (no feasible point known) | %d | - |\n", n_both_inf);
     out("| solve time median / worst [s] | %.3f / %.3f | <= 1 / <= 3 |\n",
         times[n_run / 2], times[n_run - 1]);
+    out("| CPU time median / worst [s] (both threads; wall time on an idle 2-core machine ~ "
+        "half) | %.3f / %.3f | - |\n", cpus[n_run / 2], cpus[n_run - 1]);
     out("| reference improved by this run | %d | - |\n", n_improved);
     out("\nWorst cells: ");
     for (i = 0; i < n_run && i < 6; i++)
