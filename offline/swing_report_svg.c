@@ -25,6 +25,13 @@ static void fig_title(FILE *f, double w, const char *s)
 int swing_report_svg_traj(const char *path, const swing_task *task,
                           const swing_report_traj_pt *pts, int n, char *msg, size_t msg_cap)
 {
+    return swing_report_svg_traj_stop(path, task, pts, n, -1.0, msg, msg_cap);
+}
+
+int swing_report_svg_traj_stop(const char *path, const swing_task *task,
+                               const swing_report_traj_pt *pts, int n, double tf_s, char *msg,
+                               size_t msg_cap)
+{
     const double W = 760, PX = 80, PW = 640, PH = 170, GAP = 80, TOP = 62;
     const double *t = &pts[0].t_s;
     swing_svg_legend_item leg[3];
@@ -40,8 +47,12 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
     if (st)
         return st;
     swing_svg_begin(a.f, W, TOP + 4 * PH + 3 * GAP + 55);
-    snprintf(title, sizeof(title), "Task %s: optimised trajectory, t_f = %.4g s",
-             task->name, pts[n - 1].t_s);
+    if (tf_s > 0.0)
+        snprintf(title, sizeof(title), "Task %s: trajectory to t_f = %.4g s, planned stop to %.4g s",
+                 task->name, tf_s, pts[n - 1].t_s);
+    else
+        snprintf(title, sizeof(title), "Task %s: optimised trajectory, t_f = %.4g s",
+                 task->name, pts[n - 1].t_s);
     fig_title(a.f, W, title);
     leg[0] = (swing_svg_legend_item){C_J1, 0, 0, "joint 1"};
     leg[1] = (swing_svg_legend_item){C_J2, 0, 0, "joint 2"};
@@ -58,6 +69,8 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
     for (j = 0; j < 2; j++)
         swing_svg_line(a.f, &p, t, TRAJ_STRIDE, &pts[0].q_rad[j], TRAJ_STRIDE, n, j ? C_J2 : C_J1,
                        2.0, 0);
+    if (tf_s > 0.0)
+        swing_svg_vline(a.f, &p, tf_s, C_LIM, DASH_LIM, "t_f: release, stop");
     swing_svg_legend(a.f, PX + PW - 6, TOP + 6, leg, 2);
 
     /* velocities */
@@ -83,6 +96,8 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
     for (j = 0; j < 2; j++)
         swing_svg_line(a.f, &p, t, TRAJ_STRIDE, &pts[0].qd_rad_s[j], TRAJ_STRIDE, n,
                        j ? C_J2 : C_J1, 2.0, 0);
+    if (tf_s > 0.0)
+        swing_svg_vline(a.f, &p, tf_s, C_LIM, DASH_LIM, "t_f: release, stop");
     swing_svg_legend(a.f, PX + PW - 6, TOP + PH + GAP + 6, leg, nleg);
 
     /* torques */
@@ -109,6 +124,8 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
     for (j = 0; j < 2; j++)
         swing_svg_line(a.f, &p, t, TRAJ_STRIDE, &pts[0].tau_Nm[j], TRAJ_STRIDE, n, j ? C_J2 : C_J1,
                        2.0, 0);
+    if (tf_s > 0.0)
+        swing_svg_vline(a.f, &p, tf_s, C_LIM, DASH_LIM, "t_f: release, stop");
     swing_svg_legend(a.f, PX + PW - 6, TOP + 2 * (PH + GAP) + 6, leg, nleg);
 
     /* torque rates (issue 13): jumps at the knots, the spline's jerk is piecewise constant */
@@ -135,6 +152,8 @@ int swing_report_svg_traj(const char *path, const swing_task *task,
     for (j = 0; j < 2; j++)
         swing_svg_line(a.f, &p, t, TRAJ_STRIDE, &pts[0].taud_Nm_s[j], TRAJ_STRIDE, n,
                        j ? C_J2 : C_J1, 2.0, 0);
+    if (tf_s > 0.0)
+        swing_svg_vline(a.f, &p, tf_s, C_LIM, DASH_LIM, "t_f: release, stop");
     swing_svg_legend(a.f, PX + PW - 6, TOP + 3 * (PH + GAP) + 6, leg, nleg);
     swing_svg_end(a.f);
     return swing_afile_commit(&a, 0, msg, msg_cap);
@@ -208,6 +227,32 @@ static void frame_color(char *buf, size_t cap, int k, int n)
     snprintf(buf, cap, "#%02x%02x%02x", r, g, b);
 }
 
+#define FLIGHT_PTS 120
+
+/* The payload's free flight from the tip at point q (the release) down to the target's line:
+ * x(t) = x0 + vx t, y(t) = y0 + vy t - g t^2 / 2, sampled at k points. Returns k (0 if none). */
+static int flight_points(const swing_task *task, const swing_report_traj_pt *q, double *fx,
+                         double *fy, int k)
+{
+    const double l1 = task->model.l_m[0], l2 = task->model.l_m[1], g = task->model.g_m_s2;
+    const double a = q->q_rad[0], b = a + q->q_rad[1], wa = q->qd_rad_s[0];
+    const double wb = wa + q->qd_rad_s[1];
+    const double x0 = l1 * cos(a) + l2 * cos(b), y0 = l1 * sin(a) + l2 * sin(b);
+    const double vx = -l1 * sin(a) * wa - l2 * sin(b) * wb, vy = l1 * cos(a) * wa + l2 * cos(b) * wb;
+    const double D = vy * vy + 2.0 * g * (y0 - task->target_xy_m[1]);
+    double T;
+    int m;
+    if (!(g > 0.0) || k < 2)
+        return 0;
+    T = (vy + (D > 0.0 ? sqrt(D) : 0.0)) / g;
+    for (m = 0; m < k; m++) {
+        const double t = T * m / (k - 1);
+        fx[m] = x0 + vx * t;
+        fy[m] = y0 + vy * t - 0.5 * g * t * t;
+    }
+    return k;
+}
+
 int swing_report_svg_arm(const char *path, const swing_task *task,
                          const swing_report_traj_pt *pts, int n, char *msg, size_t msg_cap)
 {
@@ -216,6 +261,8 @@ int swing_report_svg_arm(const char *path, const swing_task *task,
     double l1 = task ? task->model.l_m[0] : 0, l2 = task ? task->model.l_m[1] : 0;
     double reach, side, cx, cy, plot;
     double ex[SWING_SVG_MAX_POLY], ey[SWING_SVG_MAX_POLY];
+    double fx[FLIGHT_PTS], fy[FLIGHT_PTS];
+    int fl_n = 0;
     char col[16], col1[16], title[160];
     swing_svg_legend_item leg[3];
     swing_svg_panel p;
@@ -238,6 +285,16 @@ int swing_report_svg_arm(const char *path, const swing_task *task,
             swing_svg_range_add(&xl, &xh, x1 + l2 * cos(t12));
             swing_svg_range_add(&yl, &yh, y1 + l2 * sin(t12));
         }
+        if (task->target_set) {
+            /* the flight from the release (last point) to the target's line */
+            fl_n = flight_points(task, &pts[n - 1], fx, fy, FLIGHT_PTS);
+            for (m = 0; m < fl_n; m++) {
+                swing_svg_range_add(&xl, &xh, fx[m]);
+                swing_svg_range_add(&yl, &yh, fy[m]);
+            }
+            swing_svg_range_add(&xl, &xh, task->target_xy_m[0]);
+            swing_svg_range_add(&yl, &yh, task->target_xy_m[1]);
+        }
         reach = l1 + l2;
         side = (xh - xl > yh - yl ? xh - xl : yh - yl) + 0.2 * reach;
         cx = 0.5 * (xl + xh);
@@ -259,6 +316,18 @@ int swing_report_svg_arm(const char *path, const swing_task *task,
         ey[m] = l1 * sin(t1) + l2 * sin(t12);
     }
     swing_svg_line(a.f, &p, ex, 1, ey, 1, ne, C_J2, 1.2, "4,3");
+    if (task->target_set && fl_n > 1) {
+        double gx[2], gy[2];
+        gx[0] = cx - side / 2;
+        gx[1] = cx + side / 2;
+        gy[0] = gy[1] = task->target_xy_m[1];
+        swing_svg_line(a.f, &p, gx, 1, gy, 1, 2, "#999", 1.0, 0);   /* the floor */
+        swing_svg_line(a.f, &p, fx, 1, fy, 1, fl_n, C_J1, 1.6, "2,3"); /* the flight */
+        swing_svg_marker(a.f, swing_svg_x(&p, task->target_xy_m[0]),
+                         swing_svg_y(&p, task->target_xy_m[1]), 2, "#c00");
+        swing_svg_text(a.f, swing_svg_x(&p, task->target_xy_m[0]),
+                       swing_svg_y(&p, task->target_xy_m[1]) + 16, "middle", 10, 0, 0, "target");
+    }
     for (m = 0; m < FRAMES; m++) {
         const swing_report_traj_pt *q = &pts[(size_t)m * (size_t)(n - 1) / (FRAMES - 1)];
         double t1 = q->q_rad[0], t12 = t1 + q->q_rad[1];

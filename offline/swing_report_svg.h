@@ -17,6 +17,11 @@
  * why; the file is left as it was), or EINVAL for bad arguments. */
 int swing_report_svg_traj(const char *path, const swing_task *task,
                           const swing_report_traj_pt *pts, int n, char *msg, size_t msg_cap);
+/* The same with the planned stop appended (pts past tf_s): a marker line at t_f (tf_s <= 0:
+ * none, as swing_report_svg_traj). */
+int swing_report_svg_traj_stop(const char *path, const swing_task *task,
+                               const swing_report_traj_pt *pts, int n, double tf_s, char *msg,
+                               size_t msg_cap);
 int swing_report_svg_baseline(const char *path, const swing_task *task,
                               const swing_opt_result *res, char *msg, size_t msg_cap);
 int swing_report_svg_arm(const char *path, const swing_task *task,

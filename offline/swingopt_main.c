@@ -598,19 +598,30 @@ static int write_reports(const cli *c, const swing_task *task, const swing_opt_o
     swing_report_traj_pt *traj = 0;
     swing_report_run run;
     char path[4200], msg[600];
-    int nt, rc = 0;
+    int nt, rc = 0, nst = 0;
 
     nt = (int)floor(res->tf_s * task->tick_hz + 0.5) + 1;
     if (nt < 2)
         nt = 2;
     if (nt > MAX_TRAJ_SAMPLES)
         nt = MAX_TRAJ_SAMPLES;
-    traj = malloc((size_t)nt * sizeof(*traj));
+    if (stop) {
+        nst = (int)floor(stop->tf_s * task->tick_hz + 0.5) + 1;
+        nst = nst < 2 ? 2 : (nst > MAX_TRAJ_SAMPLES ? MAX_TRAJ_SAMPLES : nst);
+    }
+    traj = malloc((size_t)(nt + nst) * sizeof(*traj));
     if (!traj) {
         fprintf(stderr, "swingopt: out of memory\n");
         return EXIT_INTERNAL;
     }
     (void)swing_report_traj(task, res, nt, traj);
+    if (stop && nt + nst <= MAX_TRAJ_SAMPLES + MAX_TRAJ_SAMPLES) {
+        /* the planned stop after t_f, for the trajectory figure and CSV */
+        int k;
+        (void)swing_report_traj(stop_task, stop, nst, traj + nt);
+        for (k = nt; k < nt + nst; k++)
+            traj[k].t_s += res->tf_s;
+    }
 
     msg[0] = '\0';
     if (c->json_path) {
@@ -635,8 +646,8 @@ static int write_reports(const cli *c, const swing_task *task, const swing_opt_o
     }
     if (c->csv_dir) {
         out_path(path, sizeof(path), c->csv_dir, task->name, "_traj.csv");
-        rc |= wrote(swing_report_write_traj_csv(path, traj, nt, msg, sizeof(msg)), path, msg,
-                    c->quiet);
+        rc |= wrote(swing_report_write_traj_csv(path, traj, nt + nst, msg, sizeof(msg)), path,
+                    msg, c->quiet);
         if (lr->have) {
             out_path(path, sizeof(path), c->csv_dir, task->name, "_sil.csv");
             rc |= wrote(swing_report_write_sil_csv(path, lr->pts, lr->n, msg, sizeof(msg)), path,
@@ -645,8 +656,8 @@ static int write_reports(const cli *c, const swing_task *task, const swing_opt_o
     }
     if (c->svg_dir) {
         out_path(path, sizeof(path), c->svg_dir, task->name, "_traj.svg");
-        rc |= wrote(swing_report_svg_traj(path, task, traj, nt, msg, sizeof(msg)), path, msg,
-                    c->quiet);
+        rc |= wrote(swing_report_svg_traj_stop(path, task, traj, nt + nst, stop ? res->tf_s : -1.0,
+                                               msg, sizeof(msg)), path, msg, c->quiet);
         out_path(path, sizeof(path), c->svg_dir, task->name, "_baseline.svg");
         rc |= wrote(swing_report_svg_baseline(path, task, res, msg, sizeof(msg)), path, msg,
                     c->quiet);
