@@ -48,8 +48,9 @@ int swing_report_svg_traj_stop(const char *path, const swing_task *task,
         return st;
     swing_svg_begin(a.f, W, TOP + 4 * PH + 3 * GAP + 55);
     if (tf_s > 0.0)
-        snprintf(title, sizeof(title), "Task %s: trajectory to t_f = %.4g s, planned stop to %.4g s",
-                 task->name, tf_s, pts[n - 1].t_s);
+        snprintf(title, sizeof(title),
+                 "Task %s: trajectory to t_f = %.4g s, planned stop to %.4g s", task->name, tf_s,
+                 pts[n - 1].t_s);
     else
         snprintf(title, sizeof(title), "Task %s: optimised trajectory, t_f = %.4g s",
                  task->name, pts[n - 1].t_s);
@@ -238,7 +239,8 @@ static int flight_points(const swing_task *task, const swing_report_traj_pt *q, 
     const double a = q->q_rad[0], b = a + q->q_rad[1], wa = q->qd_rad_s[0];
     const double wb = wa + q->qd_rad_s[1];
     const double x0 = l1 * cos(a) + l2 * cos(b), y0 = l1 * sin(a) + l2 * sin(b);
-    const double vx = -l1 * sin(a) * wa - l2 * sin(b) * wb, vy = l1 * cos(a) * wa + l2 * cos(b) * wb;
+    const double vx = -l1 * sin(a) * wa - l2 * sin(b) * wb;
+    const double vy = l1 * cos(a) * wa + l2 * cos(b) * wb;
     const double D = vy * vy + 2.0 * g * (y0 - task->target_xy_m[1]);
     double T;
     int m;
