@@ -112,7 +112,12 @@ double swing_sweep_value(const swing_sweep_spec *sp, int k)
         return sp->a;
     if (k == sp->n - 1)
         return sp->b;
-    return sp->a + (sp->b - sp->a) * k / (sp->n - 1);
+    {
+        /* 15 significant digits: 0.05, not 0.049999999999999996, goes into the task */
+        char buf[40];
+        snprintf(buf, sizeof(buf), "%.15g", sp->a + (sp->b - sp->a) * k / (sp->n - 1));
+        return strtod(buf, 0);
+    }
 }
 
 /* The key at the start of line s (length len), as the parser reads it. */
@@ -286,7 +291,7 @@ int swing_sweep_write_svg(const char *path, const char *task_name, const swing_s
     st = swing_afile_open(&a, path, msg, msg_cap);
     if (st)
         return st;
-    swing_svg_begin(a.f, W, TOP + 3 * PH + 2 * GAP + 60);
+    swing_svg_begin(a.f, W, TOP + 3 * PH + 2 * GAP + 100);
     snprintf(title, sizeof(title), "Task %s: J, t_f and peak torque against %s", task_name, kl);
     swing_svg_text(a.f, W / 2, 22, "middle", 15, 0, "bold", title);
     for (q = 0; q < 3; q++) {
@@ -311,7 +316,7 @@ int swing_sweep_write_svg(const char *path, const char *task_name, const swing_s
     }
     leg[0] = (swing_svg_legend_item){col[0], 0, 1, "converged, limits met"};
     leg[1] = (swing_svg_legend_item){"#c8102e", 0, 2, "not converged / limits not met"};
-    swing_svg_legend(a.f, PX + PW - 6, TOP + 6, leg, 2);
+    swing_svg_legend(a.f, PX + PW, TOP + 3 * PH + 2 * GAP + 52, leg, 2); /* below the panels */
     swing_svg_end(a.f);
     return swing_afile_commit(&a, 0, msg, msg_cap);
 }
