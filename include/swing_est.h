@@ -49,6 +49,7 @@ typedef struct swing_est_const {
     swing_real acc_k;         /* dt^2 / rad per count: rad/s^2 -> counts/tick^2 (q16: Q0.32) */
     swing_real bias_k;        /* 2^-bias_shift as an est_mulk factor */
     swing_real acc_max;       /* commanded accelerations are clipped to +-this [rad/s^2] */
+    swing_rmag acc_max_m;     /* its key */
     swing_rmag w_max_m;       /* key of the largest |velocity| [counts/tick]: meas_qd_max */
     swing_rmag d_max_m;       /* key of the largest |acceleration bias| [counts/tick^2] */
     swing_rmag r_max_m;       /* key of glitch_counts (the innovation bound) */
@@ -61,18 +62,22 @@ typedef struct swing_est_const {
     uint16_t bias_shift;      /* the bias state is kept times 2^this (3..12) */
 } swing_est_const;
 
+/* One joint's part of the state. */
+typedef struct swing_est_joint {
+    uint32_t last;            /* last tick's raw counter reading */
+    int32_t pos;              /* count position since start (unwrapped) */
+    swing_real q0;            /* the angle at count position 0 [rad] */
+    swing_real dq;            /* estimate - count position [counts] */
+    swing_real w;             /* velocity estimate [counts/tick] */
+    swing_real d;             /* acceleration-bias estimate [counts/tick^2] times 2^bias_shift */
+    uint16_t still_n;         /* ticks the count has not changed */
+    swing_rmag still_v;       /* key of the largest |w| since the count last changed */
+} swing_est_joint;
+
 typedef struct swing_est_state {
-    uint32_t magic;
-    uint32_t started;         /* 1 after swing_est_start */
-    uint32_t last[2];         /* last tick's raw counter reading */
-    int32_t pos[2];           /* count position since start (unwrapped) */
-    swing_real q0[2];         /* the angle at count position 0 [rad] */
-    swing_real dq[2];         /* estimate - count position [counts] */
-    swing_real w[2];          /* velocity estimate [counts/tick] */
-    swing_real d[2];          /* acceleration-bias estimate [counts/tick^2] times 2^bias_shift */
-    uint16_t still_n[2];      /* ticks the count has not changed */
-    swing_rmag still_v[2];    /* key of the largest |w| since the count last changed */
+    uint32_t magic;           /* initialised / started */
     uint32_t faults;          /* SWING_EST_FAULT_* (latched) */
+    swing_est_joint j[2];
 } swing_est_state;
 
 typedef struct swing_est {

@@ -5,7 +5,8 @@
 #include "swing_est.h"
 #include "swing_arith.h"
 
-#define SWING_EST_MAGIC 0x53574553u /* "SWES" */
+#define SWING_EST_MAGIC 0x53574553u /* "SWES": initialised */
+#define SWING_EST_RUN 0x53574552u   /* "SWER": initialised and started */
 #define SWING_EST_MIN_CPT 32u       /* counts per turn: rad per count < 0.25 (q16: Q0.32 < 2^30) */
 #define SWING_EST_MAX_CPT 1048576u  /* 2^20: rad per count keeps >= 15 bits in Q0.32 */
 #define SWING_EST_MAX_GLITCH 4096u
@@ -17,7 +18,10 @@
  * est_mulk(a, k)  a * k for a constant 0 <= k < 0.25 stored with 32 fractional bits in q16
  *                 (Q0.32 in the int32: rad per count and dt^2 / rad per count are far below
  *                 the Q16.16 step); |a| <= 16384
- * est_angle(n, k) the angle of count position n (|n k| <= 16384 rad), k = rad per count */
+ * est_angle(n, k) the angle of count position n (|n k| <= 16384 rad), k = rad per count
+ * est_half(x)     x / 2 (q16: rounded down)
+ * est_shr(x, k, n) x 2^-n, k = 2^-n as an est_mulk factor (q16: a rounding shift, bit for bit
+ *                 est_mulk(x, k)) */
 #if SWING_R_FIXED
 /* (a k + 2^31) >> 32 from 16-bit halves (a = ah 2^16 + al, k = kh 2^16 + kl, kh < 2^14, |ah| <=
  * 2^14): ah kh + ((ah kl + al kh + (al kl >> 16) + 2^15) >> 16), every term and the inner sum
@@ -63,11 +67,19 @@ static uint32_t est_pos_max(swing_real q_max, swing_real rpc)
     return swing_q16_umuldiv((uint32_t)q_max, 131072u, (uint32_t)rpc, (uint32_t)rpc - 1u);
 }
 #define EST_K_LIMIT ((int32_t)0x40000000) /* est_mulk's k < 2^30, i.e. 0.25 */
-/* init: x / 2 (exact for even x; x >= 0) and 2^-n as an est_mulk factor (3 <= n <= 31) */
-static swing_real est_half(swing_real x)
+/* x / 2 rounded down (the tick's s / 2; init: bounds) */
+static inline swing_real est_half(swing_real x)
 {
     return x >> 1;
 }
+/* x 2^-n rounded to nearest (ties up): x k with k = 2^-n as an est_mulk factor, bit for bit
+ * est_mulk(x, k), as a shift (no product on a Cortex-M0+) */
+static inline swing_real est_shr(swing_real x, swing_real k, uint32_t n)
+{
+    (void)k;
+    return (int32_t)((uint32_t)x + (1u << (n - 1u))) >> n;
+}
+/* init: 2^-n as an est_mulk factor (3 <= n <= 31) */
 static swing_real est_pow2k(uint32_t n)
 {
     return (int32_t)(1u << (32u - n));
@@ -111,9 +123,14 @@ static swing_real est_k16(swing_pval v)
 {
     return v * SWING_R_LIT(1.52587890625e-05); /* 2^-16: exact */
 }
-static swing_real est_half(swing_real x)
+static inline swing_real est_half(swing_real x)
 {
     return x * SWING_R_LIT(0.5);
+}
+static inline swing_real est_shr(swing_real x, swing_real k, uint32_t n)
+{
+    (void)n;
+    return x * k; /* k = 2^-n: exact */
 }
 static swing_real est_pow2k(uint32_t n)
 {
@@ -255,123 +272,138 @@ int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est
                        est_mulk(g, c->rpc)) <= lim))
         return SWING_STATUS_ERANGE;
     c->q_lim_m = swing_r_mag(p->meas_q_max_rad);
+    c->acc_max_m = swing_r_mag(c->acc_max);
     est->s.magic = SWING_EST_MAGIC;
-    est->s.started = 0;
     return SWING_STATUS_OK;
 }
 
 int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q_rad[2])
 {
     int j;
-    if (!est || est->s.magic != SWING_EST_MAGIC || !counts || !q_rad)
+    if (!est || (est->s.magic != SWING_EST_MAGIC && est->s.magic != SWING_EST_RUN) || !counts ||
+        !q_rad)
         return SWING_STATUS_EINVAL;
     for (j = 0; j < 2; ++j)
         if (!est_le(q_rad[j], est->c.q_lim_m))
             return SWING_STATUS_ERANGE;
     for (j = 0; j < 2; ++j) {
-        est->s.last[j] = counts[j];
-        est->s.pos[j] = 0;
-        est->s.q0[j] = q_rad[j];
-        est->s.dq[j] = est->s.w[j] = est->s.d[j] = SWING_R_ZERO;
-        est->s.still_n[j] = 0;
-        est->s.still_v[j] = 0;
+        swing_est_joint *s = &est->s.j[j];
+        s->last = counts[j];
+        s->pos = 0;
+        s->q0 = q_rad[j];
+        s->dq = s->w = s->d = SWING_R_ZERO;
+        s->still_n = 0;
+        s->still_v = 0;
     }
     est->s.faults = 0;
-    est->s.started = 1;
+    est->s.magic = SWING_EST_RUN;
     return SWING_STATUS_OK;
 }
 
-/* The stale rule on counts for one joint (swing_est.h): count unchanged (moved = 0) on W
+/* The stale rule on counts for one joint whose count did not change (swing_est.h): W such
  * ticks after the velocity estimate reached V since the count last changed. In W ticks at V a
  * joint moves err_max / 8 (40 counts of a 4096-count encoder at the shipped limits); stopping
- * within one count from V needs V^2 / (2 rad_per_count), 800 rad/s^2 there. */
-static inline uint32_t est_stale(swing_est *est, int j, int moved, swing_rmag wm)
+ * within one count from V needs V^2 / (2 rad_per_count), 800 rad/s^2 there. Out of line: a
+ * moving joint's count changes on most ticks. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static uint32_t est_still(const swing_est_const *c, swing_est_joint *s, swing_rmag wm)
 {
-    uint32_t n = 0;
-    swing_rmag v = wm;
-    if (!moved) {
-        n = est->s.still_n[j] + 1u;
-        if (n > est->c.stale_ticks)
-            n = est->c.stale_ticks;
-        if (est->s.still_v[j] > v)
-            v = est->s.still_v[j];
+    uint32_t n = s->still_n + 1u;
+    if (n > c->stale_ticks)
+        n = c->stale_ticks;
+    if (s->still_v > wm)
+        wm = s->still_v;
+    s->still_n = (uint16_t)n;
+    s->still_v = wm;
+    return (n >= c->stale_ticks && wm >= c->stale_v_m) ? SWING_EST_FAULT_STALE : 0u;
+}
+
+/* a commanded acceleration beyond +-acc_max (or NaN: no prediction from it) */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static swing_real est_acc_clip(const swing_est_const *c, swing_real a)
+{
+    if (a > SWING_R_ZERO)
+        return c->acc_max;
+    if (a < SWING_R_ZERO)
+        return swing_r_sub_fit(SWING_R_ZERO, c->acc_max);
+    return SWING_R_ZERO;
+}
+
+#if defined(__GNUC__)
+#define SWING_EST_TICK static inline __attribute__((always_inline))
+#else
+#define SWING_EST_TICK static inline
+#endif
+
+/* One joint's tick (swing_est_step): the equations of swing_est.h. Returns SWING_EST_FAULT_*
+ * bits; on a fault the joint's state is left part-updated (the fault latches, start resets). */
+SWING_EST_TICK uint32_t est_joint(const swing_est_const *c, swing_est_joint *s,
+                                  const swing_real *L, uint32_t count, swing_real a,
+                                  swing_real *q, swing_real *qd)
+{
+    /* the count change mod 2^bits as a signed number (wrap of a narrower counter) */
+    int32_t dc = (int32_t)((count - s->last) << c->shift) >> c->shift, pos;
+    uint32_t adc = dc < 0 ? 0u - (uint32_t)dc : (uint32_t)dc;
+    swing_real sa, r, w, d;
+    swing_rmag wm;
+    s->last = count;
+    if (adc > c->glitch)
+        return SWING_EST_FAULT_GLITCH;
+    pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
+    if ((pos < 0 ? 0u - (uint32_t)pos : (uint32_t)pos) > c->pos_max)
+        return SWING_EST_FAULT_RANGE;
+    s->pos = pos;
+    if (!(swing_r_mag(a) <= c->acc_max_m))
+        a = est_acc_clip(c, a);
+    sa = swing_r_add_fit(est_mulk(a, c->acc_k), est_shr(s->d, c->bias_k, c->bias_shift));
+    /* innovation: the new count against the prediction (offset from the old count) */
+    r = swing_r_sub_fit(est_count(dc), swing_r_add_fit(swing_r_add_fit(s->dq, s->w),
+                                                       est_half(sa)));
+    if (!(swing_r_mag(r) <= c->r_max_m))
+        return SWING_EST_FAULT_GLITCH;
+    s->dq = swing_r_sub_fit(swing_r_mul_fit(L[0], r), r);
+    w = swing_r_add_fit(swing_r_add_fit(s->w, sa), est_mulk(r, L[1]));
+    d = swing_r_add_fit(s->d, est_mulk(r, L[2]));
+    wm = swing_r_mag(w);
+    if (!(wm <= c->w_max_m) || !(swing_r_mag(d) <= c->d_max_m))
+        return SWING_EST_FAULT_RANGE;
+    s->w = w;
+    s->d = d;
+    *q = swing_r_add_fit(swing_r_add_fit(s->q0, est_angle(pos, c->rpc)), est_mulk(s->dq, c->rpc));
+    *qd = swing_r_mul_fit(w, c->rpc_hz);
+    if (dc != 0) {
+        s->still_n = 0;
+        s->still_v = wm;
+        return 0u;
     }
-    est->s.still_n[j] = (uint16_t)n;
-    est->s.still_v[j] = v;
-    return (n >= est->c.stale_ticks && v >= est->c.stale_v_m) ? SWING_EST_FAULT_STALE : 0u;
+    return est_still(c, s, wm);
 }
 
 int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
                    uint32_t ctrl_flags, swing_meas *meas)
 {
     const swing_est_const *c;
-    swing_real dq[2], w[2], d[2];
-    const swing_real (*L)[3];
-    int32_t pos[2];
-    uint32_t bad = 0;
-    int j, hold;
-    if (!est || est->s.magic != SWING_EST_MAGIC || !est->s.started || !counts ||
-        !qdd_cmd_rad_s2 || !meas)
+    uint32_t bad;
+    int hold;
+    if (!est || est->s.magic != SWING_EST_RUN || !counts || !qdd_cmd_rad_s2 || !meas)
         return SWING_STATUS_EINVAL;
     c = &est->c;
-    hold = (ctrl_flags & SWING_CTRL_FLAG_DONE) != 0u;
-    L = hold ? c->Lh : c->L; /* the hold's own (slower) gains after DONE */
-    for (j = 0; j < 2; ++j) {
-        /* the count change mod 2^bits as a signed number (wrap of a narrower counter) */
-        int32_t dc = (int32_t)((counts[j] - est->s.last[j]) << c->shift) >> c->shift;
-        uint32_t adc = dc < 0 ? 0u - (uint32_t)dc : (uint32_t)dc;
-        swing_real a = qdd_cmd_rad_s2[j], s, r;
-        if (adc > c->glitch) {
-            bad |= SWING_EST_FAULT_GLITCH;
-            dc = 0;
-        }
-        pos[j] = (int32_t)((uint32_t)est->s.pos[j] + (uint32_t)dc);
-        if ((pos[j] < 0 ? 0u - (uint32_t)pos[j] : (uint32_t)pos[j]) > c->pos_max) {
-            bad |= SWING_EST_FAULT_RANGE;
-            pos[j] = est->s.pos[j];
-        }
-        if (!(a <= c->acc_max))
-            a = a > SWING_R_ZERO ? c->acc_max : SWING_R_ZERO; /* NaN: no prediction */
-        if (a < -c->acc_max)
-            a = -c->acc_max;
-        s = swing_r_add_fit(est_mulk(a, c->acc_k), est_mulk(est->s.d[j], c->bias_k));
-        /* innovation: the new count against the predicted position (offset from the old one) */
-        r = swing_r_sub_fit(est_count(dc),
-                            swing_r_add_fit(swing_r_add_fit(est->s.dq[j], est->s.w[j]),
-                                            swing_r_mul_fit(s, SWING_R_LIT(0.5))));
-        if (!est_le(r, c->r_max_m)) {
-            bad |= SWING_EST_FAULT_GLITCH;
-            r = SWING_R_ZERO;
-        }
-        dq[j] = swing_r_sub_fit(swing_r_mul_fit(L[j][0], r), r);
-        w[j] = swing_r_add_fit(swing_r_add_fit(est->s.w[j], s), est_mulk(r, L[j][1]));
-        d[j] = swing_r_add_fit(est->s.d[j], est_mulk(r, L[j][2]));
-        if (!est_le(w[j], c->w_max_m) || !est_le(d[j], c->d_max_m)) {
-            bad |= SWING_EST_FAULT_RANGE;
-            w[j] = d[j] = SWING_R_ZERO;
-        }
-        if (dc == 0 || est->s.still_n[j] != 0)
-            bad |= est_stale(est, j, dc != 0, swing_r_mag(w[j]));
-        else
-            est->s.still_v[j] = swing_r_mag(w[j]);
-    }
-    est->s.faults |= bad;
-    if (est->s.faults) {
+    hold = (ctrl_flags & SWING_CTRL_FLAG_DONE) != 0u; /* the hold's own (slower) gains */
+    bad = est_joint(c, &est->s.j[0], hold ? c->Lh[0] : c->L[0], counts[0], qdd_cmd_rad_s2[0],
+                    &meas->q_rad[0], &meas->qd_rad_s[0]);
+    bad |= est_joint(c, &est->s.j[1], hold ? c->Lh[1] : c->L[1], counts[1], qdd_cmd_rad_s2[1],
+                     &meas->q_rad[1], &meas->qd_rad_s[1]);
+    if (bad | est->s.faults) {
         /* the position is no longer known: a reading swing_ctrl_step refuses (EFAULT, and
          * zero torque since q is not sane) */
+        est->s.faults |= bad;
         meas->q_rad[0] = meas->q_rad[1] = swing_r_unseen();
         meas->qd_rad_s[0] = meas->qd_rad_s[1] = swing_r_unseen();
         return SWING_STATUS_EFAULT;
-    }
-    for (j = 0; j < 2; ++j) {
-        est->s.last[j] = counts[j];
-        est->s.pos[j] = pos[j];
-        est->s.dq[j] = dq[j];
-        est->s.w[j] = w[j];
-        est->s.d[j] = d[j];
-        meas->q_rad[j] = swing_r_add_fit(swing_r_add_fit(est->s.q0[j], est_angle(pos[j], c->rpc)),
-                                         est_mulk(dq[j], c->rpc));
-        meas->qd_rad_s[j] = swing_r_mul_fit(w[j], c->rpc_hz);
     }
     return SWING_STATUS_OK;
 }

@@ -261,7 +261,7 @@ static void est_glitch_should_latch_until_start(void)
     CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
     c[0] = 0u;
     CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_OK);
-    CHECK_INT(est.s.pos[0], 1);
+    CHECK_INT(est.s.j[0].pos, 1);
 }
 
 /* Stale rule on counts: a joint moving at 3 rad/s whose count freezes trips STALE after W

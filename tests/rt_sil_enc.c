@@ -220,7 +220,7 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
             /* the baseline: filtered differencing of the counts' angles */
             double a_f = 1.0 - exp(-2.0 * SIL_PI * s->diff_fc_hz * c->dt_s);
             for (j = 0; j < 2; j++) {
-                double qa = sil_d(est.s.q0[j]) + 2.0 * SIL_PI / s->cpt * est.s.pos[j];
+                double qa = sil_d(est.s.j[j].q0) + 2.0 * SIL_PI / s->cpt * est.s.j[j].pos;
                 if (k == 0)
                     qb_prev[j] = qa;
                 qdb[j] += a_f * ((qa - qb_prev[j]) * c->task.tick_hz - qdb[j]);
