@@ -1,7 +1,8 @@
 /* swing_loop.c - how a firmware control loop drives the swingopt runtime: a timer interrupt at
- * tick_hz, encoders read, swing_ctrl_step, torque commands written, every status handled.
- * On the host the board is simulated (timer, 20-bit encoders, motor drivers, the arm itself as
- * swing_plant from the host library); on a microcontroller only the board_* functions change.
+ * tick_hz, raw encoder counts read, swing_est_step (counts -> q, qd), swing_ctrl_step, torque
+ * commands written, every status handled. On the host the board is simulated (timer, 16-bit
+ * encoders on 24-bit hardware counters that wrap, motor drivers, the arm itself as swing_plant
+ * from the host library); on a microcontroller only the board_* functions change.
  *
  * Build (installed library):
  *   cc -std=c99 swing_loop.c -I<folder with swing_gen_shoulder.h> \
@@ -14,6 +15,8 @@
 #include <stdio.h>
 #include <string.h>
 #include "swing_ctrl.h"
+#include "swing_est.h"
+#include "swing_estdesign.h"
 #include "swing_plant.h"
 #include "swing_status.h"
 
@@ -24,7 +27,8 @@
 #include SWING_EXAMPLE_HEADER
 
 #define EX_PI 3.14159265358979323846
-#define ENC_COUNTS_PER_REV 1048576.0   /* 20-bit absolute encoders, multi-turn counting */
+#define ENC_COUNTS_PER_REV 65536u      /* 16-bit incremental encoders ... */
+#define ENC_COUNTER_BITS 24u           /* ... counted by 24-bit hardware counters (they wrap) */
 #define HOLD_AFTER_DONE_TICKS 200u     /* keep holding this long after the motion is done */
 
 /* ==== the board: replace these on real hardware ============================================ */
@@ -32,13 +36,13 @@
 typedef enum scenario {
     SCENARIO_NOMINAL = 0,   /* the planned motion */
     SCENARIO_PUSH,          /* someone pushes the arm: torques saturate, tracking recovers */
-    SCENARIO_ENCODER,       /* encoder 2 stops answering: EFAULT, safe command, reset */
+    SCENARIO_ENCODER,       /* encoder 2 returns a garbage count: EFAULT, motors off, reset */
     SCENARIO_STALL,         /* joint 1 hits an obstacle: ETRACKING */
     SCENARIO_COUNT
 } scenario;
 
 static const char *const scenario_name[SCENARIO_COUNT] = {
-    "nominal", "push (external torque)", "encoder 2 read error", "joint 1 blocked"};
+    "nominal", "push (external torque)", "encoder 2 garbage reading", "joint 1 blocked"};
 
 typedef struct board_sim {
     swing_plant arm;          /* the simulated arm, motors and load */
@@ -97,26 +101,20 @@ static void board_wait_for_tick(void)
     tick_pending--;
 }
 
-/* Read both encoders and form the measurement. Angles from counts; velocities from the count
- * difference over one tick (a drive that reports velocity would be read instead). A read error
- * is passed on as NaN: the controller then latches EFAULT and issues its safe command. */
-static void board_read_encoders(swing_meas *meas)
+/* Read both hardware counters: raw counts, modulo 2^ENC_COUNTER_BITS (the counters start at
+ * an arbitrary value: here close to their wrap). swing_est turns them into q and qd. A garbled
+ * read (scenario 3) returns a count far from the last one: the estimator's glitch check. */
+static void board_read_counts(uint32_t counts[2])
 {
-    static double last_q[2];
-    static uint32_t last_tick = UINT32_MAX;
-    const double rad_per_count = 2.0 * EX_PI / ENC_COUNTS_PER_REV;
+    static const uint32_t start[2] = {0xFFFF00u, 0x000123u};
+    const double rad_per_count = 2.0 * EX_PI / (double)ENC_COUNTS_PER_REV;
     int j;
     for (j = 0; j < 2; j++) {
-        double counts = floor(board.arm.x[j] / rad_per_count + 0.5);
-        double q = counts * rad_per_count;
-        double qd = (last_tick + 1u == board.tick) ? (q - last_q[j]) / board.dt_s
-                                                   : board.arm.x[2 + j];
-        int read_ok = !(board.sc == SCENARIO_ENCODER && j == 1 && board.tick >= 1000u);
-        last_q[j] = q;
-        meas->q_rad[j] = read_ok ? (swing_real)q : (swing_real)NAN;
-        meas->qd_rad_s[j] = read_ok ? (swing_real)qd : (swing_real)NAN;
+        double n = floor(board.arm.x[j] / rad_per_count + 0.5);
+        counts[j] = (start[j] + (uint32_t)(int32_t)n) & ((1u << ENC_COUNTER_BITS) - 1u);
     }
-    last_tick = board.tick;
+    if (board.sc == SCENARIO_ENCODER && board.tick == 1000u)
+        counts[1] ^= 0x5A5A5Au;
 }
 
 /* Write the torque commands to the motor drivers (MCU: current set-points, tau / K_t). */
@@ -141,11 +139,11 @@ typedef struct run_log {
     double err_peak_rad;
 } run_log;
 
-/* The control loop: one swing_ctrl_step per tick until the motion is done (and held a while),
- * a fault has been latched and handled, or a hard stop. */
-static void control_loop(swing_ctrl *ctl, run_log *log, uint32_t max_ticks)
+/* The control loop: one swing_est_step and one swing_ctrl_step per tick until the motion is
+ * done (and held a while), a fault has been latched and handled, or a hard stop. */
+static void control_loop(swing_ctrl *ctl, swing_est *est, run_log *log, uint32_t max_ticks)
 {
-    uint32_t done_ticks = 0, fault_ticks = 0;
+    uint32_t done_ticks = 0, fault_ticks = 0, flags = 0, counts[2];
     memset(log, 0, sizeof(*log));
     while (log->ticks < max_ticks) {
         swing_meas meas;
@@ -153,8 +151,13 @@ static void control_loop(swing_ctrl *ctl, run_log *log, uint32_t max_ticks)
         int st;
 
         board_wait_for_tick();
-        board_read_encoders(&meas);
+        board_read_counts(counts);
+        /* counts -> q, qd; the prediction uses the acceleration the controller commanded last
+         * tick (ctl->s.qdd_cmd) and its flags (DONE: the quiet hold's gains). On an estimator
+         * fault meas is a reading the controller refuses: it latches EFAULT, zero torque. */
+        (void)swing_est_step(est, counts, ctl->s.qdd_cmd, flags, &meas);
         st = swing_ctrl_step(ctl, &meas, &cmd);
+        flags = cmd.flags;
         log->ticks++;
         log->last_status = st;
         switch (st) {
@@ -173,11 +176,13 @@ static void control_loop(swing_ctrl *ctl, run_log *log, uint32_t max_ticks)
             if (++done_ticks >= HOLD_AFTER_DONE_TICKS)
                 return;
             break;
-        case SWING_STATUS_EFAULT:      /* a measurement was NaN/inf or out of range: latched;
-                                          cmd holds the safe (braking) command, apply it */
+        case SWING_STATUS_EFAULT:      /* a measurement was NaN/inf or out of range, or the
+                                          estimator faulted: latched; cmd holds the safe command
+                                          (braking, or zero torque if q is not known), apply it */
             if (log->efault++ == 0)
-                printf("    tick %u: EFAULT (faults 0x%x): sensor fault, braking\n",
-                       (unsigned)ctl->d.fault_tick, (unsigned)ctl->d.faults);
+                printf("    tick %u: EFAULT (faults 0x%x, estimator 0x%x): sensor fault, "
+                       "safe command\n", (unsigned)ctl->d.fault_tick, (unsigned)ctl->d.faults,
+                       (unsigned)est->s.faults);
             board_write_torque(cmd.tau_Nm);
             if (++fault_ticks >= 100u)     /* brake 0.1 s, then hand over to the operator */
                 return;
@@ -198,9 +203,50 @@ static void control_loop(swing_ctrl *ctl, run_log *log, uint32_t max_ticks)
     }
 }
 
+/* The estimator section for these encoders. With parameter-set format v2 the offline tool
+ * writes it into the generated header (task keys encoder_counts, encoder_noise, encoder_bits);
+ * until then the host design function makes it from the parameter set (double/float builds):
+ * the unpredicted acceleration from the actuator authority tau_max_j / M_jj,max. */
+static int est_section(const swing_params *p, swing_params_est *pe)
+{
+    swing_estdesign_in in;
+    swing_estdesign_out out;
+    double mjj[2], st[3];
+    int j, k;
+    memset(&in, 0, sizeof(in));
+    in.counts_per_turn = ENC_COUNTS_PER_REV;
+    in.counter_bits = ENC_COUNTER_BITS;
+    in.tick_hz = p->tick_hz;
+    in.meas_qd_max_rad_s = (double)p->meas_qd_max_rad_s;
+    in.hold_factor = 0.01;
+    mjj[0] = (double)p->model[0] + 2.0 * fabs((double)p->model[1]);
+    mjj[1] = (double)p->model[2];
+    for (j = 0; j < 2; j++) {
+        in.acc_white_rad_s2[j] = 0.02 * (double)p->tau_max_Nm[j] / mjj[j];
+        in.acc_walk_rad_s2[j] = 0.2 * (double)p->tau_max_Nm[j] / mjj[j];
+    }
+    if (swing_estdesign(&in, &out) != SWING_STATUS_OK)
+        return -1;
+    memset(pe, 0, sizeof(*pe));
+    pe->counts_per_turn = in.counts_per_turn;
+    pe->counter_bits = in.counter_bits;
+    pe->glitch_counts = out.glitch_counts;
+    for (j = 0; j < 2; j++) {
+        swing_estdesign_stored(out.L[j], st);
+        for (k = 0; k < 3; k++)
+            pe->L[j][k] = (swing_pval)st[k];
+        swing_estdesign_stored(out.L_hold[j], st);
+        for (k = 0; k < 3; k++)
+            pe->L_hold[j][k] = (swing_pval)st[k];
+    }
+    return 0;
+}
+
 static int run_scenario(scenario sc, const swing_params *params)
 {
     static swing_ctrl ctl;   /* the controller's whole memory: static, no heap */
+    static swing_est est;    /* the estimator's */
+    static swing_params_est pe;
     double q0[4];
     run_log log;
     uint32_t max_ticks;
@@ -222,9 +268,26 @@ static int run_scenario(scenario sc, const swing_params *params)
     }
     if (board_init(sc, (double)params->tick_hz, q0) != SWING_STATUS_OK)
         return 0;
+    /* the estimator: after swing_ctrl_init (it takes the tick rate and limits from the same
+     * set); started with the counters' readings where the arm is known to be (homing) */
+    {
+        uint32_t counts[2];
+        swing_real qh[2];
+        const double rpc = 2.0 * EX_PI / (double)ENC_COUNTS_PER_REV;
+        st = est_section(params, &pe) != 0 ? SWING_STATUS_ERANGE : swing_est_init(&est, params, &pe);
+        if (st != SWING_STATUS_OK) {
+            printf("swing_est_init: %s\n", swing_status_str(st));
+            return 0;
+        }
+        board_read_counts(counts);
+        qh[0] = (swing_real)(rpc * floor(q0[0] / rpc + 0.5)); /* the count's own angle */
+        qh[1] = (swing_real)(rpc * floor(q0[1] / rpc + 0.5));
+        if (swing_est_start(&est, counts, qh) != SWING_STATUS_OK)
+            return 0;
+    }
     max_ticks = swing_ctrl_motion_ticks(&ctl) + 2u * HOLD_AFTER_DONE_TICKS;
     printf("  scenario: %s\n", scenario_name[sc]);
-    control_loop(&ctl, &log, max_ticks);
+    control_loop(&ctl, &est, &log, max_ticks);
     printf("    %u ticks: %u ok, %u saturated, %u done, %u efault, %u etracking; diag: "
            "sat_ticks %u, peak error %.3g rad\n", (unsigned)log.ticks, (unsigned)log.ok,
            (unsigned)log.saturated, (unsigned)log.done, (unsigned)log.efault,
@@ -238,8 +301,10 @@ static int run_scenario(scenario sc, const swing_params *params)
         ok = log.saturated > 0 && log.last_status == SWING_STATUS_DONE;
         break;
     case SCENARIO_ENCODER:
-        ok = log.efault > 0 && (ctl.d.faults & SWING_CTRL_FAULT_MEAS_Q);
-        /* the operator clears the fault: reset puts the clock back to tick 0 */
+        ok = log.efault > 0 && (ctl.d.faults & SWING_CTRL_FAULT_MEAS_Q) &&
+             est.s.faults == SWING_EST_FAULT_GLITCH;
+        /* the operator clears the fault (after homing again): reset puts the clock back to
+         * tick 0, start takes the counters' readings as the known angles */
         if (ok && swing_ctrl_reset(&ctl) != SWING_STATUS_OK)
             ok = 0;
         if (ok)

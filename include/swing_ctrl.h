@@ -116,6 +116,10 @@ typedef struct swing_ctrl_state {
     swing_real q_last[2];  /* last tick's q reading (the stale rule) */
     uint16_t stale_n[2];   /* per joint: consecutive ticks the stale condition held */
     uint32_t sto;          /* 1: safe torque off (latched with the fault) */
+    swing_real qdd_cmd[2]; /* this tick's v = qdd_d + K e [rad/s^2] (the brake law's while
+                              latched), and */
+    swing_real tau_law[2]; /* the law's torque before the clip / zero torque [N m]: for
+                              swing_est_tick (the model's acceleration of the applied torque) */
     swing_ctrl_piece cur; /* segment seg, formed when the clock entered it */
 } swing_ctrl_state;
 

@@ -42,6 +42,7 @@ typedef struct swing_params_est {
 
 /* Derived at init (count units: counts, counts/tick, counts/tick^2). */
 typedef struct swing_est_const {
+    const swing_params *p;    /* the controller's set (kept: its model for swing_est_tick) */
     swing_real L[2][3];       /* gains: L1 as stored, L2, L3 as est_mulk factors */
     swing_real Lh[2][3];      /* hold gains, the same */
     swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
@@ -77,6 +78,7 @@ typedef struct swing_est_joint {
 typedef struct swing_est_state {
     uint32_t magic;           /* initialised / started */
     uint32_t faults;          /* SWING_EST_FAULT_* (latched) */
+    swing_real q2;            /* the last q2 estimate (swing_est_tick's M(q)) */
     swing_est_joint j[2];
 } swing_est_state;
 
@@ -112,5 +114,12 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
  * est->s.faults says why) or EINVAL (NULL, not initialised / started). */
 int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
                    uint32_t ctrl_flags, swing_meas *meas);
+
+/* The usual tick, from the controller's state: the acceleration the model gives last tick's
+ * applied command, a = ctl->s.qdd_cmd (v = qdd_d + K e) plus M(q)^-1 (last->tau_Nm -
+ * ctl->s.tau_law) when the command was clipped or zeroed (M at the q2 estimate), and last's
+ * flags, then swing_est_step. ctl or last NULL (the first tick): a = 0, flags 0. Same returns. */
+int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *ctl,
+                   const swing_cmd *last, swing_meas *meas);
 
 #endif

@@ -435,6 +435,7 @@ int swing_ctrl_reset(swing_ctrl *ctl)
     ctl->s.q_last[0] = ctl->s.q_last[1] = swing_r_unseen();
     ctl->s.stale_n[0] = ctl->s.stale_n[1] = 0;
     ctl->s.sto = 0;
+    ctl->s.qdd_cmd[0] = ctl->s.qdd_cmd[1] = ctl->s.tau_law[0] = ctl->s.tau_law[1] = SWING_R_ZERO;
     return SWING_STATUS_OK;
 }
 
@@ -496,7 +497,7 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
 SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, swing_real q0,
                                     swing_real q1, swing_real qd0, swing_real qd1,
                                     const swing_real e[4], const swing_real qdd_ref[2],
-                                    swing_real tau[2])
+                                    swing_real tau[2], swing_real v_out[2])
 {
     const swing_pval *m = p->model; /* alpha beta delta g1 g2 b1 b2 */
     swing_real v[2], s1, c1, s2, c2, c12, m11, m12, bs2, t1, t2, g2c12;
@@ -527,6 +528,8 @@ SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, swi
     t2 = swing_r_add_fit(t2, swing_r_mul_fit(m[6], qd1));
     tau[0] = t1;
     tau[1] = swing_r_add_fit(t2, g2c12);
+    v_out[0] = v[0];
+    v_out[1] = v[1];
 }
 
 /* The stale rule (swing_ctrl.h): per joint, the q reading unchanged while it had to move, on
@@ -657,7 +660,9 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         e[2] = swing_r_sub_fit(SWING_R_ZERO, qd[0]);
         e[3] = swing_r_sub_fit(SWING_R_ZERO, qd[1]);
     }
-    swing_ctrl_law(p, c->beta2, q[0], q[1], qd[0], qd[1], e, qddr, tau);
+    swing_ctrl_law(p, c->beta2, q[0], q[1], qd[0], qd[1], e, qddr, tau, ctl->s.qdd_cmd);
+    ctl->s.tau_law[0] = tau[0]; /* for swing_est: the command's acceleration, clip included */
+    ctl->s.tau_law[1] = tau[1];
     if (off)
         tau[0] = tau[1] = SWING_R_ZERO;
     tau[0] = swing_r_clip(tau[0], p->tau_max_Nm[0], c->tau_max_m[0], &sat);

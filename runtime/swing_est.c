@@ -273,6 +273,7 @@ int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est
         return SWING_STATUS_ERANGE;
     c->q_lim_m = swing_r_mag(p->meas_q_max_rad);
     c->acc_max_m = swing_r_mag(c->acc_max);
+    c->p = p;
     est->s.magic = SWING_EST_MAGIC;
     return SWING_STATUS_OK;
 }
@@ -296,6 +297,7 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
         s->still_v = 0;
     }
     est->s.faults = 0;
+    est->s.q2 = q_rad[1];
     est->s.magic = SWING_EST_RUN;
     return SWING_STATUS_OK;
 }
@@ -406,4 +408,55 @@ int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qd
         return SWING_STATUS_EFAULT;
     }
     return SWING_STATUS_OK;
+}
+
+/* The acceleration the model gives the applied torque when it is not the law's (a clipped or
+ * zeroed tick): a += M(q)^-1 (tau_applied - tau_law), M at the estimate's q2 (report eq. A.6).
+ * Saturating arithmetic; out of line: only on such ticks. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void est_clip_fix(const swing_est *est, swing_real d0, swing_real d1, swing_real a[2])
+{
+    const swing_pval *m = est->c.p->model; /* alpha beta delta ... */
+    swing_real s2, c2, m11, m12, det;
+    uint32_t ov = 0;
+    swing_r_sincos(est->s.q2, &s2, &c2);
+    m12 = swing_r_add(m[2], swing_r_mul(m[1], c2, &ov), &ov);
+    m11 = swing_r_add(m[0], swing_r_mul(swing_r_add(m[1], m[1], &ov), c2, &ov), &ov);
+    det = swing_r_sub(swing_r_mul(m11, m[2], &ov), swing_r_mul(m12, m12, &ov), &ov);
+    if (!(det > SWING_R_ZERO))
+        return;
+    /* M^-1 = [delta -M12; -M12 M11] / det */
+    a[0] = swing_r_add(a[0], swing_r_div(swing_r_sub(swing_r_mul(m[2], d0, &ov),
+                                                     swing_r_mul(m12, d1, &ov), &ov), det, &ov),
+                       &ov);
+    a[1] = swing_r_add(a[1], swing_r_div(swing_r_sub(swing_r_mul(m11, d1, &ov),
+                                                     swing_r_mul(m12, d0, &ov), &ov), det, &ov),
+                       &ov);
+}
+
+int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *ctl,
+                   const swing_cmd *last, swing_meas *meas)
+{
+    swing_real a[2] = {SWING_R_ZERO, SWING_R_ZERO};
+    uint32_t flags = 0;
+    int st;
+    if (!est || est->s.magic != SWING_EST_RUN)
+        return SWING_STATUS_EINVAL;
+    if (ctl && last) {
+        a[0] = ctl->s.qdd_cmd[0];
+        a[1] = ctl->s.qdd_cmd[1];
+        flags = last->flags;
+        if (!swing_r_same(last->tau_Nm[0], ctl->s.tau_law[0]) ||
+            !swing_r_same(last->tau_Nm[1], ctl->s.tau_law[1])) {
+            uint32_t ov = 0;
+            est_clip_fix(est, swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov),
+                         swing_r_sub(last->tau_Nm[1], ctl->s.tau_law[1], &ov), a);
+        }
+    }
+    st = swing_est_step(est, counts, a, flags, meas);
+    if (st == SWING_STATUS_OK)
+        est->s.q2 = meas->q_rad[1];
+    return st;
 }

@@ -82,6 +82,7 @@ typedef struct enc_out {
     double hold_err_max; /* largest |q - q_hold| over the last second of the hold [counts] */
     uint32_t n_after_fault_torque; /* ticks after the first fault with a non-zero torque */
     uint32_t stale_w;    /* the estimator's stale window W */
+    double dqdd_max;     /* largest |swing_ctrl's qdd_cmd - the double model's| [rad/s^2] */
 } enc_out;
 
 static swing_estdesign_in design_in(const sil_case *c, uint32_t cpt, uint32_t bits)
@@ -132,7 +133,7 @@ static uint32_t enc_read(const enc_scn *s, double q)
 /* optional recording of the estimator's inputs (the "vectors" mode: mcu test vectors) */
 #define REC_MAX 1400
 static uint32_t rec_k0, rec_n, rec_counts[REC_MAX][2], rec_flags[REC_MAX];
-static double rec_qdd[REC_MAX][2];
+static double rec_qdd[REC_MAX][2], rec_tl[REC_MAX][2], rec_tau[REC_MAX][2];
 static int rec_on;
 static swing_params_est rec_pe;
 
@@ -149,8 +150,8 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
     const uint32_t last_s = (uint32_t)c->task.tick_hz;
     double x_prev[4], tau[2] = {0, 0}, m1[2], I1[2], r1[2], sq_hold = 0, eq2 = 0, ed2 = 0;
     double tmin[2] = {1e9, 1e9}, tmax[2] = {-1e9, -1e9};
-    swing_real qdd_cmd[2] = {SWING_R_ZERO, SWING_R_ZERO};
     uint32_t flags = 0, k, cnt_prev[2] = {0, 0}, frozen2 = 0;
+    swing_cmd cmd_last;
     double qb_prev[2] = {0, 0}, qdb[2] = {0, 0};
     int j, S = (int)ceil(4000.0 / c->task.tick_hz), latched = 0;
     memset(o, 0, sizeof(*o));
@@ -209,13 +210,16 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
         if (rec_on && k >= rec_k0 && rec_n < REC_MAX) {
             rec_counts[rec_n][0] = cnt[0];
             rec_counts[rec_n][1] = cnt[1];
-            rec_qdd[rec_n][0] = sil_d(qdd_cmd[0]);
-            rec_qdd[rec_n][1] = sil_d(qdd_cmd[1]);
+            for (j = 0; j < 2; j++) {
+                rec_qdd[rec_n][j] = sil_d(ctl.s.qdd_cmd[j]);
+                rec_tl[rec_n][j] = sil_d(ctl.s.tau_law[j]);
+                rec_tau[rec_n][j] = k ? sil_d(cmd_last.tau_Nm[j]) : 0.0;
+            }
             rec_flags[rec_n] = flags;
             rec_n++;
             rec_pe = pe;
         }
-        st = swing_est_step(&est, cnt, qdd_cmd, flags, &m);
+        st = swing_est_tick(&est, cnt, k ? &ctl : NULL, k ? &cmd_last : NULL, &m);
         if (s->diff_fc_hz > 0) {
             /* the baseline: filtered differencing of the counts' angles */
             double a_f = 1.0 - exp(-2.0 * SIL_PI * s->diff_fc_hz * c->dt_s);
@@ -246,27 +250,31 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
         }
         if (o->est_faults && (sil_d(cmd.tau_Nm[0]) != 0.0 || sil_d(cmd.tau_Nm[1]) != 0.0))
             o->n_after_fault_torque++;
-        /* the acceleration the controller's model predicts for this tick's applied torque at
-         * the estimate, M^-1 (tau - C qd - B qd - G): qdd_d + K e on an unclipped healthy tick,
-         * corrected for the clip on a saturated one, the passive arm after safe torque off
-         * (the value swing_ctrl keeps for the estimator; here computed from the model) */
+        /* the estimator's next input (swing_est_tick): the acceleration the model gives the
+         * applied torque at the estimate, M^-1 (tau - C qd - B qd - G), from swing_ctrl's v
+         * and, on a clipped tick, its correction; checked here against the double model */
         {
             double qh[2], qdh[2], tq[2] = {sil_d(cmd.tau_Nm[0]), sil_d(cmd.tau_Nm[1])}, a[2];
-            int ok = 1;
+            swing_real ar[2] = {ctl.s.qdd_cmd[0], ctl.s.qdd_cmd[1]};
+            int ok = !latched;
+            if (!swing_r_same(cmd.tau_Nm[0], ctl.s.tau_law[0]) ||
+                !swing_r_same(cmd.tau_Nm[1], ctl.s.tau_law[1]))
+                ok = 0; /* clipped: the correction is computed inside swing_est_tick */
             for (j = 0; j < 2; j++) {
                 qh[j] = sil_d(m.q_rad[j]);
                 qdh[j] = sil_d(m.qd_rad_s[j]);
-                if (!isfinite(qh[j]) || !isfinite(qdh[j]) || fabs(qh[j]) > 100)
+                if (!isfinite(qh[j]) || !isfinite(qdh[j]))
                     ok = 0;
             }
-            if (ok && swing_model_forward(&c->task.model, qh, qdh, tq, a) == 0) {
-                qdd_cmd[0] = sil_real(a[0]);
-                qdd_cmd[1] = sil_real(a[1]);
-            } else {
-                qdd_cmd[0] = qdd_cmd[1] = SWING_R_ZERO;
-            }
+            if (ok && swing_model_forward(&c->task.model, qh, qdh, tq, a) == 0)
+                for (j = 0; j < 2; j++) {
+                    double dd = fabs(a[j] - sil_d(ar[j]));
+                    if (dd > o->dqdd_max)
+                        o->dqdd_max = dd;
+                }
         }
         flags = cmd.flags;
+        cmd_last = cmd;
         tau[0] = sil_d(cmd.tau_Nm[0]);
         tau[1] = sil_d(cmd.tau_Nm[1]);
         if (!sil_finite2(tau))
@@ -323,11 +331,11 @@ static void enc_print(const sil_case *c, const enc_scn *s, const enc_out *o)
     double rpc = 2.0 * SIL_PI / (double)s->cpt;
     printf("  %-16s %-8s %-6s %6u cpt d%d  effort %+7.2f %%  e(t_f) %+.1e %+.1e  "
            "e_end %+.2f %+.2f counts  sat %u/%u  hold rms %.4f N m pp %.3f %.3f  "
-           "est rms %.1e rad %.1e rad/s  moves %u  max|e| %.2f  faults %#x/%#x\n",
+           "est rms %.1e rad %.1e rad/s  moves %u  max|e| %.2f  dqdd %.1e  faults %#x/%#x\n",
            s->name, c->task.name, SWING_SCALAR_NAME, (unsigned)s->cpt, s->delay,
            100 * o->effort_rel, o->e_tf[0], o->e_tf[1], o->e_end[0] / rpc, o->e_end[1] / rpc,
            (unsigned)o->sat_motion, (unsigned)o->sat_hold, o->tau_rms_hold, o->tau_pp_hold[0],
-           o->tau_pp_hold[1], o->est_q_rms, o->est_qd_rms, (unsigned)o->hold_moves, o->hold_err_max,
+           o->tau_pp_hold[1], o->est_q_rms, o->est_qd_rms, (unsigned)o->hold_moves, o->hold_err_max, o->dqdd_max,
            (unsigned)o->est_faults, (unsigned)o->ctrl_faults);
 }
 
@@ -341,8 +349,15 @@ static void scn0(enc_scn *s, const char *name, uint32_t cpt)
 }
 
 /* Every tick finite and within the limits, no fault of either part. */
+/* swing_ctrl's qdd_cmd against the double model's M^-1 (tau - n) on the same estimate and
+ * applied torque [rad/s^2]: rounding (double), float's 24 bits (measured <= 1.9e-4); q16: the
+ * command's Q16.16 rounding (~7e-3 N m at Kp = 900) over the smallest inertia (delta = 0.041)
+ * and the saturating M^-1 on clipped ticks (measured <= 0.44 on the printed runs) */
+#define TOL_QDD (SWING_R_FIXED ? 1.0 : (sizeof(swing_real) == 4 ? 1e-3 : 1e-8))
+
 static void check_clean(const enc_out *o)
 {
+    CHECK(o->dqdd_max <= TOL_QDD);
     CHECK_INT(o->init_st, SWING_STATUS_OK);
     CHECK_INT(o->est_init_st, SWING_STATUS_OK);
     CHECK_INT(o->n_nonfinite, 0);
@@ -528,9 +543,12 @@ int main(int argc, char **argv)
         fprintf(f, "}};\nstatic const uint32_t est_counts[EST_TICKS][2] = {\n");
         for (i = 0; i < rec_n; i++)
             fprintf(f, "{%uu, %uu},%s", rec_counts[i][0], rec_counts[i][1], i % 4 == 3 ? "\n" : " ");
-        fprintf(f, "};\nstatic const swing_pval est_qdd[EST_TICKS][2] = {\n");
+        fprintf(f, "};\n/* per tick: the controller's qdd_cmd[2], tau_law[2], the applied tau[2] */\n"
+                   "static const swing_pval est_ctl[EST_TICKS][6] = {\n");
         for (i = 0; i < rec_n; i++)
-            fprintf(f, "{SWING_PVAL(%.9g), SWING_PVAL(%.9g)},\n", rec_qdd[i][0], rec_qdd[i][1]);
+            fprintf(f, "{SWING_PVAL(%.9g), SWING_PVAL(%.9g), SWING_PVAL(%.9g), SWING_PVAL(%.9g), "
+                       "SWING_PVAL(%.9g), SWING_PVAL(%.9g)},\n", rec_qdd[i][0], rec_qdd[i][1],
+                    rec_tl[i][0], rec_tl[i][1], rec_tau[i][0], rec_tau[i][1]);
         fprintf(f, "};\nstatic const uint8_t est_flags[EST_TICKS] = {\n");
         for (i = 0; i < rec_n; i++)
             fprintf(f, "%u,%s", (unsigned)rec_flags[i], i % 20 == 19 ? "\n" : "");
