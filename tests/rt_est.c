@@ -294,6 +294,76 @@ static void est_frozen_count_should_trip_the_stale_rule(void)
         CHECK_INT(swing_est_step(&est, c, a, SWING_CTRL_FLAG_DONE, &m), SWING_STATUS_OK);
 }
 
+/* swing_est_tick = swing_est_step with a = ctl's v, plus M(q2)^-1 (tau - tau_law) when the
+ * applied command differs from the law's (a clipped tick): the same state as swing_est_step
+ * given that acceleration computed in double (model of the shipped tasks, q2 = 0.7 rad). */
+static void est_tick_should_add_the_clip_acceleration(void)
+{
+    static swing_est e1, e2;
+    static swing_params pm;
+    static swing_ctrl ctl;
+    const double al = 0.20375, be = 0.0625, de = 0.04125, q2 = 0.7, dt0 = 0.6, dt1 = -0.3;
+    uint32_t c[2] = {1000, 2000};
+    swing_real q0[2], a[2];
+    swing_cmd last;
+    swing_meas m1, m2;
+    double m11 = al + 2 * be * cos(q2), m12 = de + be * cos(q2), det = m11 * de - m12 * m12;
+    double tol = SWING_R_FIXED ? 1e-3 : (sizeof(swing_real) == 4 ? 1e-5 : 1e-9);
+    int j;
+    setup(4096, 16, 1000);
+    pm = P;
+    pm.model[0] = SWING_R_FROM_DOUBLE(al);
+    pm.model[1] = SWING_R_FROM_DOUBLE(be);
+    pm.model[2] = SWING_R_FROM_DOUBLE(de);
+    q0[0] = SWING_R_ZERO;
+    q0[1] = SWING_R_FROM_DOUBLE(2.0 * PI / 4096 * floor(q2 / (2.0 * PI / 4096) + 0.5));
+    CHECK_INT(swing_est_init(&e1, &pm, &E), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&e2, &pm, &E), SWING_STATUS_OK);
+    CHECK_INT(swing_est_start(&e1, c, q0), SWING_STATUS_OK);
+    CHECK_INT(swing_est_start(&e2, c, q0), SWING_STATUS_OK);
+    memset(&ctl, 0, sizeof(ctl));
+    ctl.s.qdd_cmd[0] = SWING_R_FROM_DOUBLE(3.0);
+    ctl.s.qdd_cmd[1] = SWING_R_FROM_DOUBLE(-5.0);
+    ctl.s.tau_law[0] = SWING_R_FROM_DOUBLE(2.5);
+    ctl.s.tau_law[1] = SWING_R_FROM_DOUBLE(1.0);
+    last.tau_Nm[0] = SWING_R_FROM_DOUBLE(2.5 + dt0);
+    last.tau_Nm[1] = SWING_R_FROM_DOUBLE(1.0 + dt1);
+    last.flags = SWING_CTRL_FLAG_SATURATED;
+    last.status = SWING_STATUS_SATURATED;
+    {
+        double qq2 = SWING_R_TO_DOUBLE(q0[1]);
+        m11 = al + 2 * be * cos(qq2);
+        m12 = de + be * cos(qq2);
+        det = m11 * de - m12 * m12;
+    }
+    a[0] = SWING_R_FROM_DOUBLE(3.0 + (de * dt0 - m12 * dt1) / det);
+    a[1] = SWING_R_FROM_DOUBLE(-5.0 + (m11 * dt1 - m12 * dt0) / det);
+    CHECK_INT(swing_est_tick(&e1, c, &ctl, &last, &m1), SWING_STATUS_OK);
+    CHECK_INT(swing_est_step(&e2, c, a, last.flags, &m2), SWING_STATUS_OK);
+    for (j = 0; j < 2; j++) {
+        CHECK_NEAR(SWING_R_TO_DOUBLE(m1.qd_rad_s[j]), SWING_R_TO_DOUBLE(m2.qd_rad_s[j]), tol);
+        printf("  joint %d: qd %.6f (tick) vs %.6f (step with the double correction)\n", j + 1,
+               SWING_R_TO_DOUBLE(m1.qd_rad_s[j]), SWING_R_TO_DOUBLE(m2.qd_rad_s[j]));
+    }
+    /* without the correction (v alone) the estimate is measurably elsewhere */
+    {
+        static swing_est e3;
+        swing_meas m3;
+        CHECK_INT(swing_est_init(&e3, &pm, &E), SWING_STATUS_OK);
+        CHECK_INT(swing_est_start(&e3, c, q0), SWING_STATUS_OK);
+        CHECK_INT(swing_est_step(&e3, c, ctl.s.qdd_cmd, last.flags, &m3), SWING_STATUS_OK);
+        printf("  without the correction: qd %.6f %.6f\n", SWING_R_TO_DOUBLE(m3.qd_rad_s[0]),
+               SWING_R_TO_DOUBLE(m3.qd_rad_s[1]));
+        for (j = 0; j < 2; j++)
+            CHECK(fabs(SWING_R_TO_DOUBLE(m3.qd_rad_s[j]) - SWING_R_TO_DOUBLE(m1.qd_rad_s[j])) >
+                  5.0 * tol);
+    }
+    /* the first tick (no command yet): a = 0 */
+    CHECK_INT(swing_est_start(&e1, c, q0), SWING_STATUS_OK);
+    CHECK_INT(swing_est_tick(&e1, c, NULL, NULL, &m1), SWING_STATUS_OK);
+    CHECK_NEAR(SWING_R_TO_DOUBLE(m1.qd_rad_s[0]), 0.0, 0.0);
+}
+
 int main(void)
 {
     printf("swing_est, %s build\n", SWING_SCALAR_NAME);
@@ -302,5 +372,6 @@ int main(void)
     RUN(est_should_track_through_the_wrap_without_lag);
     RUN(est_glitch_should_latch_until_start);
     RUN(est_frozen_count_should_trip_the_stale_rule);
+    RUN(est_tick_should_add_the_clip_acceleration);
     return TEST_SUMMARY();
 }

@@ -350,10 +350,10 @@ static void scn0(enc_scn *s, const char *name, uint32_t cpt)
 
 /* Every tick finite and within the limits, no fault of either part. */
 /* swing_ctrl's qdd_cmd against the double model's M^-1 (tau - n) on the same estimate and
- * applied torque [rad/s^2]: rounding (double), float's 24 bits (measured <= 1.9e-4); q16: the
- * command's Q16.16 rounding (~7e-3 N m at Kp = 900) over the smallest inertia (delta = 0.041)
- * and the saturating M^-1 on clipped ticks (measured <= 0.44 on the printed runs) */
-#define TOL_QDD (SWING_R_FIXED ? 1.0 : (sizeof(swing_real) == 4 ? 1e-3 : 1e-8))
+ * applied torque, unclipped healthy ticks [rad/s^2]: rounding (double, measured 9e-14), float's
+ * 24 bits (5e-5); q16: the command's Q16.16 rounding (~7e-3 N m at Kp = 900) over the smallest
+ * inertia (delta = 0.041) (5.6e-2) */
+#define TOL_QDD (SWING_R_FIXED ? 0.2 : (sizeof(swing_real) == 4 ? 5e-4 : 1e-9))
 
 static void check_clean(const enc_out *o)
 {
