@@ -294,6 +294,33 @@ static void payload_and_stop_keys_should_parse_and_check(void)
     CHECK(strstr(e.msg, "needs gravity") != 0);
 }
 
+/* issue 13: torque rate, objectives, fixed duration, smooth ends; the sweep's key query */
+static void motion_keys_should_parse_and_check(void)
+{
+    swing_task t;
+    swing_task_error e;
+    CHECK(parse_str("q0 = 0 0 0 0\nqf = 1 0 0 0\nn_ctrl = 7\ntau_max = 9 9\ntaud_max = 20 15\n"
+                    "objective = effort+time\ntime_weight = 0.5\nsmooth_ends = both\n", &t, &e)
+          == SWING_STATUS_OK);
+    CHECK(t.taud_max_Nm_s[0] == 20.0 && t.taud_max_Nm_s[1] == 15.0);
+    CHECK(t.objective == SWING_OBJ_EFFORT_TIME && t.time_weight == 0.5);
+    CHECK(t.smooth_ends == (SWING_SMOOTH_START | SWING_SMOOTH_END));
+    CHECK(parse_str("q0 = 0 0 0 0\nqf = 1 0 0 0\nn_ctrl = 6\ntf = 1.5\n", &t, &e)
+          == SWING_STATUS_OK);
+    CHECK(t.tf_guess_s == 1.5 && t.tf_min_s == 1.5 && t.tf_max_s == 1.5);
+    CHECK(t.objective == SWING_OBJ_EFFORT && t.smooth_ends == 0 && t.taud_max_Nm_s[0] == 0.0);
+    CHECK(parse_str("q0 = 0 0 0 0\nqf = 1 0 0 0\nn_ctrl = 6\ntaud_max = 5 5\n"
+                    "objective = time\n", &t, &e) == SWING_STATUS_OK); /* a rate bound is one */
+    CHECK(t.objective == SWING_OBJ_TIME);
+    EXPECT_ERR("q0 = 0 0 0 0\nqf = 1 0 0 0\nn_ctrl = 6\nobjective = time\n", 4, "objective",
+               "needs a hard bound");
+    EXPECT_ERR("q0 = 0 0 0 0\nqf = 1 0 0 0\nn_ctrl = 6\ntau_max = 1 1\nsmooth_ends = end\n", 5,
+               "smooth_ends", "qdd = 0 at t_f needs |tau1|");
+    CHECK(swing_task_key_numbers("q0") == 4 && swing_task_key_numbers("taud_max") == 2);
+    CHECK(swing_task_key_numbers("tf") == 1 && swing_task_key_numbers("objective") == 0);
+    CHECK(swing_task_key_numbers("nope") == -1);
+}
+
 static void syntax_errors_should_name_line_and_key(void)
 {
     EXPECT_ERR("", 0, "", "file is empty");
@@ -461,6 +488,7 @@ int main(void)
     RUN(layout_should_tolerate_comments_blanks_crlf_and_bom);
     RUN(modes_should_default_from_the_limits_given);
     RUN(payload_and_stop_keys_should_parse_and_check);
+    RUN(motion_keys_should_parse_and_check);
     RUN(syntax_errors_should_name_line_and_key);
     RUN(nonfinite_numbers_should_be_rejected);
     RUN(out_of_range_values_should_say_the_range);
