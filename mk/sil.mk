@@ -22,3 +22,14 @@ sil-gains: $(B)/sil/sil_gains
 	./$(B)/sil/sil_gains
 
 BENCH_EXTRA += sil-gains
+
+# "make sil-throw": the throw and the target throw in closed loop, per scalar type (issue 12)
+.PHONY: sil-throw
+define SIL_THROW_RULE
+$(B)/sil/$(1)/sil_throw: tests/sil_throw.c tests/sil_harness.h $(LIBOFF) $(LIBSWING) $(call rtlib,$(1))
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(ALLCFLAGS) $$(SCALAR_DEF_$(1)) -Iruntime -Itests -o $$@ $$< $(LIBOFF) $(LIBSWING) $(call rtlib,$(1)) $(IPOPT_LIBS) $(LDLIBS) -lpthread
+endef
+$(foreach s,double float q16,$(eval $(call SIL_THROW_RULE,$(s))))
+sil-throw: $(foreach s,double float q16,$(B)/sil/$(s)/sil_throw)
+	for s in double float q16; do ./$(B)/sil/$$s/sil_throw || exit 1; done

@@ -221,6 +221,8 @@ typedef struct sil_out {
     double rate_peak_Nm_s[2];
     double rate10_peak_Nm_s[2]; /* the same over 10 ticks: |tau_k - tau_k-10| tick_hz / 10 */
     double tau_first[2], tau_last[2], tau_after[2];
+    double x_rel[4];            /* plant state at the controller's t_f: the release (issue 12);
+                                   a released payload leaves the plant's arm there */
 } sil_out;
 
 typedef struct sil_rng {
@@ -565,8 +567,19 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
         }
         if (k_ctrl == N && !have_final && stall_left == 0) {
             have_final = 1;
-            for (j = 0; j < 4; j++)
+            for (j = 0; j < 4; j++) {
                 o->err[j] = pl.x[j] - c->task.qf[j];
+                o->x_rel[j] = pl.x[j];
+            }
+            if (c->task.release && c->task.payload_kg > 0.0) {
+                /* the payload leaves: the plant is the (mismatched) arm without it from now on */
+                swing_model arm;
+                swing_task_model_after(&c->task, &arm);
+                swing_plant_model_scale(&arm, m1, I1, r1, &po.model);
+                po.model.b_Nms[0] = arm.b_Nms[0] + s->b_Nms;
+                po.model.b_Nms[1] = arm.b_Nms[1] + s->b_Nms;
+                pl.o.model = po.model;
+            }
         }
     }
     o->err_norm = sqrt(o->err[0] * o->err[0] + o->err[1] * o->err[1] + o->err[2] * o->err[2] +
