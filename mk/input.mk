@@ -1,6 +1,6 @@
 # mk/input.mk - task-file parser, generated-header writer, bad-input suite and fuzzing.
 # header-compile-test and bad-input-test run in "make test" (TEST_EXTRA); "make fuzz" does not
-# (CI runs it: make fuzz FUZZ_SECONDS=60).
+# (CI runs it: make fuzz FUZZ_SECONDS=60: the parser, then the runtime, 60 s each).
 
 .PHONY: header-compile-test bad-input-test fuzz
 
@@ -46,6 +46,42 @@ fuzz:
 	        -dict=fuzz/task.dict -artifact_prefix=$(B)/fuzz/ -print_final_stats=1 \
 	        $(B)/fuzz/corpus fuzz/corpus; \
 	fi
+
+# ---- libFuzzer over the runtime: swing_ctrl_init + swing_ctrl_step, double, float and q16 -------
+# (issue 10) Each storage's runtime + fuzz/fuzz_rt_body.c is one relocatable object with only its
+# entry global (as the tool's rtgate objects), so one binary fuzzes all three number types.
+FUZZ_RT := $(B)/fuzz/rt
+FUZZ_RT_BIN := $(FUZZ_RT)/fuzz_rt
+FUZZ_RT_FLAGS := -std=c99 -g -O1 -fsanitize=address,undefined -fno-sanitize-recover=all \
+                 -Iinclude -Iruntime -D_POSIX_C_SOURCE=200809L
+FUZZ_RT_SECONDS ?= $(FUZZ_SECONDS)
+.PHONY: fuzz-rt-build fuzz-rt
+fuzz-rt-build:
+	@mkdir -p $(FUZZ_RT) $(FUZZ_RT)/corpus
+	@set -e; for s in double float q16; do \
+	    case $$s in double) d=-DSWING_SCALAR_DOUBLE;; float) d=-DSWING_SCALAR_FLOAT;; \
+	                q16) d=-DSWING_SCALAR_Q16;; esac; \
+	    objs=""; for f in $(RT_C) fuzz/fuzz_rt_body.c; do \
+	        o=$(FUZZ_RT)/$$s-$$(basename $$f .c).o; \
+	        $(FUZZ_CC) $(FUZZ_RT_FLAGS) -fsanitize=fuzzer-no-link $$d -DFUZZ_RT_ENTRY=fuzz_rt_$$s \
+	            -c $$f -o $$o; objs="$$objs $$o"; done; \
+	    $(LD) -r -o $(FUZZ_RT)/$$s.tmp.o $$objs; \
+	    $(OBJCOPY) --keep-global-symbol=fuzz_rt_$$s $(FUZZ_RT)/$$s.tmp.o $(FUZZ_RT)/$$s.o; \
+	done; \
+	$(FUZZ_CC) $(FUZZ_RT_FLAGS) -fsanitize=fuzzer -o $(FUZZ_RT_BIN) fuzz/fuzz_rt.c \
+	    $(FUZZ_RT)/double.o $(FUZZ_RT)/float.o $(FUZZ_RT)/q16.o -lm
+fuzz-rt:
+	@if ! $(MAKE) --no-print-directory fuzz-rt-build >$(B)/fuzz/rt-build.log 2>&1; then \
+	    echo "skipped: the runtime fuzz target did not build ($(FUZZ_CC) -fsanitize=fuzzer;" \
+	         "apt-get install clang libclang-rt-14-dev; see $(B)/fuzz/rt-build.log)"; \
+	else \
+	    echo "fuzzing swing_ctrl_init + swing_ctrl_step (double, float, q16) for $(FUZZ_RT_SECONDS) s" \
+	         "(corpus fuzz/corpus_rt, new inputs in $(FUZZ_RT)/corpus)"; \
+	    $(FUZZ_RT_BIN) -max_total_time=$(FUZZ_RT_SECONDS) -max_len=4096 -timeout=10 \
+	        -rss_limit_mb=2048 -artifact_prefix=$(FUZZ_RT)/ -print_final_stats=1 \
+	        $(FUZZ_RT)/corpus fuzz/corpus_rt; \
+	fi
+fuzz: fuzz-rt
 
 TEST_EXTRA += header-compile-test bad-input-test
 
