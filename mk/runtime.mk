@@ -118,3 +118,42 @@ endif
 	@$(MAKE) --no-print-directory mcu-test
 endif
 BENCH_EXTRA += bench-runtime
+
+# ---- the encoder estimator (issue 14) in qemu: swing_est_tick over recorded SIL inputs -------
+#   make mcu-test-est   both images under qemu vs the host float / q16 builds (every output bit),
+#                       instructions per tick; the inputs are recorded by the double SIL
+#                       (build/tests/double/rt_sil_enc vectors), so they follow the runtime
+EST_VEC := $(MCU)/est_vectors.h
+$(EST_VEC): $(B)/tests/double/rt_sil_enc
+	@mkdir -p $(dir $@)
+	./$(B)/tests/double/rt_sil_enc vectors $@ > /dev/null
+define MCU_EST_RULES
+$(MCU)/$(1)/est/est_image.o: mcu/est_image.c mcu/rt_image.h $(EST_VEC) include/swing_est.h mk/runtime.mk
+	@mkdir -p $$(dir $$@)
+	$(ARM_CC) $(MCU_WARN) -Os $(MCU_COMMON) $(MCU_$(1)) -c $$< -o $$@
+$(MCU)/$(1)/est_image.elf: $(RT_C:runtime/%.c=$(MCU)/$(1)/rt/%.o) $(MCU)/$(1)/est/est_image.o \
+                           $(MCU)/$(1)/img/startup.o mcu/cm.ld
+	$(ARM_CC) $(MCU_$(1)) -nostdlib -nostartfiles -T mcu/cm.ld -Wl,--gc-sections \
+	    -Wl,-Map=$(MCU)/$(1)/est_image.map -o $$@ $$(filter %.o,$$^) -lgcc
+endef
+$(foreach t,m4f m0p,$(eval $(call MCU_EST_RULES,$(t))))
+$(MCU)/host-%/est_image: mcu/est_image.c mcu/host_main.c mcu/rt_image.h $(EST_VEC) $(B)/rt-%/libswingrt.a
+	@mkdir -p $(dir $@)
+	$(CC) $(ALLCFLAGS) $(SCALAR_DEF_$*) -Iruntime -Imcu -I$(MCU) -o $@ mcu/est_image.c mcu/host_main.c $(B)/rt-$*/libswingrt.a $(LDLIBS)
+
+.PHONY: mcu-test-est
+ifeq ($(HAVE_ARM)$(HAVE_QEMU),yesyes)
+mcu-test-est: $(MCU)/m4f/est_image.elf $(MCU)/m0p/est_image.elf $(MCU)/host-float/est_image $(MCU)/host-q16/est_image
+	@set -e; for t in m4f m0p; do \
+	    s=$$( [ $$t = m4f ] && echo float || echo q16 ); \
+	    b=$$( [ $$t = m4f ] && echo $(MCU_BOARD_m4f) || echo $(MCU_BOARD_m0p) ); \
+	    $(call QEMU_RUN,$$b,$(MCU)/$$t/est_image.elf) > $(MCU)/$$t/est_qemu.out || { echo "FAIL: qemu $$t exit $$?"; cat $(MCU)/$$t/est_qemu.out; exit 1; }; \
+	    ./$(MCU)/host-$$s/est_image > $(MCU)/host-$$s/est_host.out; \
+	    python3 mcu/est_report.py $$t $(MCU)/$$t/est_qemu.out $(MCU)/host-$$s/est_host.out; \
+	done
+else
+mcu-test-est:
+	@if [ "$(HAVE_ARM)" != yes ]; then echo "skipped: $(if $(ARM_CC_MISSING_WHY),$(ARM_CC_MISSING_WHY),$(ARM_CC) not found)"; \
+	else echo "skipped: $(QEMU_ARM) not found"; fi
+endif
+TEST_EXTRA += mcu-test-est

@@ -427,11 +427,13 @@ static void est_clip_fix(const swing_est *est, swing_real d0, swing_real d1, swi
     det = swing_r_sub(swing_r_mul(m11, m[2], &ov), swing_r_mul(m12, m12, &ov), &ov);
     if (!(det > SWING_R_ZERO))
         return;
-    /* M^-1 = [delta -M12; -M12 M11] / det */
-    a[0] = swing_r_add(a[0], swing_r_div(swing_r_sub(swing_r_mul(m[2], d0, &ov),
+    /* M^-1 = [delta -M12; -M12 M11] / det, one division (q16: 1 / det <= 1 / det_min of the
+     * positive-definite M, Q16.16 step relative 1.5e-5 / (1 / det)) */
+    det = swing_r_div(SWING_R_ONE, det, &ov);
+    a[0] = swing_r_add(a[0], swing_r_mul(swing_r_sub(swing_r_mul(m[2], d0, &ov),
                                                      swing_r_mul(m12, d1, &ov), &ov), det, &ov),
                        &ov);
-    a[1] = swing_r_add(a[1], swing_r_div(swing_r_sub(swing_r_mul(m11, d1, &ov),
+    a[1] = swing_r_add(a[1], swing_r_mul(swing_r_sub(swing_r_mul(m11, d1, &ov),
                                                      swing_r_mul(m12, d0, &ov), &ov), det, &ov),
                        &ov);
 }
