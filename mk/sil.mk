@@ -5,13 +5,14 @@
 
 .PHONY: sil-gains
 
-SIL_GEN_H := $(GEN)/swing_gen_shoulder.h $(GEN)/swing_gen_throw.h
+SIL_GEN_H := $(GEN)/swing_gen_shoulder.h $(GEN)/swing_gen_throw.h $(GEN)/swing_gen_throw_target.h
 
 $(GEN)/swing_gen_%.h: tasks/%.task $(TOOL)
 	@mkdir -p $(GEN)
 	$(TOOL) $< -o $@ -q
 
-$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil_gen $(B)/tests/$(s)/rt_sil_enc): $(SIL_GEN_H)
+$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil_gen $(B)/tests/$(s)/rt_sil_enc $(B)/tests/$(s)/rt_sil_throw): $(SIL_GEN_H)
+$(foreach s,double float q16,$(B)/tests/$(s)/rt_sil_throw): tests/sil_harness.h
 $(foreach s,double float q16,$(B)/tests/$(s)/rt_sil $(B)/tests/$(s)/rt_sil_gen $(B)/tests/$(s)/rt_sil_enc): tests/sil_harness.h
 
 $(B)/sil/sil_gains: tests/sil_gains.c tests/sil_harness.h $(LIBOFF) $(LIBSWING) $(call rtlib,double)
