@@ -27,3 +27,4 @@ $(BENCH_MINTIME): bench/bench_mintime.c $(LIBOFF) $(LIBSWING)
 	$(CC) $(ALLCFLAGS) $(IPOPT_DEF) -o $@ $< $(LIBOFF) $(LIBSWING) $(IPOPT_LIBS) $(LDLIBS) -lpthread
 bench-mintime: $(BENCH_MINTIME)
 	./$(BENCH_MINTIME) $(MINTIME_TASK) $(MINTIME_ARGS)
+BENCH_EXTRA += bench-mintime
