@@ -300,6 +300,38 @@ static void progress_cb(void *ctx, int done, int total)
     fflush(stderr);
 }
 
+/* On a terminal, before a long solve: time two starts of this n (no continuation) and
+ * extrapolate (cost of a start ~ n^2: continuation levels k = 5..n-1 with max(8, starts/4)
+ * starts each, then the starts, the kicked re-solves and the regularised half). Rough: said so. */
+static void print_estimate(const swing_task *task, const swing_opt_opts *opts, double limit)
+{
+    swing_opt_opts po = *opts;
+    swing_opt_result pr;
+    void *work;
+    double t1, est, n = task->n_ctrl;
+    int k;
+    po.starts = 2;
+    po.continuation = 0;
+    po.progress = 0;
+    po.deadline_s = 0.0;
+    work = malloc(swing_opt_memsize(task, &po));
+    if (!work || swing_opt_solve(task, &po, work, &pr) != SWING_STATUS_OK) {
+        free(work);
+        return;
+    }
+    free(work);
+    t1 = pr.stats.t_start_median_s / (opts->threads > 1 ? 2.0 : 1.0); /* wall per start */
+    est = t1 * (opts->starts * 1.5 + 32);
+    if (opts->continuation)
+        for (k = 5; k < task->n_ctrl; k++)
+            est += t1 * (opts->starts / 4 > 8 ? opts->starts / 4 : 8) * (k * k) / (n * n);
+    if (est > 5.0)
+        fprintf(stderr, "swingopt: estimated solve time ~%.0f s (rough: %.3g s per start, %d "
+                "starts at n_ctrl %d%s)%s\n", est, t1, opts->starts, task->n_ctrl,
+                opts->continuation ? " plus the continuation levels" : "",
+                limit > 0.0 ? "; --time-limit cuts it" : "; --time-limit SEC bounds it");
+}
+
 static const char *bound_str(int b)
 {
     return b < 0 ? "ACTIVE lower bound tf_min" : (b > 0 ? "ACTIVE upper bound tf_max" : "interior");
@@ -753,6 +785,21 @@ static int run_sweep(const cli *c, const swing_task *task0, const swing_opt_opts
     long n;
 
     memset(rows, 0, sizeof(rows));
+    /* the gate for every n first: a task-file error before any time is spent */
+    for (n = n1; n <= n2; n++) {
+        swing_header_input hin;
+        swing_task_error terr;
+        char note[300];
+        task = *task0;
+        task.n_ctrl = (int)n;
+        memset(&terr, 0, sizeof terr);
+        snprintf(terr.file, sizeof terr.file, "%s", c->shown);
+        if (swing_gate_task(&task, c->storages, &hin, &terr, note, sizeof note) != 0) {
+            fprintf(stderr, "%s: with n_ctrl %ld of the sweep:\n", c->shown, n);
+            print_task_error(&terr);
+            return EXIT_TASK;
+        }
+    }
     if (!c->quiet)
         fprintf(info, "swingopt: task %s, sweep n_ctrl %ld..%ld, solver %s, %d starts, seed %lu\n"
                "  %4s  %14s  %9s  %-10s  %9s  %5s  %s\n", task0->name, n1, n2,
@@ -1244,6 +1291,8 @@ int main(int argc, char **argv)
     if (sweep)
         return run_sweep(&c, &task, &opts, sweep1, sweep2, deadline);
 
+    if (!c.quiet && isatty(2) && opts.starts >= 64)
+        print_estimate(&task, &opts, time_limit);
     if (!c.quiet && isatty(2)) {
         snprintf(pc.prefix, sizeof(pc.prefix), "  ");
         pc.clear_at_end = 1;
