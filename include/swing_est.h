@@ -60,7 +60,7 @@ typedef struct swing_est_const {
     uint32_t glitch;          /* glitch_counts */
     uint32_t shift;           /* 32 - counter_bits */
     uint16_t stale_ticks;     /* W of the stale rule (as swing_ctrl's) */
-    uint16_t bias_shift;      /* the bias state is kept times 2^this (3..12) */
+    uint16_t bias_shift;      /* the bias state is kept times 2^this (1..12) */
 } swing_est_const;
 
 /* One joint's part of the state. */

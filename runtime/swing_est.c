@@ -79,7 +79,7 @@ static inline swing_real est_shr(swing_real x, swing_real k, uint32_t n)
     (void)k;
     return (int32_t)((uint32_t)x + (1u << (n - 1u))) >> n;
 }
-/* init: 2^-n as an est_mulk factor (3 <= n <= 31) */
+/* init: 2^-n as an est_mulk factor (1 <= n <= 31; only est_shr's k, which q16 ignores) */
 static swing_real est_pow2k(uint32_t n)
 {
     return (int32_t)(1u << (32u - n));
@@ -204,7 +204,7 @@ int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est
     d_max = est_mulk(c->acc_max, c->acc_k); /* bias: as large as the largest command */
     {
         /* the bias state is kept times 2^bias_shift (q16: finer than the Q16.16 step, which a
-         * hold's slow gains would round away): the largest shift in [3, 12] with every bias
+         * hold's slow gains would round away): the largest shift in [1, 12] with every bias
          * gain L3 2^shift < 0.25 (est_mulk) and d_max 2^shift <= 4096 */
         swing_real kl = EST_K_LIMIT, dl = SWING_R_LIT(4096.0), l3 = SWING_R_ZERO;
         uint32_t n;
@@ -214,13 +214,11 @@ int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est
             if (c->Lh[j][2] > l3)
                 l3 = c->Lh[j][2];
         }
-        for (n = 0; n < 3u; ++n) {
-            kl = est_half(kl);
-            dl = est_half(dl);
-        }
+        kl = est_half(kl);
+        dl = est_half(dl);
         if (!(l3 < kl) || !(d_max <= dl))
             return SWING_STATUS_ERANGE;
-        for (n = 3u; n < 12u; ++n) {
+        for (n = 1u; n < 12u; ++n) {
             if (!(l3 < est_half(kl)) || !(d_max <= est_half(dl)))
                 break;
             kl = est_half(kl);

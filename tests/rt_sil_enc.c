@@ -569,6 +569,31 @@ int main(int argc, char **argv)
         fclose(f);
         return 0;
     }
+    if (argc > 1 && strcmp(argv[1], "rates") == 0) {
+        /* other tick rates (solved here, 8 starts): 200 Hz and 10 kHz, 4096 / 65536 counts */
+        static sil_case rc;
+        static const int hzs[2] = {200, 10000};
+        static const char *paths[2] = {"tasks/shoulder.task", "tasks/throw.task"};
+        int t, h, e;
+        for (t = 0; t < 2; t++)
+            for (h = 0; h < 2; h++) {
+                if (sil_case_solve(&rc, paths[t], hzs[h], 8))
+                    continue;
+                for (e = 0; e < 2; e++) {
+                    enc_scn s;
+                    enc_out o;
+                    scn0(&s, "rate", e ? 65536 : 4096);
+                    s.hold_s = t == 0 ? HOLD_S : 0.0;
+                    enc_run(&rc, &s, &o);
+                    if (o.est_init_st != SWING_STATUS_OK)
+                        printf("  rate %d Hz %u counts: estimator refused (%s)\n", hzs[h],
+                               (unsigned)s.cpt, swing_status_str(o.est_init_st));
+                    else
+                        enc_print(&rc, &s, &o);
+                }
+            }
+        return 0;
+    }
     if (argc > 1 && strcmp(argv[1], "baseline") == 0) {
         /* the same runs with 20 Hz filtered differencing instead of swing_est */
         int t, e, d;
