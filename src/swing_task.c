@@ -798,30 +798,6 @@ static int finish(parse_state *ps)
                         "smooth_ends fixes qdd at %g end(s): expected n_ctrl >= %g (one free "
                         "point per joint)", t->smooth_ends == 3 ? 2.0 : 1.0,
                         t->smooth_ends == 3 ? 7.0 : 6.0);
-    if (t->smooth_ends != 0 && t->tau_mode == SWING_TAU_HARD) {
-        /* with qdd = 0 the end torque is fixed by the end state alone (the holding torque at
-         * a rest end): no path can help if it exceeds the bound */
-        int e, j;
-        for (e = 0; e < 2; e++) {
-            const double *st = e ? t->qf : t->q0;
-            const double zero[2] = {0.0, 0.0};
-            double tau[2];
-            if (!(t->smooth_ends & (e ? SWING_SMOOTH_END : SWING_SMOOTH_START)))
-                continue;
-            swing_model_inverse(&t->model, st, st + 2, zero, tau);
-            for (j = 0; j < 2; j++)
-                if (fabs(tau[j]) > t->tau_max_Nm[j])
-                    return fail(ps->err, ps->line_of[later(ps, KEY_SMOOTH_ENDS, KEY_TAU_MAX)],
-                                key_defs[later(ps, KEY_SMOOTH_ENDS, KEY_TAU_MAX)].name,
-                                strlen(key_defs[later(ps, KEY_SMOOTH_ENDS, KEY_TAU_MAX)].name),
-                                "qdd = 0 at %s needs |tau%d| = %.4g N m there "
-                                "(%s), more than tau_max = %g: no trajectory meets both",
-                                e ? "t_f" : "t = 0", j + 1, fabs(tau[j]),
-                                (st[2] == 0.0 && st[3] == 0.0) ? "the holding torque"
-                                                               : "the end state's torque",
-                                t->tau_max_Nm[j]);
-        }
-    }
     if (t->objective == SWING_OBJ_TIME && t->tau_mode != SWING_TAU_HARD
         && !ps->line_of[KEY_TAUD_MAX] && t->vel_mode == SWING_VEL_NONE)
         return fail(ps->err, ps->line_of[KEY_OBJECTIVE], "objective", 9,
@@ -890,6 +866,32 @@ static int finish(parse_state *ps)
                                 "expected qf_min <= qf_max, got %g > %g", t->qf_min[j],
                                 t->qf_max[j]);
         t->qf_box = 1;
+    }
+    if (t->smooth_ends != 0 && t->tau_mode == SWING_TAU_HARD) {
+        /* with qdd = 0 the end torque is fixed by the end state alone (the holding torque at
+         * a rest end), with the payload on the arm during the motion: no path can help if it
+         * exceeds the bound. A target throw's release state is free: not checked there. */
+        int e, j;
+        for (e = 0; e < 2; e++) {
+            const double *st = e ? t->qf : t->q0;
+            const double zero[2] = {0.0, 0.0};
+            double tau[2];
+            if (!(t->smooth_ends & (e ? SWING_SMOOTH_END : SWING_SMOOTH_START))
+                || (e && t->target_set))
+                continue;
+            swing_model_inverse(&t->model, st, st + 2, zero, tau);
+            for (j = 0; j < 2; j++)
+                if (fabs(tau[j]) > t->tau_max_Nm[j])
+                    return fail(ps->err, ps->line_of[later(ps, KEY_SMOOTH_ENDS, KEY_TAU_MAX)],
+                                key_defs[later(ps, KEY_SMOOTH_ENDS, KEY_TAU_MAX)].name,
+                                strlen(key_defs[later(ps, KEY_SMOOTH_ENDS, KEY_TAU_MAX)].name),
+                                "qdd = 0 at %s needs |tau%d| = %.4g N m there "
+                                "(%s), more than tau_max = %g: no trajectory meets both",
+                                e ? "t_f" : "t = 0", j + 1, fabs(tau[j]),
+                                (st[2] == 0.0 && st[3] == 0.0) ? "the holding torque"
+                                                               : "the end state's torque",
+                                t->tau_max_Nm[j]);
+        }
     }
     return SWING_STATUS_OK;
 }
