@@ -122,3 +122,32 @@ double swing_throw_check(const swing_model *mdl, const double z[4], double y_flo
         *t_out = t;
     return x;
 }
+
+int swing_stop_section(const swing_task *st, const swing_opt_result *r, uint32_t *n_ctrl,
+                       uint32_t *ticks_per_seg, double model[7], double *traj_out)
+{
+    swing_model_consts mc;
+    const int n = r->n_ctrl, m = r->n_ctrl - 1;
+    int j, i;
+    if (n < SWING_SPLINE_MIN_CTRL || n > SWING_SPLINE_MAX_CTRL || r->ticks_per_seg < 1u
+        || fabs(r->tf_s - (double)r->ticks_per_seg * (n - 3) / st->tick_hz) > 1e-12 * r->tf_s)
+        return SWING_STATUS_EINVAL;
+    for (j = 0; j < 2; j++)
+        if (!(r->P[j][m] == r->P[j][m - 1] && r->P[j][m - 1] == r->P[j][m - 2]))
+            return SWING_STATUS_EINVAL;
+    swing_model_consts_get(&st->model, &mc);
+    model[0] = mc.alpha;
+    model[1] = mc.beta;
+    model[2] = mc.delta;
+    model[3] = mc.g1;
+    model[4] = mc.g2;
+    model[5] = st->model.b_Nms[0];
+    model[6] = st->model.b_Nms[1];
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < n; i++)
+            traj_out[j * n + i] = r->P[j][i];
+    traj_out[2 * n] = r->tf_s;
+    *n_ctrl = (uint32_t)n;
+    *ticks_per_seg = r->ticks_per_seg;
+    return SWING_STATUS_OK;
+}

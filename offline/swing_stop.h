@@ -9,6 +9,7 @@
 #ifndef SWING_STOP_H
 #define SWING_STOP_H
 
+#include <stdint.h>
 #include "swing_opt.h"
 #include "swing_task.h"
 
@@ -29,6 +30,16 @@ size_t swing_stop_memsize(const swing_task *task, const swing_opt_result *main_r
 int swing_stop_solve(const swing_task *task, const swing_opt_result *main_res,
                      const swing_opt_opts *opts, void *work, swing_task *stop_task,
                      swing_opt_result *res);
+
+/* The stop as the format-v2 stop section wants it (FORMAT-v2.md, swing_params_stop): n_ctrl,
+ * ticks_per_seg, the model after t_f (alpha, beta, delta, g1, g2, b1, b2 of stop_task->model),
+ * and traj_out[2 n_ctrl + 1]: joint-1 points, joint-2 points, duration [s] - what follows the
+ * main 2(m+1)+1 numbers in traj[]. The last three points of each joint are equal (at rest).
+ * Returns SWING_STATUS_OK, or EINVAL when the stop does not end at rest exactly or its duration
+ * is not ticks_per_seg (n_ctrl - 3) / tick_hz. For the header writer of format v2. */
+int swing_stop_section(const swing_task *stop_task, const swing_opt_result *stop,
+                       uint32_t *n_ctrl, uint32_t *ticks_per_seg, double model[7],
+                       double *traj_out);
 
 /* An independent ballistic check of a release from z = {q1, q2, qd1, qd2} (tip of link 2 of
  * mdl): the flight is integrated in steps of dt_s (exact per step under constant gravity) to the

@@ -88,6 +88,22 @@ static void stop_should_start_at_release_and_end_at_rest_within_limits(void)
         CHECK(sr.tf_s >= st.tf_min_s - 1e-12 && sr.tf_s <= st.tf_max_s + 1e-12);
         CHECK_NEAR(sr.tf_s, (double)sr.ticks_per_seg * (sr.n_ctrl - 3) / t.tick_hz, 1e-12);
         CHECK(st.model.m_kg[1] == 0.5);          /* the arm after release, without the payload */
+        {   /* the format-v2 stop section: points, duration, the model after release */
+            double traj[2 * SWING_SPLINE_MAX_CTRL + 1], mdl[7];
+            uint32_t n, tps;
+            swing_model_consts mc;
+            CHECK_INT(swing_stop_section(&st, &sr, &n, &tps, mdl, traj), SWING_STATUS_OK);
+            CHECK_INT((int)n, sr.n_ctrl);
+            CHECK(tps == sr.ticks_per_seg && traj[2 * n] == sr.tf_s);
+            CHECK(traj[n - 1] == traj[n - 3] && traj[2 * n - 1] == traj[2 * n - 3]);
+            swing_model_consts_get(&st.model, &mc);
+            CHECK(mdl[0] == mc.alpha && mdl[4] == mc.g2);
+            if (pass) {   /* the payload is gone: link 2's constants are the bare arm's */
+                swing_model_consts mm;
+                swing_model_consts_get(&t.model, &mm);
+                CHECK(mdl[4] < mm.g2);
+            }
+        }
         for (j = 0; j < 2; j++) {
             double z[3];
             const double *p = sr.P[j];
