@@ -171,6 +171,14 @@ if [ $STANDIN -eq 0 ]; then
         fail=$((fail + 1))
         echo "FAIL stdin_dash"
     fi
+    if [ -e /dev/stdin ] && $TIMEOUT "$TOOL" /dev/stdin --name quick -o "$hdr" -q <"$quick" &&
+        [ "$(grep 'FNV-1a 64' "$hdr")" = "$refhash" ]; then
+        pass=$((pass + 1))
+        echo "ok   dev_stdin                        exit 0, the banner hash is of the bytes solved"
+    else
+        fail=$((fail + 1))
+        echo "FAIL dev_stdin"
+    fi
     rm -f "$hdr" "$tmp/fifo"
     if "$TOOL" "$quick" -o - -q >"$tmp/stdout.h" && cmp -s "$tmp/stdout.h" "$tmp/ref.h"; then
         pass=$((pass + 1))
