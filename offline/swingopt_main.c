@@ -948,6 +948,26 @@ static int run_key_sweep(const cli *c, const swing_sweep_spec *sp, const char *t
         snprintf(kl, sizeof(kl), "%s[%d]", sp->key, sp->index);
     else
         snprintf(kl, sizeof(kl), "%s", sp->key);
+    /* every value through the task-file checks and the gate first: an error before any solve */
+    for (k = 0; k < sp->n; k++) {
+        const double v = swing_sweep_value(sp, k);
+        swing_header_input hin;
+        char note[300];
+        int st = swing_sweep_parse_task(text, text_len, c->shown, sp, v, &task, &terr);
+        if (st == SWING_STATUS_OK) {
+            if (n_ctrl)
+                task.n_ctrl = n_ctrl;
+            memset(&terr, 0, sizeof terr);
+            snprintf(terr.file, sizeof terr.file, "%s", c->shown);
+            st = swing_gate_task(&task, c->storages, &hin, &terr, note, sizeof note) != 0
+                     ? SWING_STATUS_EPARSE : SWING_STATUS_OK;
+        }
+        if (st != SWING_STATUS_OK) {
+            fprintf(stderr, "%s: with %s = %.17g of the sweep:\n", c->shown, kl, v);
+            print_task_error(&terr);
+            return st == SWING_STATUS_EIO ? EXIT_IO : EXIT_TASK;
+        }
+    }
     for (k = 0; k < sp->n; k++) {
         const double v = swing_sweep_value(sp, k);
         swing_opt_opts o = *opts0;

@@ -260,7 +260,7 @@ if [ $STANDIN -eq 0 ]; then
     check_sweep sweep_index_range 'b1[2]=0..1:3' 1 "b1 has 1 number: index 2 is out of range"
     check_sweep sweep_bad_range 'b1=0..x:3' 1 "expected a number B in b1=A..B:N, got 'x'"
     check_sweep sweep_bad_count 'b1=0..1:0' 1 "expected N = 1..1000 values"
-    check_sweep sweep_value_refused 'b1=-1..0:2' 2 "b1: value -1 out of range: expected >= 0 (joint 1 viscous damping [N m s/rad]) (--sweep b1 = -1)"
+    check_sweep sweep_value_refused 'b1=-1..0:2' 2 "quick.task:5: b1: value -1 out of range: expected >= 0 (joint 1 viscous damping [N m s/rad])"
     check_sweep sweep_unit_in_value 'tau_max=1N..2:2' 1 "expected a number A in tau_max=A..B:N, got '1N'"
 else
     echo "skip torque_bound_unmeetable (cli-only: needs the optimiser)"
