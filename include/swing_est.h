@@ -61,6 +61,10 @@ typedef struct swing_est_const {
     uint32_t shift;           /* 32 - counter_bits */
     uint16_t stale_ticks;     /* W of the stale rule (as swing_ctrl's) */
     uint16_t bias_shift;      /* the bias state is kept times 2^this (1..12) */
+    uint16_t vel_shift;       /* w and s are kept times 2^this (0..bias_shift) */
+    swing_real vel_k;         /* 2^-vel_shift, 2^-(vel_shift + 1), 2^-(bias - vel shift) */
+    swing_real vel_k1;
+    swing_real bias_v_k;
 } swing_est_const;
 
 /* One joint's part of the state. */
@@ -69,7 +73,7 @@ typedef struct swing_est_joint {
     int32_t pos;              /* count position since start (unwrapped) */
     swing_real q0;            /* the angle at count position 0 [rad] */
     swing_real dq;            /* estimate - count position [counts] */
-    swing_real w;             /* velocity estimate [counts/tick] */
+    swing_real w;             /* velocity estimate [counts/tick] times 2^vel_shift */
     swing_real d;             /* acceleration-bias estimate [counts/tick^2] times 2^bias_shift */
     uint16_t still_n;         /* ticks the count has not changed */
     swing_rmag still_v;       /* key of the largest |w| since the count last changed */

@@ -77,12 +77,12 @@ static inline swing_real est_half(swing_real x)
 static inline swing_real est_shr(swing_real x, swing_real k, uint32_t n)
 {
     (void)k;
-    return (int32_t)((uint32_t)x + (1u << (n - 1u))) >> n;
+    return n ? (int32_t)((uint32_t)x + (1u << (n - 1u))) >> n : x;
 }
-/* init: 2^-n as an est_mulk factor (1 <= n <= 31; only est_shr's k, which q16 ignores) */
+/* init: 2^-n as an est_mulk factor (0 <= n <= 31; only est_shr's k, which q16 ignores) */
 static swing_real est_pow2k(uint32_t n)
 {
-    return (int32_t)(1u << (32u - n));
+    return n ? (int32_t)(1u << (32u - n)) : INT32_MAX;
 }
 /* init: a gain stored in units of 2^-16 (Q16.16 of 65536 L) is the Q0.32 of L: as it is */
 static swing_real est_k16(swing_pval v)
@@ -235,6 +235,50 @@ int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est
             d_max = swing_r_add_fit(d_max, d_max); /* <= 4096: the bound on the kept bias */
     }
     c->d_max_m = swing_r_mag(d_max);
+    {
+        /* the velocity w and the tick's s kept times 2^vel_shift (q16: at 10 kHz a 1 rad/s^2
+         * acceleration is 0.43 of the Q16.16 step of s in counts/tick^2): the largest shift in
+         * [0, bias_shift] with L2 2^shift < 0.25, acc_k 2^shift < 0.25 and (w_max + 2 a_max)
+         * 2^shift <= 8192 (a_max = acc_max acc_k, the largest commanded s) */
+        swing_real kl = EST_K_LIMIT, wl = SWING_R_LIT(8192.0), l2 = SWING_R_ZERO, a0;
+        swing_real wb = swing_r_badd(w_max, swing_r_badd(est_mulk(c->acc_max, c->acc_k),
+                                                         est_mulk(c->acc_max, c->acc_k)));
+        uint32_t n = 0;
+        for (j = 0; j < 2; ++j) {
+            if (c->L[j][1] > l2)
+                l2 = c->L[j][1];
+            if (c->Lh[j][1] > l2)
+                l2 = c->Lh[j][1];
+        }
+        a0 = c->acc_k > l2 ? c->acc_k : l2;
+        if (!(wb <= wl))
+            return SWING_STATUS_ERANGE;
+        while (n < c->bias_shift && a0 < est_half(kl) && wb <= est_half(wl)) {
+            kl = est_half(kl);
+            wl = est_half(wl);
+            ++n;
+        }
+        c->vel_shift = (uint16_t)n;
+        c->vel_k = est_pow2k(n);
+        c->vel_k1 = est_pow2k(n + 1u);
+        c->bias_v_k = est_pow2k(c->bias_shift - n);
+        for (k = 0; k < (int)n; ++k) { /* times 2^n: exact (powers of two) */
+            c->acc_k = swing_r_add_fit(c->acc_k, c->acc_k);
+            for (j = 0; j < 2; ++j) {
+                c->L[j][1] = swing_r_add_fit(c->L[j][1], c->L[j][1]);
+                c->Lh[j][1] = swing_r_add_fit(c->Lh[j][1], c->Lh[j][1]);
+            }
+        }
+        {
+            swing_real wmx = w_max, vv = swing_r_muldiv(w_max, 1u, 64u, &ov);
+            for (k = 0; k < (int)n; ++k) {
+                wmx = swing_r_add_fit(wmx, wmx);
+                vv = swing_r_add_fit(vv, vv);
+            }
+            c->w_max_m = swing_r_mag(wmx);
+            c->stale_v_m = swing_r_mag(vv);
+        }
+    }
     g = est_count((int32_t)c->glitch);
     c->r_max_m = swing_r_mag(g);
     c->pos_max = est_pos_max(p->meas_q_max_rad, c->rpc);
@@ -260,7 +304,9 @@ int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est
      * each <= 16384 (half the Q16.16 range, as swing_ctrl's proof); the products' inputs are
      * within est_mulk's |a| <= 16384 by the same bounds. Float/double: the same checks, which
      * only a nonsense set fails. */
-    s = swing_r_badd(est_mulk(c->acc_max, c->acc_k), est_mulk(d_max, c->bias_k));
+    /* S: the unscaled s bound (acc_k and d_max are kept scaled) */
+    s = swing_r_badd(est_mulk(est_mulk(c->acc_max, c->acc_k), c->vel_k),
+                     est_mulk(d_max, c->bias_k));
     s = swing_r_badd(s, s);
     if (ov || c->pos_max > 0x40000000u || !(w_max <= lim) ||
         !(swing_r_badd(swing_r_badd(g, g), swing_r_badd(w_max, s)) <= lim) ||
@@ -359,10 +405,14 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *c, swing_est_joint *s,
     s->pos = pos;
     if (!(swing_r_mag(a) <= c->acc_max_m))
         a = est_acc_clip(c, a);
-    sa = swing_r_add_fit(est_mulk(a, c->acc_k), est_shr(s->d, c->bias_k, c->bias_shift));
+    /* s (times 2^vel_shift): the commanded acceleration and the bias in counts/tick^2 */
+    sa = swing_r_add_fit(est_mulk(a, c->acc_k),
+                         est_shr(s->d, c->bias_v_k, (uint32_t)(c->bias_shift - c->vel_shift)));
     /* innovation: the new count against the prediction (offset from the old count) */
-    r = swing_r_sub_fit(est_count(dc), swing_r_add_fit(swing_r_add_fit(s->dq, s->w),
-                                                       est_half(sa)));
+    r = swing_r_sub_fit(est_count(dc),
+                        swing_r_add_fit(swing_r_add_fit(s->dq, est_shr(s->w, c->vel_k,
+                                                                       c->vel_shift)),
+                                        est_shr(sa, c->vel_k1, c->vel_shift + 1u)));
     if (!(swing_r_mag(r) <= c->r_max_m))
         return SWING_EST_FAULT_GLITCH;
     s->dq = swing_r_sub_fit(swing_r_mul_fit(L[0], r), r);
@@ -374,7 +424,7 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *c, swing_est_joint *s,
     s->w = w;
     s->d = d;
     *q = swing_r_add_fit(swing_r_add_fit(s->q0, est_angle(pos, c->rpc)), est_mulk(s->dq, c->rpc));
-    *qd = swing_r_mul_fit(w, c->rpc_hz);
+    *qd = swing_r_mul_fit(est_shr(w, c->vel_k, c->vel_shift), c->rpc_hz);
     if (dc != 0) {
         s->still_n = 0;
         s->still_v = wm;
