@@ -330,13 +330,15 @@ static void render_storage_guard(const swing_header_input *in, sink *s)
     static const char *const id[3] = {"SWING_SCALAR_ID_DOUBLE", "SWING_SCALAR_ID_FLOAT",
                                       "SWING_SCALAR_ID_Q16"};
     char list[32] = "";
+    size_t len = 0;
     int i, first = 1;
     if ((in->storages & 0x7u) == 0x7u || in->storages == 0)
         return;
     for (i = 0; i < 3; i++)
         if (in->storages & (1u << i)) {
-            strcat(list, first ? "" : ", ");
-            strcat(list, name[i]);
+            int w = snprintf(list + len, sizeof list - len, "%s%s", first ? "" : ", ", name[i]);
+            if (w > 0 && (size_t)w < sizeof list - len)
+                len += (size_t)w;
             first = 0;
         }
     putf(s, "/* storage guard: this parameter set was checked (swingopt --storage) for %s only */\n"
