@@ -320,3 +320,69 @@ int swing_sweep_write_svg(const char *path, const char *task_name, const swing_s
     swing_svg_end(a.f);
     return swing_afile_commit(&a, 0, msg, msg_cap);
 }
+
+static void json_num(FILE *f, const char *key, double v, int comma)
+{
+    fprintf(f, "\"%s\": ", key);
+    if (isfinite(v))
+        fprintf(f, "%.17g", v);
+    else
+        fputs("null", f);
+    fputs(comma ? ", " : "", f);
+}
+
+/* A name as a JSON string (task names and keys are identifiers; anything else is escaped). */
+static void json_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        const unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+int swing_sweep_write_json(const char *path, const char *tool, const char *task_name,
+                           const swing_sweep_spec *sp, const swing_sweep_row *rows, int n,
+                           char *msg, size_t msg_cap)
+{
+    swing_afile a;
+    char kl[80];
+    int st, i;
+    if (!sp || !rows || n < 1 || !tool || !task_name)
+        return SWING_STATUS_EINVAL;
+    st = swing_afile_open(&a, path, msg, msg_cap);
+    if (st)
+        return st;
+    key_label(sp, kl, sizeof(kl));
+    fputs("{\"tool\": ", a.f);
+    json_str(a.f, tool);
+    fputs(", \"task\": ", a.f);
+    json_str(a.f, task_name);
+    fputs(", \"key\": ", a.f);
+    json_str(a.f, kl);
+    fprintf(a.f, ", \"values\": %d, \"rows\": [\n", n);
+    for (i = 0; i < n; i++) {
+        const swing_sweep_row *r = &rows[i];
+        fputs("  {", a.f);
+        json_num(a.f, "value", r->value, 1);
+        json_num(a.f, "J_N2m2s", r->J, 1);
+        json_num(a.f, "objective", r->f, 1);
+        json_num(a.f, "tf_s", r->tf_s, 1);
+        json_num(a.f, "tf_free_s", r->tf_free_s, 1);
+        fprintf(a.f, "\"tf_at_bound\": %d, ", r->tf_at_bound);
+        json_num(a.f, "tau_peak_Nm", r->tau_peak_Nm, 1);
+        json_num(a.f, "taud_peak_Nm_s", r->taud_peak_Nm_s, 1);
+        json_num(a.f, "qd_peak_rad_s", r->qd_peak_rad_s, 1);
+        json_num(a.f, "solve_time_s", r->time_s, 1);
+        fprintf(a.f, "\"iterations\": %d, \"status\": %d, \"ok\": %s}%s\n", r->iters,
+                r->status, r->ok ? "true" : "false", i + 1 < n ? "," : "");
+    }
+    fputs("]}\n", a.f);
+    return swing_afile_commit(&a, 0, msg, msg_cap);
+}

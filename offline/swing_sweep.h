@@ -47,4 +47,11 @@ int swing_sweep_write_csv(const char *path, const swing_sweep_spec *sp,
 int swing_sweep_write_svg(const char *path, const char *task_name, const swing_sweep_spec *sp,
                           const swing_sweep_row *rows, int n, char *msg, size_t msg_cap);
 
+/* JSON: {"tool", "task", "key", "values", "rows": [{value, J_N2m2s, objective, tf_s, tf_free_s,
+ * tf_at_bound, tau_peak_Nm, taud_peak_Nm_s, qd_peak_rad_s, solve_time_s, iterations, status,
+ * ok}]}; non-finite reals as null. */
+int swing_sweep_write_json(const char *path, const char *tool, const char *task_name,
+                           const swing_sweep_spec *sp, const swing_sweep_row *rows, int n,
+                           char *msg, size_t msg_cap);
+
 #endif

@@ -1056,7 +1056,8 @@ static int run_key_sweep(const cli *c, const swing_sweep_spec *sp, const char *t
                     msg, c->quiet);
     }
     if (c->json_path)
-        fprintf(stderr, "swingopt: --json is not written for a key sweep (use --csv)\n");
+        rc |= wrote(swing_sweep_write_json(c->json_path, SWINGOPT_VERSION, name, sp, rows, sp->n,
+                                           msg, sizeof(msg)), c->json_path, msg, c->quiet);
     if (rc)
         return EXIT_IO;
     return all_ok ? EXIT_OK : EXIT_SOLVER;

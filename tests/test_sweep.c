@@ -1,7 +1,9 @@
 /* test_sweep.c - the parameter-study machinery (issue 13): the --sweep spec, the task re-read with
  * one key (or one of its numbers) replaced, line numbers kept for messages. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 #include "swing_test.h"
 #include "swing_status.h"
 #include "swing_sweep.h"
@@ -55,8 +57,48 @@ static void override_should_replace_one_key(void)
     CHECK(!strcmp(e.key, "n_ctrl") && e.line == 7 && !strcmp(e.file, "x.task"));
 }
 
+static void outputs_should_hold_every_row(void)
+{
+    swing_sweep_spec sp;
+    swing_sweep_row rows[2];
+    char msg[256], buf[4096], path[64];
+    FILE *f;
+    size_t n;
+    memset(rows, 0, sizeof rows);
+    rows[0].value = 0.5;
+    rows[0].J = 1.25;
+    rows[0].ok = 1;
+    rows[1].value = 1.0;
+    rows[1].J = NAN; /* a failed value: null in JSON, nan in CSV */
+    CHECK(swing_sweep_parse("qf[1]=0.5..1:2", &sp, msg, sizeof msg) == 0);
+    snprintf(path, sizeof path, "/tmp/test_sweep_%d.json", (int)getpid());
+    CHECK(swing_sweep_write_json(path, "t", "x", &sp, rows, 2, msg, sizeof msg) == 0);
+    f = fopen(path, "rb");
+    CHECK(f != 0);
+    if (f) {
+        n = fread(buf, 1, sizeof buf - 1, f);
+        buf[n] = '\0';
+        fclose(f);
+        CHECK(strstr(buf, "\"key\": \"qf[1]\"") != 0 && strstr(buf, "\"J_N2m2s\": 1.25") != 0);
+        CHECK(strstr(buf, "\"J_N2m2s\": null") != 0 && strstr(buf, "\"ok\": false") != 0);
+    }
+    remove(path);
+    snprintf(path, sizeof path, "/tmp/test_sweep_%d.csv", (int)getpid());
+    CHECK(swing_sweep_write_csv(path, &sp, rows, 2, msg, sizeof msg) == 0);
+    f = fopen(path, "rb");
+    CHECK(f != 0);
+    if (f) {
+        n = fread(buf, 1, sizeof buf - 1, f);
+        buf[n] = '\0';
+        fclose(f);
+        CHECK(strncmp(buf, "qf[1],J_N2m2s,", 14) == 0 && strstr(buf, "\n1,nan,") != 0);
+    }
+    remove(path);
+}
+
 int main(void)
 {
+    RUN(outputs_should_hold_every_row);
     RUN(spec_should_parse_and_refuse);
     RUN(override_should_replace_one_key);
     return TEST_SUMMARY();
