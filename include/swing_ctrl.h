@@ -115,7 +115,9 @@ typedef struct swing_ctrl_state {
     uint32_t magic;   /* set by a successful init */
     swing_real q_last[2];  /* last tick's q reading (the stale rule) */
     uint16_t stale_n[2];   /* per joint: consecutive ticks the stale condition held */
-    uint32_t sto;          /* 1: safe torque off (latched with the fault) */
+    uint16_t sto;          /* 1: safe torque off (latched with the fault) */
+    uint16_t brake_n;      /* latched ticks after the latching one (the ETRACKING brake's
+                              clock: diag.ticks saturates) */
     swing_real qdd_cmd[2]; /* this tick's v = qdd_d + K e [rad/s^2] (the brake law's while
                               latched), and */
     swing_real tau_law[2]; /* the law's torque before the clip / zero torque [N m]: for
@@ -141,7 +143,9 @@ uint32_t swing_params_checksum(const swing_params *p);
  *   ERANGE    n_ctrl outside [SWING_PARAMS_MIN_CTRL, SWING_CTRL_MAX_CTRL], tick_hz outside
  *             [1, SWING_CTRL_MAX_TICK_HZ], ticks_per_seg outside [1, SWING_CTRL_MAX_SEG_TICKS],
  *             t_f <= 0 or not ticks_per_seg (n_ctrl-3) / tick_hz, a limit <= 0, a mass matrix
- *             that is not positive definite, a derived coefficient beyond the q16 range
+ *             that is not positive definite, a derived coefficient beyond the q16 range,
+ *             meas_q_max_rad beyond the angles this build's sin/cos is proven for (float:
+ *             1000 rad; q16 and double: any)
  *   ECHECKSUM p->checksum != swing_params_checksum(p)
  *   ENONFINITE a parameter is NaN or infinite (float/double builds) */
 int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p);
@@ -172,7 +176,8 @@ int swing_ctrl_reset(swing_ctrl *ctl);
  * SWING_CTRL_FLAG_STO) instead, from the tick it applies until reset: after a stale fault (the
  * sensor is dead: braking on it is open loop), and brake_ticks (0.5 s) after an ETRACKING
  * latch (a tracking fault may be a frozen sensor the stale rule could not decide: brake for a
- * bounded time, then release, IEC 60204-1 stop category 1). Only reset/init unlatch.
+ * bounded time, then release, IEC 60204-1 stop category 1), counted by the brake's own counter
+ * so it ends on time whatever the uptime (diag.ticks saturates). Only reset/init unlatch.
  * After t_f: a braking tail, qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for
  * both joints, T = max_j 4 |v_j| M_jj,max / tau_max_j (the deceleration 2|v_j|/T then takes at
  * most half the torque budget at the largest inertia) but at least 1/64 s, so q_d and qd_d are continuous at t_f and

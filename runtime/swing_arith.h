@@ -57,6 +57,7 @@ static inline void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
     *s = sin(x);
     *c = cos(x);
 }
+#define SWING_R_SINCOS_MAX HUGE_VAL /* any finite angle */
 #else
 /* Single-precision sin and cos without libm (Cody-Waite reduction to [-pi/4, pi/4] by the
  * quadrant n = round(2x/pi) with pi/2 = 1.5703125 (n * it is exact for |n| < 2^16) + the rest
@@ -89,6 +90,9 @@ SWING_SCALAR_INLINE void swing_r_sincos(swing_real x, swing_real *s, swing_real 
     *s = sr * rq[0] + cr * rq[1];
     *c = cr * rq[0] - sr * rq[1];
 }
+/* the largest |angle| the bound above is proven (measured) for: init refuses a larger
+ * meas_q_max_rad (tests/rt_scalar.c sweeps [-1000, 1000]) */
+#define SWING_R_SINCOS_MAX 1000.0f
 #endif
 
 /* A tick helper the tick calls twice (once per joint): inlined where its arithmetic is a few
@@ -303,6 +307,7 @@ static inline void swing_r_sincos(swing_real x, swing_real *s, swing_real *c)
 {
     swing_q16_sincos(x, s, c);
 }
+#define SWING_R_SINCOS_MAX SWING_Q16_MAX /* any angle: the turn wraps exactly */
 /* Saturating sum: 32-bit add, overflow detected from the signs (cheap on a Cortex-M0). */
 static inline swing_real swing_r_add(swing_real a, swing_real b, uint32_t *ov)
 {

@@ -194,6 +194,10 @@ static int swing_ctrl_check(const swing_params *p)
     for (i = SWING_CTRL_PV_LIMITS; i < SWING_CTRL_NPV; ++i) /* every limit > 0 */
         if (!(swing_ctrl_pv(p)[i] > SWING_R_ZERO))
             return SWING_STATUS_ERANGE;
+    /* every angle the tick passes to sin/cos is a sane reading, |q| <= meas_q_max_rad: within
+     * the range swing_r_sincos is proven for (float: 1000 rad; q16 and double: any) */
+    if (!(p->meas_q_max_rad <= SWING_R_SINCOS_MAX))
+        return SWING_STATUS_ERANGE;
     /* t_f must be the clock's exact motion time, to 1e-6 relative plus one storage step
      * (tf, tf_exact > 0: their difference cannot overflow) */
     tf = p->traj[2u * n];
@@ -434,7 +438,7 @@ int swing_ctrl_reset(swing_ctrl *ctl)
     /* a key no reading can have below its limit: the first tick cannot count as unchanged */
     ctl->s.q_last[0] = ctl->s.q_last[1] = swing_r_unseen();
     ctl->s.stale_n[0] = ctl->s.stale_n[1] = 0;
-    ctl->s.sto = 0;
+    ctl->s.sto = 0; /* brake_n is zeroed when a fault latches */
     ctl->s.qdd_cmd[0] = ctl->s.qdd_cmd[1] = ctl->s.tau_law[0] = ctl->s.tau_law[1] = SWING_R_ZERO;
     return SWING_STATUS_OK;
 }
@@ -570,18 +574,22 @@ SWING_CTRL_COLD uint32_t swing_ctrl_stale(swing_ctrl *ctl, const swing_real q[2]
 SWING_CTRL_COLD int32_t swing_ctrl_latch(swing_ctrl *ctl, uint32_t bad, uint32_t ticks)
 {
     int32_t latched = ctl->s.latched;
-    if (bad) {
-        if (latched == 0) {
-            latched = (bad & SWING_CTRL_FAULT_TRACKING) ? SWING_STATUS_ETRACKING
-                                                        : SWING_STATUS_EFAULT;
-            ctl->s.latched = latched;
-            ctl->d.fault_tick = ticks;
-        }
-        ctl->d.faults |= bad;
+    if (latched == 0) { /* bad != 0: called only for a fault or a latched state */
+        latched = (bad & SWING_CTRL_FAULT_TRACKING) ? SWING_STATUS_ETRACKING
+                                                    : SWING_STATUS_EFAULT;
+        ctl->s.latched = latched;
+        ctl->d.fault_tick = ticks;
+        ctl->s.brake_n = 0;
+    } else {
+        /* latched ticks after the latching one: the brake's own counter, because diag.ticks
+         * stops at UINT32_MAX and a brake must still end. It may wrap after 65535 ticks: by
+         * then sto is set, and only reset/init clear it. */
+        ++ctl->s.brake_n;
     }
+    ctl->d.faults |= bad;
     /* safe torque off once the sensor is known stale or the tracking brake has run its time */
     if ((ctl->d.faults & SWING_CTRL_FAULT_STALE) ||
-        (latched == SWING_STATUS_ETRACKING && ticks - ctl->d.fault_tick >= ctl->c.brake_ticks))
+        (latched == SWING_STATUS_ETRACKING && ctl->s.brake_n >= ctl->c.brake_ticks))
         ctl->s.sto = 1;
     return latched;
 }

@@ -382,6 +382,76 @@ static void ctrl_should_trip_tracking_watchdog(void)
     CHECK(cmd.tau_Nm[0] == SWING_R_ZERO && cmd.tau_Nm[1] == SWING_R_ZERO);
 }
 
+/* Issue 10.6: the ETRACKING brake ends in safe torque off brake_ticks after the latch whatever
+ * the uptime. diag.ticks saturates at UINT32_MAX (49.7 days at 1 kHz); preset just below it,
+ * a watchdog trip there used to brake forever (the rule read ticks - fault_tick). */
+static void ctrl_brake_should_end_in_sto_when_the_tick_counter_saturates(void)
+{
+    static rt_fixture f;
+    static swing_ctrl ctl;
+    swing_meas m;
+    swing_cmd cmd;
+    double q[2], qd[2] = {0.0, 0.0};
+    swing_real qr[2];
+    uint32_t i;
+    rt_fixture_shoulder(&f, 20.0);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
+    ctl.d.ticks = UINT32_MAX - 5u; /* caller-owned state: as after 4294967290 steps */
+    swing_ctrl_reference(&ctl, 0, qr, NULL, NULL);
+    q[0] = D(qr[0]) + 1.0; /* 1 rad off: the watchdog trips on this very tick */
+    q[1] = D(qr[1]);
+    set_meas(&m, q, qd);
+    CHECK_INT(swing_ctrl_step(&ctl, &m, &cmd), SWING_STATUS_ETRACKING);
+    CHECK_INT(ctl.d.fault_tick, UINT32_MAX - 5u);
+    CHECK(!(cmd.flags & SWING_CTRL_FLAG_STO));
+    for (i = 1; i < ctl.c.brake_ticks; ++i) {
+        q[1] = D(qr[1]) + ((i & 1u) ? 1e-4 : 0.0); /* a live reading */
+        set_meas(&m, q, qd);
+        swing_ctrl_step(&ctl, &m, &cmd);
+        if (cmd.flags & SWING_CTRL_FLAG_STO)
+            break;
+    }
+    CHECK_INT(i, ctl.c.brake_ticks); /* braked the whole 0.5 s ... */
+    CHECK(ctl.d.ticks == UINT32_MAX);  /* ... while the tick counter sat at its maximum */
+    CHECK_INT(swing_ctrl_step(&ctl, &m, &cmd), SWING_STATUS_ETRACKING);
+    CHECK(cmd.flags & SWING_CTRL_FLAG_STO); /* then safe torque off, exactly on time */
+    CHECK(cmd.tau_Nm[0] == SWING_R_ZERO && cmd.tau_Nm[1] == SWING_R_ZERO);
+    for (i = 0; i < 2000u; ++i)
+        swing_ctrl_step(&ctl, &m, &cmd);
+    CHECK(cmd.flags & SWING_CTRL_FLAG_STO); /* and it stays off */
+    /* after a reset the next trip brakes its full time again (the count restarts at the latch) */
+    CHECK_INT(swing_ctrl_reset(&ctl), SWING_STATUS_OK);
+    ctl.d.ticks = UINT32_MAX;
+    set_meas(&m, q, qd);
+    CHECK_INT(swing_ctrl_step(&ctl, &m, &cmd), SWING_STATUS_ETRACKING);
+    for (i = 1; i <= ctl.c.brake_ticks && !(cmd.flags & SWING_CTRL_FLAG_STO); ++i)
+        swing_ctrl_step(&ctl, &m, &cmd);
+    CHECK_INT(i, ctl.c.brake_ticks + 1u);
+    CHECK(cmd.flags & SWING_CTRL_FLAG_STO);
+}
+
+/* Issue 10.6: init refuses a meas_q_max_rad beyond the angles this build's sin/cos is proven
+ * for (float: 1000 rad, the range tests/rt_scalar.c sweeps); q16 wraps exactly and double is
+ * libm, so they accept any storable limit. */
+static void ctrl_should_refuse_angle_limit_beyond_sincos_range(void)
+{
+    static rt_fixture f;
+    static swing_ctrl ctl;
+    int is_float = !SWING_R_FIXED && sizeof(swing_real) == 4;
+    rt_fixture_shoulder(&f, 20.0);
+    f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(1000.0);
+    rt_fixture_seal(&f);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
+    f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(1000.5);
+    rt_fixture_seal(&f);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), is_float ? SWING_STATUS_ERANGE : SWING_STATUS_OK);
+    f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(1e7); /* the issue's case: brake torque off by 2 N m */
+    if (SWING_R_FIXED)
+        f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(16000.0); /* the largest q16 holds and proves */
+    rt_fixture_seal(&f);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), is_float ? SWING_STATUS_ERANGE : SWING_STATUS_OK);
+}
+
 /* A frozen reading while the reference moves: the stale rule (swing_ctrl.h) latches EFAULT
  * with SWING_CTRL_FAULT_STALE on the W-th unchanged tick with |qd_d| >= V, exactly, and the
  * command is zero torque (safe torque off) from that tick on. W and V from the parameters. */
@@ -676,6 +746,8 @@ int main(void)
     RUN(ctrl_should_saturate_and_count);
     RUN(ctrl_should_latch_fault_on_nan);
     RUN(ctrl_should_trip_tracking_watchdog);
+    RUN(ctrl_brake_should_end_in_sto_when_the_tick_counter_saturates);
+    RUN(ctrl_should_refuse_angle_limit_beyond_sincos_range);
     RUN(ctrl_should_latch_stale_sensor);
     RUN(ctrl_reset_should_restore_initial_state);
     RUN(ctrl_should_hold_final_posture_after_tf);

@@ -62,6 +62,33 @@ static void scalar_sincos_should_match_libm(void)
     CHECK_NEAR(worst, 0.0, tol);
 }
 
+/* The float sin/cos bound 2e-7 + 1e-7 |x| over the whole range init accepts for angles
+ * (SWING_R_SINCOS_MAX = 1000 rad): 4 million angles across [-1000, 1000]. */
+static void scalar_float_sincos_should_hold_its_bound_to_1000_rad(void)
+{
+    double worst = 0, worst_x = 0;
+    int i;
+    if (SWING_R_FIXED || sizeof(swing_real) != 4) {
+        printf("  [%s] (float only)\n", SWING_SCALAR_NAME);
+        return;
+    }
+    for (i = -2000000; i <= 2000000; ++i) {
+        swing_real x = SWING_R_FROM_DOUBLE((double)i * 5e-4), s, c;
+        double xa = SWING_R_TO_DOUBLE(x), e;
+        swing_r_sincos(x, &s, &c);
+        e = fmax(fabs(SWING_R_TO_DOUBLE(s) - sin(xa)), fabs(SWING_R_TO_DOUBLE(c) - cos(xa)));
+        e /= 2e-7 + 1e-7 * fabs(xa);
+        if (e > worst) {
+            worst = e;
+            worst_x = xa;
+        }
+    }
+    printf("  [float] sin/cos over [-1000, 1000] rad: worst %.2f of the bound (at %.4f rad)\n",
+           worst, worst_x);
+    CHECK(worst <= 1.0);
+    CHECK(SWING_R_TO_DOUBLE(SWING_R_SINCOS_MAX) == 1000.0);
+}
+
 static void scalar_should_saturate_and_count(void)
 {
     uint32_t ov = 0;
@@ -193,6 +220,7 @@ int main(void)
 {
     RUN(scalar_q16_sincos_should_be_within_bound);
     RUN(scalar_sincos_should_match_libm);
+    RUN(scalar_float_sincos_should_hold_its_bound_to_1000_rad);
     RUN(scalar_should_saturate_and_count);
     RUN(scalar_mulu_should_equal_int64_product);
     RUN(scalar_fit_helpers_should_equal_int64_formulas);
