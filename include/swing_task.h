@@ -61,7 +61,8 @@ typedef struct swing_task {
     double payload_kg;        /* point mass at the tip of link 2 (0: none) */
     int release;              /* 1: the payload leaves at t_f (the model after t_f is model_arm) */
     swing_model model_arm;
-    int stop_n_ctrl;          /* planned-stop control points per joint (0: default 8) */
+    int stop_n_ctrl;          /* planned-stop control points per joint (0: auto, 8 then 11, 14,
+                                 20 until one is within the limits) */
     double stop_tf_min_s, stop_tf_max_s;   /* its duration bounds (0: defaults 0.1, 5 s) */
     int stop_q_box;           /* 1: stop_q_min..stop_q_max bound the stop's end posture */
     double stop_q_min[2], stop_q_max[2];

@@ -448,7 +448,8 @@ static void print_release(const swing_task *task, const swing_opt_result *res)
     double z[6], tip[4], tl, xl;
     swing_stop_release_state(res, z);
     xl = swing_throw_check(&task->model, z, task->target_xy_m[1], 1e-6, &tl, tip);
-    fprintf(info, "  release at t_f: q = (%.5f, %.5f) rad, qd = (%.5f, %.5f) rad/s; tip at (%.4f, %.4f) m, "
+    fprintf(info, "  release at t_f: q = (%.5f, %.5f) rad, qd = (%.5f, %.5f) rad/s; "
+            "tip at (%.4f, %.4f) m, "
            "%.4f m/s\n    flight %.4f s, lands at x = %.5f m on y = %g m: error %.3g mm "
            "(target x = %g m; ballistic integration)\n", z[0], z[1], z[2], z[3], tip[0], tip[1],
            sqrt(tip[2] * tip[2] + tip[3] * tip[3]), tl, xl, task->target_xy_m[1],
@@ -461,24 +462,42 @@ static int plan_stop(const char *task_path, const swing_task *task, const swing_
                      const swing_opt_result *res, swing_task *st, swing_opt_result *sres,
                      int *ok_out, int quiet)
 {
+    /* stop_n_ctrl = 0 (auto): 8 points, then more while no stop is within the limits (a speed
+     * bound can need them: throw with qd_max 8 8 is 6e-3 rad/s over at 8, within at 11) */
+    static const int sizes[] = {SWING_TASK_STOP_N_CTRL, 11, 14, 20};
+    const int nsz = task->stop_n_ctrl ? 1 : (int)(sizeof(sizes) / sizeof(sizes[0]));
     swing_opt_opts so = *opts;
-    void *work;
-    int rc;
+    int rc = SWING_STATUS_OK, k, tried = 0;
     so.continuation = 0;     /* a stop has few free points: no smaller splines to seed from */
     so.progress = 0;
-    work = malloc(swing_stop_memsize(task, res, &so));
-    if (!work) {
-        fprintf(stderr, "swingopt: out of memory\n");
-        return EXIT_INTERNAL;
+    *ok_out = 0;
+    for (k = 0; k < nsz && !*ok_out; k++) {
+        swing_task tk = *task;
+        void *work;
+        if (!task->stop_n_ctrl) {
+            const double tmin = task->stop_tf_min_s > 0 ? task->stop_tf_min_s
+                                                        : SWING_TASK_STOP_TF_MIN;
+            if (k > 0 && tmin * task->tick_hz / (sizes[k] - 3) < 1.0)
+                break;   /* its segments would be shorter than a tick */
+            tk.stop_n_ctrl = sizes[k];
+        }
+        work = malloc(swing_stop_memsize(&tk, res, &so));
+        if (!work) {
+            fprintf(stderr, "swingopt: out of memory\n");
+            return EXIT_INTERNAL;
+        }
+        rc = swing_stop_solve(&tk, res, &so, work, st, sres);
+        free(work);
+        if (rc != SWING_STATUS_OK)
+            break;
+        tried++;
+        *ok_out = swing_stop_ok(st, sres);
     }
-    rc = swing_stop_solve(task, res, &so, work, st, sres);
-    free(work);
-    if (rc != SWING_STATUS_OK) {
+    if (rc != SWING_STATUS_OK && !tried) {
         fprintf(stderr, "%s: stop_tf_min/stop_tf_max: no whole tick per stop segment within the "
                         "stop's duration bounds: %s\n", task_path, swing_status_str(rc));
         return rc == SWING_STATUS_EINVAL ? EXIT_TASK : EXIT_INTERNAL;
     }
-    *ok_out = swing_stop_ok(st, sres);
     if (!quiet || !*ok_out)
         fprintf(*ok_out ? info : stderr,
                 "  planned stop (%s, n_ctrl %d, model %s): J = %.6g N^2 m^2 s over %.6g s "

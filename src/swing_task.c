@@ -821,7 +821,8 @@ static int finish(parse_state *ps)
                         "expected stop_tf_min <= stop_tf_max, got stop_tf_min = %g > stop_tf_max "
                         "= %g", t->stop_tf_min_s, t->stop_tf_max_s);
     if ((swing_task_needs_stop(t) || ps->line_of[KEY_STOP_TF_MIN] || ps->line_of[KEY_STOP_N_CTRL])
-        && t->stop_tf_min_s * t->tick_hz / (t->stop_n_ctrl - 3) < 1.0)
+        && t->stop_tf_min_s * t->tick_hz
+                   / ((t->stop_n_ctrl ? t->stop_n_ctrl : SWING_TASK_STOP_N_CTRL) - 3) < 1.0)
         return fail_key(ps, later(ps, KEY_STOP_TF_MIN, KEY_STOP_N_CTRL),
                         "stop_tf_min = %g s leaves a stop segment shorter than one tick at "
                         "tick_hz = %g; raise stop_tf_min", t->stop_tf_min_s, (double)t->tick_hz);
@@ -946,7 +947,7 @@ void swing_task_defaults(swing_task *task)
     task->starts = 96;
     task->seed = 1;
     task->model_arm = task->model;
-    task->stop_n_ctrl = SWING_TASK_STOP_N_CTRL;
+    task->stop_n_ctrl = 0;   /* auto: SWING_TASK_STOP_N_CTRL, more points if needed */
     task->stop_tf_min_s = SWING_TASK_STOP_TF_MIN;
     task->stop_tf_max_s = SWING_TASK_STOP_TF_MAX;
     task->encoder_counts = 0;

@@ -245,7 +245,7 @@ static void payload_and_stop_keys_should_parse_and_check(void)
         CHECK_NEAR(after.m_kg[1], 0.5, TOL_EXACT);
     }
     CHECK_INT(parse_str(base, &t, &e), SWING_STATUS_OK);   /* the defaults */
-    CHECK_INT(t.stop_n_ctrl, SWING_TASK_STOP_N_CTRL);
+    CHECK_INT(t.stop_n_ctrl, 0);   /* auto */
     CHECK_INT(t.release, 0);
     CHECK_INT(t.stop_q_box, 0);
     CHECK_INT(t.stop_optional, 0);
