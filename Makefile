@@ -116,14 +116,40 @@ $(foreach s,double float q16,$(eval $(call RT_TEST_RULES,$(s))))
 
 -include mk/*.mk
 
-test: $(TOOL) $(HOST_TESTS) $(RT_TESTS)
-	@fail=0; for t in $(HOST_TESTS) $(RT_TESTS); do \
-	    echo "== $$t"; if ! ./$$t; then echo "FAILED: $$t"; fail=1; fi; \
-	done; \
-	for t in $(TEST_EXTRA); do \
-	    echo "== make $$t"; if ! $(MAKE) --no-print-directory $$t; then echo "FAILED: make $$t"; fail=1; fi; \
-	done; \
-	if [ $$fail -ne 0 ]; then echo "make test: FAILURES"; exit 1; fi; echo "make test: all passed"
+# make test: the test programs are independent, so they run as parallel jobs (TEST_JOBS, default
+# the number of cores; output printed per job as it ends), beside one job that runs the
+# TEST_EXTRA targets one after the other (they share build products: one at a time). The
+# summary names every failure. `make test TEST_JOBS=1` runs everything in sequence.
+TEST_JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
+TEST_FAILED := $(B)/test-failures
+TEST_RUNS   := $(addprefix run-test/,$(HOST_TESTS) $(RT_TESTS)) run-extra
+
+test:
+	@$(MAKE) --no-print-directory $(if $(findstring jobserver,$(MAKEFLAGS)),,-j$(TEST_JOBS)) \
+	    --output-sync=target test-build
+	@$(MAKE) --no-print-directory $(if $(findstring jobserver,$(MAKEFLAGS)),,-j$(TEST_JOBS)) \
+	    --output-sync=target test-run
+
+test-build: $(TOOL) $(HOST_TESTS) $(RT_TESTS)
+
+test-clear:
+	@mkdir -p $(B); rm -f $(TEST_FAILED)
+
+# not .PHONY: make skips implicit rules for phony targets; these names are never files
+run-test/%: % | test-clear
+	@echo "== $*"; ./$* || { echo "FAILED: $*"; echo "$*" >> $(TEST_FAILED); }
+
+run-extra: | test-clear
+	@for t in $(TEST_EXTRA); do \
+	    echo "== make $$t"; \
+	    $(MAKE) --no-print-directory $$t || { echo "FAILED: make $$t"; echo "make $$t" >> $(TEST_FAILED); }; \
+	done
+
+test-run: $(TEST_RUNS)
+	@if [ -s $(TEST_FAILED) ]; then echo "make test: FAILURES:"; cat $(TEST_FAILED); exit 1; fi; \
+	echo "make test: all passed"
+
+.PHONY: test test-build test-clear test-run run-extra
 
 bench: $(TOOL) $(BENCH_EXTRA)
 
