@@ -1194,7 +1194,7 @@ int swing_problem_refine_taud(swing_problem *pb, const double *x, int tick_hz, i
     if (!pb->taud_on)
         return 0;
     tf = swing_problem_expand(pb, x, P);
-    for (s = 0; s < pb->nseg; s++) {
+    for (s = 0; s < SWING_SPLINE_MAX_CTRL; s++) { /* all: the analyser cannot see s < nseg */
         wv[s] = 1e-12;
         wu[s] = -1.0;
     }
