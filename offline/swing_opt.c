@@ -888,13 +888,14 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             static const int dN[5] = {0, 1, -1, 2, -2};
             double x0[SWING_PROBLEM_MAX_NX];
             int a;
+            const int tf_was_free = pb->tf_free; /* fix_tf below clears it */
             memcpy(x0, x, sizeof(x0));
             swing_problem_expand(pb, x0, P);
             for (a = 0; a < 5; a++) {
                 const double Na = N + dN[a];
-                if (!pb->tf_free && a > 0)
+                if (!tf_was_free && a > 0)
                     break; /* tf = value: that t_f and no other */
-                if (Na < 1.0 || (pb->tf_free && (Na * per > task->tf_max_s
+                if (Na < 1.0 || (tf_was_free && (Na * per > task->tf_max_s
                                                  || Na * per < task->tf_min_s)))
                     continue;
                 swing_problem_fix_tf(pb, Na * per);
