@@ -80,6 +80,7 @@ typedef struct swing_ctrl_piece {
     swing_uinv uinv;         /* u = r / len */
     swing_real k1;           /* 1 / (2 h) [1/s] */
     swing_real k2;           /* 1 / h^2 [1/s^2] */
+    const swing_pval *model; /* the model of the piece: p->model to t_f, then the one after */
     swing_ctrl_form form[2]; /* per joint */
 } swing_ctrl_piece;
 
@@ -87,15 +88,18 @@ typedef struct swing_ctrl_piece {
 typedef struct swing_ctrl_const {
     const swing_params *p;   /* the parameter set (kept, not copied: must outlive ctl); the
                                 control points are read from p->traj */
-    uint32_t n_ctrl;         /* control points per joint */
-    uint32_t n_seg;          /* spline segments = n_ctrl - 3; segment n_seg is the braking tail */
+    uint16_t n_ctrl;         /* control points per joint */
+    uint32_t n_seg;          /* spline segments = n_ctrl - 3; segments n_seg .. n_seg + n_after
+                                - 1 come after t_f (the stop's or the braking tail) */
+    uint16_t n_after;        /* pieces after t_f: stop.n_ctrl - 3 with SWING_PARAMS_SEC_STOP,
+                                else 1 (the braking tail) */
     uint32_t seg_ticks;      /* N = ticks_per_seg */
-    uint32_t tail_ticks;     /* braking tail length T [ticks], 1..SWING_CTRL_MAX_SEG_TICKS */
+    uint32_t tail_ticks;     /* length T of each piece after t_f [ticks]: stop.ticks_per_seg,
+                                or the braking tail's 1..SWING_CTRL_MAX_SEG_TICKS */
     swing_uinv seg_uinv;     /* u = r / N */
     swing_uinv tail_uinv;    /* u = r / T */
-    swing_real k1[2];        /* [spline, tail]: 1 / (2 h), 1 / (2 T) [1/s] */
-    swing_real k2[2];        /* [spline, tail]: 1 / h^2, 1 / T^2 [1/s^2] */
-    swing_real beta2;        /* 2 beta */
+    swing_real k1[2];        /* [spline, after t_f]: 1 / (2 h), 1 / (2 T) [1/s] */
+    swing_real k2[2];        /* [spline, after t_f]: 1 / h^2, 1 / T^2 [1/s^2] */
     swing_rmag q_max_m;      /* swing_r_mag keys of meas_q_max_rad, meas_qd_max_rad_s, */
     swing_rmag qd_max_m;     /* err_max_rad and tau_max_Nm[] (cheap compares per tick) */
     swing_rmag err_max_m;
@@ -103,13 +107,14 @@ typedef struct swing_ctrl_const {
     swing_rmag stale_qd_m;   /* key of the stale rule's speed V = meas_qd_max_rad_s / 64 */
     uint16_t stale_ticks;    /* the stale rule's window W (2..65535), see swing_ctrl_step */
     uint16_t brake_ticks;    /* after ETRACKING: brake this long, then safe torque off (0.5 s) */
-    swing_real hold_q_rad[2]; /* where the tail ends: q(t_f) + qd(t_f) T / 3 */
-    swing_ctrl_form tail[2];  /* the braking tail per joint */
+    swing_real hold_q_rad[2]; /* where the motion ends: the stop's last point, or the tail's
+                                 end q(t_f) + qd(t_f) T / 3 */
+    swing_ctrl_form tail[2];  /* the braking tail per joint (without a stop) */
 } swing_ctrl_const;
 
 /* Persists across ticks. */
 typedef struct swing_ctrl_state {
-    uint32_t seg;     /* current segment: < n_seg spline, n_seg tail, n_seg + 1 final hold */
+    uint32_t seg;     /* current piece: < n_seg spline, then n_after after t_f, then the hold */
     uint32_t r;       /* tick within the segment, 0 <= r < its length */
     int32_t latched;  /* 0, SWING_STATUS_EFAULT or SWING_STATUS_ETRACKING */
     uint32_t magic;   /* set by a successful init */
@@ -132,20 +137,27 @@ typedef struct swing_ctrl {
 } swing_ctrl;
 
 /* FNV-1a 32 checksum of a parameter set as defined in swing_params.h (for this build's
- * swing_pval storage). p->traj must hold 2 n_ctrl + 1 values; n_ctrl is not range-checked
- * here beyond SWING_PARAMS_MAX_CTRL (larger values hash only the first 2*MAX+1). */
+ * swing_pval storage). p->traj must hold 2 n_ctrl + 1 values, plus 2 stop.n_ctrl + 1 when
+ * stop.n_ctrl > 0; both counts are not range-checked here beyond SWING_PARAMS_MAX_CTRL
+ * (larger values hash only that many points). */
 uint32_t swing_params_checksum(const swing_params *p);
 
 /* Validate p and derive everything the tick needs (segment polynomials, braking tail).
  * Returns SWING_STATUS_OK, or (ctl is then unusable: step returns SWING_STATUS_EINVAL)
  *   EINVAL    ctl, p or p->traj is NULL
- *   EFORMAT   p->format != SWING_PARAMS_FORMAT
+ *   EFORMAT   p->format != SWING_PARAMS_FORMAT, or a sections bit this runtime does not know
  *   ERANGE    n_ctrl outside [SWING_PARAMS_MIN_CTRL, SWING_CTRL_MAX_CTRL], tick_hz outside
  *             [1, SWING_CTRL_MAX_TICK_HZ], ticks_per_seg outside [1, SWING_CTRL_MAX_SEG_TICKS],
  *             t_f <= 0 or not ticks_per_seg (n_ctrl-3) / tick_hz, a limit <= 0, a mass matrix
  *             that is not positive definite, a derived coefficient beyond the q16 range,
  *             meas_q_max_rad beyond the angles this build's sin/cos is proven for (float:
- *             1000 rad; q16 and double: any)
+ *             1000 rad; q16 and double: any); with SWING_PARAMS_SEC_STOP: stop.n_ctrl
+ *             outside [SWING_PARAMS_MIN_CTRL, SWING_CTRL_MAX_CTRL], stop.ticks_per_seg
+ *             outside [1, SWING_CTRL_MAX_SEG_TICKS], its duration not
+ *             stop.ticks_per_seg (stop.n_ctrl - 3) / tick_hz, its last three points not
+ *             equal per joint (not at rest), stop.model not positive definite, a stop point
+ *             or a tick value under stop.model beyond the q16 range; without it: a stop
+ *             field that is not zero
  *   ECHECKSUM p->checksum != swing_params_checksum(p)
  *   ENONFINITE a parameter is NaN or infinite (float/double builds) */
 int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p);
@@ -178,7 +190,11 @@ int swing_ctrl_reset(swing_ctrl *ctl);
  * latch (a tracking fault may be a frozen sensor the stale rule could not decide: brake for a
  * bounded time, then release, IEC 60204-1 stop category 1), counted by the brake's own counter
  * so it ends on time whatever the uptime (diag.ticks saturates). Only reset/init unlatch.
- * After t_f: a braking tail, qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for
+ * After t_f with SWING_PARAMS_SEC_STOP (format v2): the planned stop, a spline of its own
+ * (p->stop, its points after the main ones in p->traj) that starts at the main spline's state
+ * at t_f and ends at rest, evaluated like the main spline on the integer clock; from t_f on the
+ * law (tracking and brake) uses stop.model, the model after the payload's release; after the
+ * stop, hold its end. Without SWING_PARAMS_SEC_STOP: a braking tail, qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for
  * both joints, T = max_j 4 |v_j| M_jj,max / tau_max_j (the deceleration 2|v_j|/T then takes at
  * most half the torque budget at the largest inertia) but at least 1/64 s, so q_d and qd_d are continuous at t_f and
  * reach rest with zero acceleration; then hold q_d = the tail's end, q(t_f) + v T / 3.
@@ -189,7 +205,7 @@ int swing_ctrl_reset(swing_ctrl *ctl);
 int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd);
 
 /* Length of the planned motion in ticks: from tick 0 to the first tick of the final hold (the
- * spline to t_f, then the braking tail). The reference is constant from this tick on. 0 when
+ * spline to t_f, then the planned stop or the braking tail). The reference is constant from this tick on. 0 when
  * ctl is NULL or not initialised. */
 uint32_t swing_ctrl_motion_ticks(const swing_ctrl *ctl);
 

@@ -12,6 +12,22 @@
 
 #define SWING_HEADER_MAX_SUMMARY 2048  /* bytes of summary comment text */
 
+/* The planned stop after t_f (format v2 section SWING_PARAMS_SEC_STOP, swing_params.h): its
+ * control points, segment length and the model after t_f. Fill with swing_header_set_stop. */
+typedef struct swing_header_stop {
+    int n_ctrl;                 /* SWING_PARAMS_MIN_CTRL..MAX_CTRL */
+    double ctrl[2][SWING_PARAMS_MAX_CTRL]; /* [joint][i] [rad]; the last three equal per joint */
+    double tf_s;                /* = ticks_per_seg (n_ctrl - 3) / tick_hz (set_stop computes it) */
+    uint32_t ticks_per_seg;     /* its segment length in ticks, 1..65535 */
+    double model[7];            /* the model after t_f, as swing_header_input.model */
+} swing_header_stop;
+
+/* The encoder estimator (format v2 section SWING_PARAMS_SEC_EST): fields of swing_params_est. */
+typedef struct swing_header_est {
+    uint32_t counts_per_turn, counter_bits, glitch_counts;
+    double L[2][3], L_hold[2][3];
+} swing_header_est;
+
 /* Everything a header holds, in double. Shapes and order as swing_params.h. */
 typedef struct swing_header_input {
     char name[64];              /* C identifier stem: the header defines swing_gen_<name>;
@@ -34,6 +50,11 @@ typedef struct swing_header_input {
     unsigned storages;          /* SWING_HEADER_STORAGE_* the header supports; 0 = all three.
                                    Fewer: the header #errors in the other builds, and values
                                    need fit only the storages given (issue 10) */
+    /* format v2 sections (swing_params.h, FORMAT-v2.md). 0 (as swing_header_input_from_task
+       leaves it): no stop, no estimator - the runtime behaves as with format v1 */
+    unsigned sections;          /* SWING_PARAMS_SEC_*, set by the setters below */
+    swing_header_stop stop;     /* valid with SWING_PARAMS_SEC_STOP */
+    swing_header_est est;       /* valid with SWING_PARAMS_SEC_EST */
 } swing_header_input;
 
 #define SWING_HEADER_STORAGE_DOUBLE 0x1u
@@ -48,6 +69,26 @@ uint64_t swing_header_hash64(const void *data, size_t len);
  * meas_q_max_rad = meas_qd_max_rad_s = 100. Zeroes the rest; the caller sets ctrl, tf_s,
  * ticks_per_seg, K, input_hash, tool_version and summary. */
 void swing_header_input_from_task(const swing_task *task, swing_header_input *in);
+
+/* The model constants of a header (alpha, beta, delta, g1, g2, b1, b2; swing_params.h) of mdl:
+ * what swing_header_input_from_task puts in model[], and what the stop's model after t_f is
+ * made from (e.g. the arm without its released payload). */
+void swing_header_model_consts(const swing_model *mdl, double model[7]);
+
+/* Give the header a planned stop after t_f (SWING_PARAMS_SEC_STOP): n_ctrl control points per
+ * joint ctrl[joint][i] [rad] starting at the main spline's state at t_f (q, qd, qdd
+ * continuous; the caller's solve guarantees it) and ending at rest: the last three points of
+ * each joint must be equal to 1e-9 (they are then stored as one value, the hold); its segment
+ * length ticks_per_seg (the stop lasts ticks_per_seg (n_ctrl - 3) / tick_hz, computed here:
+ * set tick_hz first); model_after[7] the model the runtime uses from t_f on. Returns OK, or
+ * ERANGE / EINVAL with msg. The render and write functions then emit format v2 with the
+ * stop's points after t_f in traj[] and the stop section in the struct. */
+int swing_header_set_stop(swing_header_input *in, int n_ctrl,
+                          const double ctrl[2][SWING_PARAMS_MAX_CTRL], uint32_t ticks_per_seg,
+                          const double model_after[7], char *msg, size_t msg_cap);
+
+/* Give the header the estimator section (SWING_PARAMS_SEC_EST): a copy of *est. */
+void swing_header_set_est(swing_header_input *in, const swing_header_est *est);
 
 /* The three checksums of swing_params.h: sums[0] double, sums[1] float, sums[2] q16 storage.
  * Returns OK, or ERANGE / ENONFINITE / EINVAL (msg filled) when a value cannot be stored. */

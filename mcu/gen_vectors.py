@@ -28,7 +28,7 @@ def q16(x):
 
 def checksum(kind):
     h = 2166136261
-    for u in (0x53570001, N_CTRL, HZ, SEG):
+    for u in (0x53570002, N_CTRL, HZ, SEG):
         h = fnv(h, struct.pack('<I', u))
     vals = pts1 + pts2 + [tf] + model + K[0] + K[1] + tau_max + [err_max, qmax, qdmax]
     for v in vals:
@@ -38,6 +38,17 @@ def checksum(kind):
             h = fnv(h, struct.pack('<f', v))
         else:
             h = fnv(h, struct.pack('<i', q16(v)))
+    # format v2 sections, all absent (zero): sections, stop n_ctrl, ticks_per_seg, model[7],
+    # est counts_per_turn, counter_bits, glitch_counts, L[2][3], L_hold[2][3]
+    zero = struct.pack('<d' if kind == 'd' else '<i', 0)
+    for u in range(3):
+        h = fnv(h, struct.pack('<I', 0))
+    for i in range(7):
+        h = fnv(h, zero)
+    for u in range(3):
+        h = fnv(h, struct.pack('<I', 0))
+    for i in range(12):
+        h = fnv(h, zero)
     return h
 
 def spline(p, t):
@@ -84,6 +95,10 @@ out.append("    {" + ", ".join("SWING_PVAL(%s)" % L(v) for v in model) + "},")
 out.append("    {{" + "}, {".join(", ".join("SWING_PVAL(%s)" % L(v) for v in r) for r in K) + "}},")
 out.append("    {" + ", ".join("SWING_PVAL(%s)" % L(v) for v in tau_max) + "},")
 out.append("    SWING_PVAL(%s), SWING_PVAL(%s), SWING_PVAL(%s)," % (L(err_max), L(qmax), L(qdmax)))
+Z = "SWING_PVAL(0.0)"
+out.append("    0u, /* sections: none (format v2) */")
+out.append("    {0u, 0u, {%s}}," % ", ".join([Z] * 7))
+out.append("    {0u, 0u, 0u, {{%s}, {%s}}, {{%s}, {%s}}}," % ((", ".join([Z] * 3),) * 4))
 out.append("    SWING_PVAL_CHECKSUM(0x%08Xu, 0x%08Xu, 0x%08Xu)};\n" % (checksum('d'), checksum('f'), checksum('q')))
 out.append("/* q1, q2 [rad], qd1, qd2 [rad/s] per tick */")
 out.append("static const swing_real rt_meas[RT_TICKS][4] = {")

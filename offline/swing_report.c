@@ -50,7 +50,7 @@ int swing_report_traj(const swing_task *task, const swing_opt_result *res, int n
 int swing_report_sil_len(const swing_header_input *hin, int *n_out)
 {
     static swing_ctrl ctl;   /* static: the runtime's state lives outside any stack frame */
-    swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
+    swing_pval traj[SWING_PARAMS_MAX_TRAJ];
     swing_params p;
     double ticks;
     int st;
@@ -71,7 +71,7 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
                      swing_report_sil_pt *pts, swing_report_sil_sum *sum)
 {
     static swing_ctrl ctl;
-    swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
+    swing_pval traj[SWING_PARAMS_MAX_TRAJ];
     swing_params p;
     swing_plant_opts po;
     swing_plant pl;

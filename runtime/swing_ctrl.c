@@ -1,6 +1,6 @@
 /* swing_ctrl.c - the runtime controller (swing_ctrl.h): init-time derivation of the segment
- * polynomials and braking tail, and the per-tick computed torque + LQR law.
- * No malloc, no stdio, bounded loops only; type-dependent arithmetic via swing_scalar.h. */
+ * polynomials, the planned stop or the braking tail, and the per-tick computed torque + LQR law.
+ * No malloc, no stdio, bounded loops only; type-dependent arithmetic via swing_arith.h. */
 #include <stddef.h>
 #include "swing_ctrl.h"
 #include "swing_arith.h"
@@ -29,21 +29,46 @@ static const swing_pval *swing_ctrl_pv(const swing_params *p)
 #define SWING_CTRL_TICK static inline
 #endif
 
+static uint32_t swing_ctrl_npts(uint32_t n)
+{
+    return n <= SWING_PARAMS_MAX_CTRL ? n : SWING_PARAMS_MAX_CTRL;
+}
+
+/* traj[] values: 2 n_ctrl + 1, then 2 stop.n_ctrl + 1 when the stop has points */
+static uint32_t swing_ctrl_ntraj(const swing_params *p)
+{
+    uint32_t ns = swing_ctrl_npts(p->stop.n_ctrl);
+    return 2u * swing_ctrl_npts(p->n_ctrl) + 1u + (ns ? 2u * ns + 1u : 0u);
+}
+
+static uint32_t swing_ctrl_fnv_pv(uint32_t h, const swing_pval *v, uint32_t n)
+{
+    uint32_t i;
+    for (i = 0; i < n; ++i)
+        h = swing_pval_fnv1a(h, v[i]);
+    return h;
+}
+
 uint32_t swing_params_checksum(const swing_params *p)
 {
     uint32_t h = 2166136261u;
-    uint32_t n, i;
     h = swing_fnv1a_u32(h, p->format);
     h = swing_fnv1a_u32(h, p->n_ctrl);
     h = swing_fnv1a_u32(h, p->tick_hz);
     h = swing_fnv1a_u32(h, p->ticks_per_seg);
-    n = p->n_ctrl <= SWING_PARAMS_MAX_CTRL ? p->n_ctrl : SWING_PARAMS_MAX_CTRL;
     if (p->traj)
-        for (i = 0; i < 2u * n + 1u; ++i)
-            h = swing_pval_fnv1a(h, p->traj[i]);
-    for (i = 0; i < SWING_CTRL_NPV; ++i)
-        h = swing_pval_fnv1a(h, swing_ctrl_pv(p)[i]);
-    return h;
+        h = swing_ctrl_fnv_pv(h, p->traj, swing_ctrl_ntraj(p));
+    h = swing_ctrl_fnv_pv(h, swing_ctrl_pv(p), SWING_CTRL_NPV);
+    /* format v2: the sections, every field in declaration order */
+    h = swing_fnv1a_u32(h, p->sections);
+    h = swing_fnv1a_u32(h, p->stop.n_ctrl);
+    h = swing_fnv1a_u32(h, p->stop.ticks_per_seg);
+    h = swing_ctrl_fnv_pv(h, p->stop.model, 7u);
+    h = swing_fnv1a_u32(h, p->est.counts_per_turn);
+    h = swing_fnv1a_u32(h, p->est.counter_bits);
+    h = swing_fnv1a_u32(h, p->est.glitch_counts);
+    h = swing_ctrl_fnv_pv(h, &p->est.L[0][0], 6u);
+    return swing_ctrl_fnv_pv(h, &p->est.L_hold[0][0], 6u);
 }
 
 /* One joint's form on spline segment s from its control points P[0..3] (exact in q16). */
@@ -83,26 +108,51 @@ SWING_CTRL_COLD void swing_ctrl_form_at(swing_ctrl_form *f, const swing_pval *P)
 {
     swing_ctrl_form_points(f, P);
 }
-/* The piece for segment seg (< n_seg spline, n_seg tail, beyond: the final hold). */
+/* The stop's control points (SWING_PARAMS_SEC_STOP): after the main ones and t_f. */
+static const swing_pval *swing_ctrl_stop_pts(const swing_params *p)
+{
+    return p->traj + 2u * p->n_ctrl + 1u;
+}
+
+/* The model after t_f: the stop's (SWING_PARAMS_SEC_STOP, e.g. without the released
+ * payload), else the motion's. */
+static const swing_pval *swing_ctrl_model_after(const swing_params *p)
+{
+    return (p->sections & SWING_PARAMS_SEC_STOP) ? p->stop.model : p->model;
+}
+
+/* The piece for segment seg (< n_seg spline; then n_after pieces after t_f: the stop's
+ * segments or the braking tail; beyond: the final hold). */
 static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_ctrl_piece *pc)
 {
+    const swing_params *p = c->p;
+    const swing_pval *P = 0;
+    uint32_t stride = c->n_ctrl, a = seg - c->n_seg;
     int j;
+    pc->model = seg < c->n_seg ? p->model : swing_ctrl_model_after(p);
     if (seg < c->n_seg) {
-        const swing_pval *P = c->p->traj + seg;
-        swing_ctrl_form_at(&pc->form[0], P);
-        swing_ctrl_form_at(&pc->form[1], P + c->n_ctrl);
+        P = p->traj + seg;
         pc->len = c->seg_ticks;
         pc->uinv = c->seg_uinv;
         pc->k1 = c->k1[0];
         pc->k2 = c->k2[0];
+    } else {
+        pc->len = a < c->n_after ? c->tail_ticks : 0u;
+        pc->uinv = c->tail_uinv;
+        pc->k1 = c->k1[1];
+        pc->k2 = c->k2[1];
+        if (pc->len && (p->sections & SWING_PARAMS_SEC_STOP)) {
+            P = swing_ctrl_stop_pts(p) + a;
+            stride = p->stop.n_ctrl;
+        }
+    }
+    if (P) {
+        swing_ctrl_form_at(&pc->form[0], P);
+        swing_ctrl_form_at(&pc->form[1], P + stride);
         return;
     }
-    pc->len = seg == c->n_seg ? c->tail_ticks : 0u;
-    pc->uinv = c->tail_uinv;
-    pc->k1 = c->k1[1];
-    pc->k2 = c->k2[1];
     for (j = 0; j < 2; ++j) {
-        if (seg == c->n_seg) {
+        if (pc->len) {
             pc->form[j] = c->tail[j];
         } else {
             pc->form[j].base = c->hold_q_rad[j];
@@ -143,10 +193,10 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
     r = k % c->seg_ticks;
     if (seg >= c->n_seg) {
         uint32_t kt = k - c->n_seg * c->seg_ticks;
-        seg = c->n_seg;
-        r = kt;
-        if (kt >= c->tail_ticks) {
-            seg = c->n_seg + 1u;
+        seg = c->n_seg + kt / c->tail_ticks;
+        r = kt % c->tail_ticks;
+        if (seg >= c->n_seg + c->n_after) {
+            seg = c->n_seg + c->n_after;
             r = 0;
         }
     }
@@ -167,27 +217,66 @@ uint32_t swing_ctrl_motion_ticks(const swing_ctrl *ctl)
 {
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC)
         return 0;
-    return ctl->c.n_seg * ctl->c.seg_ticks + ctl->c.tail_ticks;
+    return ctl->c.n_seg * ctl->c.seg_ticks + ctl->c.n_after * ctl->c.tail_ticks;
+}
+
+/* A spline's duration tf must be the clock's exact time N (n - 3) / hz, to 1e-6 relative plus
+ * one storage step (tf, tf_exact > 0: their difference cannot overflow). 1 if it is. */
+SWING_CTRL_COLD int swing_ctrl_tf_ok(swing_real tf, uint32_t N, uint32_t n, uint32_t hz)
+{
+    uint32_t ov = 0;
+    swing_real tf_exact = swing_r_muldiv(SWING_R_ONE, N * (n - 3u), hz, &ov);
+    swing_real tol = swing_r_badd(swing_r_muldiv(tf_exact, 1u, 1000000u, &ov),
+                                  SWING_R_LIT(3.1e-5));
+    if (!(tf > SWING_R_ZERO) || ov)
+        return 0;
+    return (tf > tf_exact ? swing_r_sub_fit(tf, tf_exact) : swing_r_sub_fit(tf_exact, tf)) <= tol;
+}
+
+/* M positive definite for every theta2: alpha, delta > 0 and
+ * det = alpha delta - delta^2 - beta^2 c2^2 >= alpha delta - delta^2 - beta^2 > 0, i.e.
+ * alpha delta > delta^2 + beta^2 (bounds: a clipped left side is refused, a clipped right
+ * side cannot be exceeded). 1 if it is. */
+SWING_CTRL_COLD int swing_ctrl_pd_ok(const swing_pval *m)
+{
+    swing_real al = m[0], be = swing_r_abs(m[1]), de = m[2];
+    swing_real lhs;
+    if (!(al > SWING_R_ZERO) || !(de > SWING_R_ZERO))
+        return 0;
+    lhs = swing_r_bmul(al, de);
+    return lhs > swing_r_badd(swing_r_bmul(de, de), swing_r_bmul(be, be)) &&
+           lhs < SWING_R_TICK_MAX;
 }
 
 static int swing_ctrl_check(const swing_params *p)
 {
-    uint32_t i, n;
-    swing_real tf, tf_exact, tol;
-    uint32_t ov = 0;
-    if (p->format != SWING_PARAMS_FORMAT)
+    const swing_params_stop *sp = &p->stop;
+    uint32_t i, n, ns = sp->n_ctrl, stop = p->sections & SWING_PARAMS_SEC_STOP;
+    if (p->format != SWING_PARAMS_FORMAT ||
+        (p->sections & ~(SWING_PARAMS_SEC_STOP | SWING_PARAMS_SEC_EST)))
         return SWING_STATUS_EFORMAT;
     n = p->n_ctrl;
     if (n < SWING_PARAMS_MIN_CTRL || n > SWING_CTRL_MAX_CTRL)
         return SWING_STATUS_ERANGE;
+    /* the stop's sizes before the checksum reads its points; absent, it is all zero */
+    if (stop ? ns < SWING_PARAMS_MIN_CTRL || ns > SWING_CTRL_MAX_CTRL || sp->ticks_per_seg < 1u ||
+                   sp->ticks_per_seg > SWING_CTRL_MAX_SEG_TICKS
+             : ns || sp->ticks_per_seg)
+        return SWING_STATUS_ERANGE;
     if (p->checksum != swing_params_checksum(p))
         return SWING_STATUS_ECHECKSUM;
-    for (i = 0; i < 2u * n + 1u; ++i)
+    for (i = swing_ctrl_ntraj(p); i-- > 0;)
         if (!swing_r_isfinite(p->traj[i]))
             return SWING_STATUS_ENONFINITE;
     for (i = 0; i < SWING_CTRL_NPV; ++i)
         if (!swing_r_isfinite(swing_ctrl_pv(p)[i]))
             return SWING_STATUS_ENONFINITE;
+    for (i = 0; i < 7u; ++i) {
+        if (!swing_r_isfinite(sp->model[i]))
+            return SWING_STATUS_ENONFINITE;
+        if (!stop && sp->model[i] != SWING_R_ZERO)
+            return SWING_STATUS_ERANGE;
+    }
     if (p->tick_hz < 1u || p->tick_hz > SWING_CTRL_MAX_TICK_HZ || p->ticks_per_seg < 1u ||
         p->ticks_per_seg > SWING_CTRL_MAX_SEG_TICKS)
         return SWING_STATUS_ERANGE;
@@ -198,30 +287,30 @@ static int swing_ctrl_check(const swing_params *p)
      * the range swing_r_sincos is proven for (float: 1000 rad; q16 and double: any) */
     if (!(p->meas_q_max_rad <= SWING_R_SINCOS_MAX))
         return SWING_STATUS_ERANGE;
-    /* t_f must be the clock's exact motion time, to 1e-6 relative plus one storage step
-     * (tf, tf_exact > 0: their difference cannot overflow) */
-    tf = p->traj[2u * n];
-    tf_exact = swing_r_muldiv(SWING_R_ONE, p->ticks_per_seg * (n - 3u), p->tick_hz, &ov);
-    tol = swing_r_badd(swing_r_muldiv(tf_exact, 1u, 1000000u, &ov), SWING_R_LIT(3.1e-5));
-    if (!(tf > SWING_R_ZERO) || ov)
+    if (!swing_ctrl_tf_ok(p->traj[2u * n], p->ticks_per_seg, n, p->tick_hz) ||
+        !swing_ctrl_pd_ok(p->model))
         return SWING_STATUS_ERANGE;
-    if (!((tf > tf_exact ? swing_r_sub_fit(tf, tf_exact) : swing_r_sub_fit(tf_exact, tf)) <= tol))
-        return SWING_STATUS_ERANGE;
-    /* M positive definite for every theta2: alpha, delta > 0 and
-     * det = alpha delta - delta^2 - beta^2 c2^2 >= alpha delta - delta^2 - beta^2 > 0, i.e.
-     * alpha delta > delta^2 + beta^2 (bounds: a clipped left side is refused, a clipped right
-     * side cannot be exceeded) */
-    {
-        swing_real al = p->model[0], be = swing_r_abs(p->model[1]), de = p->model[2];
-        swing_real lhs;
-        if (!(al > SWING_R_ZERO) || !(de > SWING_R_ZERO))
+    if (stop) {
+        /* the stop: its exact duration, at rest at its end (last three points equal per
+         * joint: qd = qdd = 0 there, the hold), a positive definite model after t_f */
+        const swing_pval *P = swing_ctrl_stop_pts(p);
+        if (!swing_ctrl_tf_ok(P[2u * ns], sp->ticks_per_seg, ns, p->tick_hz) ||
+            !swing_ctrl_pd_ok(sp->model))
             return SWING_STATUS_ERANGE;
-        lhs = swing_r_bmul(al, de);
-        if (!(lhs > swing_r_badd(swing_r_bmul(de, de), swing_r_bmul(be, be))) ||
-            !(lhs < SWING_R_TICK_MAX))
-            return SWING_STATUS_ERANGE;
+        for (i = 0; i < 2u; ++i, P += ns)
+            if (P[ns - 1u] != P[ns - 2u] || P[ns - 2u] != P[ns - 3u])
+                return SWING_STATUS_ERANGE;
     }
     return SWING_STATUS_OK;
+}
+
+/* k1 = 1 / (2 h), k2 = 1 / h^2 for a piece of N ticks: slot 0 the spline, 1 after t_f. */
+static void swing_ctrl_rates(swing_ctrl_const *c, int slot, uint32_t N, uint32_t *ov)
+{
+    uint32_t hz = c->p->tick_hz;
+    swing_real kh = swing_r_muldiv(SWING_R_ONE, hz, N, ov); /* 1 / h */
+    c->k1[slot] = swing_r_muldiv(SWING_R_ONE, hz, 2u * N, ov);
+    c->k2[slot] = swing_r_muldiv(kh, hz, N, ov);
 }
 
 /* Braking tail (see swing_ctrl.h): per joint, q = q_f + v T (u - u^2 + u^3 / 3), u = tau / T,
@@ -231,7 +320,7 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
 {
     const swing_params *p = c->p;
     swing_ctrl_form f;
-    swing_real ref[3], kh;
+    swing_real ref[3];
     uint32_t hz = p->tick_hz, nt = (hz + 63u) / 64u; /* T >= 1/64 s: 1/T^2 <= 4096 fits q16 */
     int j;
     for (j = 0; j < 2; ++j) {
@@ -253,9 +342,7 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
     }
     c->tail_ticks = nt;
     c->tail_uinv = swing_uinv_make(nt);
-    kh = swing_r_muldiv(SWING_R_ONE, hz, nt, ov); /* 1 / T */
-    c->k1[1] = swing_r_muldiv(SWING_R_ONE, hz, 2u * nt, ov);
-    c->k2[1] = swing_r_muldiv(kh, hz, nt, ov);
+    swing_ctrl_rates(c, 1, nt, ov); /* 1 / (2T), 1 / T^2 */
     for (j = 0; j < 2; ++j) {
         swing_ctrl_form *tl = &c->tail[j];
         swing_real vt2 = swing_r_muldiv(tl->a, 2u * nt, hz, ov); /* 2 v T */
@@ -380,46 +467,74 @@ static const uint8_t swing_ctrl_bprog[][3] = {
 #undef B_
 };
 
+/* Register x of the bound program: |model constant| (of the model m it is run for), |another
+ * parameter of the block|, or a register. */
+static swing_real swing_ctrl_breg(const swing_pval *m, const swing_pval *pv, const swing_real *rg,
+                                  uint32_t x)
+{
+    if (x < 7u)
+        return swing_r_abs(m[x]);
+    return x < SWING_CTRL_B_IN ? swing_r_abs(pv[x]) : rg[x - SWING_CTRL_B_IN];
+}
+
 static int swing_ctrl_range_ok(const swing_ctrl_const *c)
 {
     const swing_params *p = c->p;
-    swing_real bd[3] = {SWING_R_ZERO, SWING_R_ZERO, SWING_R_ZERO};
-    swing_real rg[SWING_CTRL_BR_N - SWING_CTRL_B_IN]; /* registers from SWING_CTRL_B_IN on */
+    /* registers from SWING_CTRL_B_IN on; the first three (Q, QD, QDD) collect the forms' bounds */
+    swing_real rg[SWING_CTRL_BR_N - SWING_CTRL_B_IN], *bd = rg;
     const swing_pval *pv = swing_ctrl_pv(p);
     uint32_t s;
-    int i;
-    for (s = 0; s < 2u * c->n_ctrl; ++s)
-        if (!(swing_r_abs(p->traj[s]) <= SWING_R_TICK_MAX / 8))
-            return 0;
-    for (s = 0; s < c->n_seg; ++s)
-        for (i = 0; i < 2; ++i) {
-            swing_ctrl_form f;
-            swing_ctrl_form_at(&f, p->traj + (uint32_t)i * c->n_ctrl + s);
-            swing_ctrl_form_bound(&f, c->k1[0], c->k2[0], bd);
+    int i, sp;
+    bd[0] = bd[1] = bd[2] = SWING_R_ZERO;
+    /* the main spline (sp = 0), then the stop's or the braking tail (sp = 1): every control
+     * point |P| <= TICK_MAX / 8 (so the segment sums are exact), every form's bounds into bd */
+    for (sp = 0; sp < 2; ++sp) {
+        const swing_pval *P = p->traj;
+        uint32_t n = c->n_ctrl;
+        if (sp) {
+            if (!(p->sections & SWING_PARAMS_SEC_STOP)) {
+                for (i = 0; i < 2; ++i)
+                    swing_ctrl_form_bound(&c->tail[i], c->k1[1], c->k2[1], bd);
+                break;
+            }
+            P = swing_ctrl_stop_pts(p);
+            n = p->stop.n_ctrl;
         }
-    for (i = 0; i < 2; ++i) {
-        swing_ctrl_form_bound(&c->tail[i], c->k1[1], c->k2[1], bd);
+        for (s = 0; s < 2u * n; ++s)
+            if (!(swing_r_abs(P[s]) <= SWING_R_TICK_MAX / 8))
+                return 0;
+        for (s = 0; s + 3u < n; ++s)
+            for (i = 0; i < 2; ++i) {
+                swing_ctrl_form f;
+                swing_ctrl_form_at(&f, P + (uint32_t)i * n + s);
+                swing_ctrl_form_bound(&f, c->k1[sp], c->k2[sp], bd);
+            }
+    }
+    for (i = 0; i < 2; ++i)
         if (swing_r_abs(c->hold_q_rad[i]) > bd[0]) /* the hold form: base only */
             bd[0] = swing_r_abs(c->hold_q_rad[i]);
+    /* the program under both models (the motion's and the one after t_f), with the reference
+     * bounds of all pieces: a bound for every tick under each, so also for each model's own */
+    for (sp = 0; sp < 2; ++sp) {
+        const swing_pval *m = sp ? swing_ctrl_model_after(p) : p->model;
+        rg[SWING_CTRL_BR_ZERO - SWING_CTRL_B_IN] = SWING_R_ZERO; /* the program writes only
+                                                                    registers after these */
+        for (s = 0; s < sizeof swing_ctrl_bprog / sizeof swing_ctrl_bprog[0]; ++s) {
+            const uint8_t *o = swing_ctrl_bprog[s];
+            swing_real *d = &rg[(o[0] & 0x3Fu) - SWING_CTRL_B_IN];
+            swing_real x = swing_ctrl_breg(m, pv, rg, o[1]);
+            swing_real y = swing_ctrl_breg(m, pv, rg, o[2]);
+            if (o[0] & SWING_CTRL_B_MAC)
+                *d = swing_r_badd(*d, swing_r_bmul(x, y));
+            else if (o[0] & SWING_CTRL_B_MIN)
+                *d = y < x ? y : x;
+            else
+                *d = swing_r_badd(x, y);
+        }
+        for (i = SWING_CTRL_B_OUT - SWING_CTRL_B_IN; i < SWING_CTRL_BR_N - SWING_CTRL_B_IN; ++i)
+            if (!(rg[i] <= SWING_R_TICK_MAX))
+                return 0; /* Q, QD, QDD themselves: Q + Qm, QD + W and V_i pass only if they do */
     }
-    for (i = 0; i < 3; ++i)
-        rg[i] = bd[i];
-    rg[SWING_CTRL_BR_ZERO - SWING_CTRL_B_IN] = SWING_R_ZERO;
-    for (s = 0; s < sizeof swing_ctrl_bprog / sizeof swing_ctrl_bprog[0]; ++s) {
-        const uint8_t *o = swing_ctrl_bprog[s];
-        swing_real *d = &rg[(o[0] & 0x3Fu) - SWING_CTRL_B_IN];
-        swing_real x = o[1] < SWING_CTRL_B_IN ? swing_r_abs(pv[o[1]]) : rg[o[1] - SWING_CTRL_B_IN];
-        swing_real y = o[2] < SWING_CTRL_B_IN ? swing_r_abs(pv[o[2]]) : rg[o[2] - SWING_CTRL_B_IN];
-        if (o[0] & SWING_CTRL_B_MAC)
-            *d = swing_r_badd(*d, swing_r_bmul(x, y));
-        else if (o[0] & SWING_CTRL_B_MIN)
-            *d = y < x ? y : x;
-        else
-            *d = swing_r_badd(x, y);
-    }
-    for (i = SWING_CTRL_B_OUT - SWING_CTRL_B_IN; i < SWING_CTRL_BR_N - SWING_CTRL_B_IN; ++i)
-        if (!(rg[i] <= SWING_R_TICK_MAX))
-            return 0; /* Q, QD, QDD themselves: Q + Qm, QD + W and V_i pass only if they do */
     return 1;
 }
 
@@ -448,7 +563,6 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
     swing_ctrl_const *c;
     uint32_t ov = 0, n, hz, N;
     int st;
-    swing_real kh;
     if (!ctl)
         return SWING_STATUS_EINVAL;
     ctl->s.magic = 0;
@@ -462,11 +576,10 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
     hz = p->tick_hz;
     N = p->ticks_per_seg;
     c->p = p;
-    c->n_ctrl = n;
+    c->n_ctrl = (uint16_t)n;
     c->n_seg = n - 3u;
     c->seg_ticks = N;
     c->seg_uinv = swing_uinv_make(N);
-    c->beta2 = swing_r_add_fit(p->model[1], p->model[1]); /* the range proof bounds 2 |beta| */
     c->q_max_m = swing_r_mag(p->meas_q_max_rad);
     c->qd_max_m = swing_r_mag(p->meas_qd_max_rad_s);
     c->err_max_m = swing_r_mag(p->err_max_rad);
@@ -484,10 +597,22 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
         c->stale_ticks = (uint16_t)(w < 2u ? 2u : w);
         c->brake_ticks = (uint16_t)((hz + 1u) / 2u);
     }
-    kh = swing_r_muldiv(SWING_R_ONE, hz, N, &ov); /* 1 / h */
-    c->k1[0] = swing_r_muldiv(SWING_R_ONE, hz, 2u * N, &ov);
-    c->k2[0] = swing_r_muldiv(kh, hz, N, &ov);
-    swing_ctrl_make_tail(c, &ov);
+    swing_ctrl_rates(c, 0, N, &ov);
+    if (p->sections & SWING_PARAMS_SEC_STOP) {
+        /* the planned stop: its segments after t_f, then hold its last point (exactly where
+         * its last segment ends: the last three points are equal) */
+        const swing_pval *P = swing_ctrl_stop_pts(p);
+        uint32_t ns = p->stop.n_ctrl;
+        c->n_after = (uint16_t)(ns - 3u);
+        c->tail_ticks = p->stop.ticks_per_seg;
+        c->tail_uinv = swing_uinv_make(c->tail_ticks);
+        swing_ctrl_rates(c, 1, c->tail_ticks, &ov);
+        c->hold_q_rad[0] = P[ns - 1u];
+        c->hold_q_rad[1] = P[2u * ns - 1u];
+    } else {
+        c->n_after = 1u;
+        swing_ctrl_make_tail(c, &ov);
+    }
     if (ov || !swing_ctrl_range_ok(c))
         return SWING_STATUS_ERANGE; /* a derived value or a tick value beyond the q16 range */
     ctl->s.magic = SWING_CTRL_MAGIC;
@@ -498,12 +623,12 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
  * swing_ctrl_range_ok. */
 /* The joint values come as scalars, not arrays: inlined, they stay in registers, and no
  * array crosses a call (cppcheck's cross-function analysis misread the former qd[2]). */
-SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, swing_real q0,
+SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, const swing_pval *m, swing_real q0,
                                     swing_real q1, swing_real qd0, swing_real qd1,
                                     const swing_real e[4], const swing_real qdd_ref[2],
                                     swing_real tau[2], swing_real v_out[2])
 {
-    const swing_pval *m = p->model; /* alpha beta delta g1 g2 b1 b2 */
+    /* m: alpha beta delta g1 g2 b1 b2, the model of this tick (swing_ctrl_step) */
     swing_real v[2], s1, c1, s2, c2, c12, m11, m12, bs2, t1, t2, g2c12;
     int i;
     for (i = 0; i < 2; ++i) {
@@ -517,7 +642,7 @@ SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, swing_real beta2, swi
     swing_r_sincos(q1, &s2, &c2);
     c12 = swing_r_sub_fit(swing_r_mul_fit(c1, c2), swing_r_mul_fit(s1, s2));
     m12 = swing_r_add_fit(m[2], swing_r_mul_fit(m[1], c2));
-    m11 = swing_r_add_fit(m[0], swing_r_mul_fit(beta2, c2));
+    m11 = swing_r_add_fit(m[0], swing_r_mul_fit(swing_r_add_fit(m[1], m[1]), c2)); /* 2 beta */
     bs2 = swing_r_mul_fit(m[1], s2);
     g2c12 = swing_r_mul_fit(m[4], c12);
     /* joint 1: M11 v1 + M12 v2 - beta s2 qd2 (2 qd1 + qd2) + b1 qd1 + g1 c1 + g2 c12 */
@@ -668,7 +793,8 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         e[2] = swing_r_sub_fit(SWING_R_ZERO, qd[0]);
         e[3] = swing_r_sub_fit(SWING_R_ZERO, qd[1]);
     }
-    swing_ctrl_law(p, c->beta2, q[0], q[1], qd[0], qd[1], e, qddr, tau, ctl->s.qdd_cmd);
+    /* the piece's model: it switches at t_f to the one after the payload's release */
+    swing_ctrl_law(p, ctl->s.cur.model, q[0], q[1], qd[0], qd[1], e, qddr, tau, ctl->s.qdd_cmd);
     ctl->s.tau_law[0] = tau[0]; /* for swing_est: the command's acceleration, clip included */
     ctl->s.tau_law[1] = tau[1];
     if (off)

@@ -464,9 +464,10 @@ int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qd
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-static void est_clip_fix(const swing_est *est, swing_real d0, swing_real d1, swing_real a[2])
+static void est_clip_fix(const swing_est *est, const swing_pval *m, swing_real d0, swing_real d1,
+                         swing_real a[2])
 {
-    const swing_pval *m = est->c.p->model; /* alpha beta delta ... */
+    /* m: the controller's model of this tick (alpha beta delta ...; the one after t_f past it) */
     swing_real s2, c2, m11, m12, det;
     uint32_t ov = 0;
     swing_r_sincos(est->s.q2, &s2, &c2);
@@ -501,7 +502,10 @@ int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *c
         if (!swing_r_same(last->tau_Nm[0], ctl->s.tau_law[0]) ||
             !swing_r_same(last->tau_Nm[1], ctl->s.tau_law[1])) {
             uint32_t ov = 0;
-            est_clip_fix(est, swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov),
+            /* the controller's model of the tick (the one after t_f past it, format v2);
+             * its own parameter set's if ctl was never initialised */
+            est_clip_fix(est, ctl->s.cur.model ? ctl->s.cur.model : est->c.p->model,
+                         swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov),
                          swing_r_sub(last->tau_Nm[1], ctl->s.tau_law[1], &ov), a);
         }
     }

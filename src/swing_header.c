@@ -47,22 +47,27 @@ uint64_t swing_header_hash64(const void *data, size_t len)
     return h;
 }
 
-void swing_header_input_from_task(const swing_task *task, swing_header_input *in)
+void swing_header_model_consts(const swing_model *mdl, double model[7])
 {
     swing_model_consts c;
+    swing_model_consts_get(mdl, &c);
+    model[0] = c.alpha;
+    model[1] = c.beta;
+    model[2] = c.delta;
+    model[3] = c.g1;
+    model[4] = c.g2;
+    model[5] = mdl->b_Nms[0];
+    model[6] = mdl->b_Nms[1];
+}
+
+void swing_header_input_from_task(const swing_task *task, swing_header_input *in)
+{
     memset(in, 0, sizeof *in);
     memcpy(in->name, task->name, sizeof in->name);
     in->name[sizeof in->name - 1] = '\0';
     in->n_ctrl = task->n_ctrl;
     in->tick_hz = task->tick_hz > 0 ? (uint32_t)task->tick_hz : 0u;
-    swing_model_consts_get(&task->model, &c);
-    in->model[0] = c.alpha;
-    in->model[1] = c.beta;
-    in->model[2] = c.delta;
-    in->model[3] = c.g1;
-    in->model[4] = c.g2;
-    in->model[5] = task->model.b_Nms[0];
-    in->model[6] = task->model.b_Nms[1];
+    swing_header_model_consts(&task->model, in->model);
     in->tau_max_Nm[0] = task->tau_sat_Nm[0];
     in->tau_max_Nm[1] = task->tau_sat_Nm[1];
     in->err_max_rad = task->watchdog_rad;
@@ -70,53 +75,158 @@ void swing_header_input_from_task(const swing_task *task, swing_header_input *in
     in->meas_qd_max_rad_s = 100.0;
 }
 
+/* ---- format v2 sections (FORMAT-v2.md) ------------------------------------------------------- */
+
+int swing_header_set_stop(swing_header_input *in, int n_ctrl,
+                          const double ctrl[2][SWING_PARAMS_MAX_CTRL], uint32_t ticks_per_seg,
+                          const double model_after[7], char *msg, size_t msg_cap)
+{
+    swing_header_stop *sp;
+    int i, j;
+    if (!in || !ctrl || !model_after) {
+        set_msg(msg, msg_cap, "no input");
+        return SWING_STATUS_EINVAL;
+    }
+    sp = &in->stop;
+    if (n_ctrl < SWING_PARAMS_MIN_CTRL || n_ctrl > SWING_PARAMS_MAX_CTRL || ticks_per_seg < 1 ||
+        ticks_per_seg > 65535u || in->tick_hz < 1) {
+        set_msg(msg, msg_cap, "stop n_ctrl = %d, ticks_per_seg = %lu, tick_hz = %lu: expected "
+                "%d..%d, 1..65535 and tick_hz set first", n_ctrl, (unsigned long)ticks_per_seg,
+                (unsigned long)in->tick_hz, SWING_PARAMS_MIN_CTRL, SWING_PARAMS_MAX_CTRL);
+        return SWING_STATUS_ERANGE;
+    }
+    for (j = 0; j < 2; j++) {
+        /* the end at rest: the last three points equal. A spline solved with qd = qdd = 0 at
+         * its end has them equal to rounding; the runtime holds the last one, so they are
+         * stored as the same value (bit-equal in every storage) */
+        const double *P = ctrl[j];
+        double last = P[n_ctrl - 1], scale = 1.0 + fabs(last);
+        if (!(fabs(P[n_ctrl - 2] - last) <= 1e-9 * scale &&
+              fabs(P[n_ctrl - 3] - last) <= 1e-9 * scale)) {
+            set_msg(msg, msg_cap, "stop ctrl[%d]: the last three points %.17g %.17g %.17g are not "
+                    "equal (the stop must end at rest)", j, P[n_ctrl - 3], P[n_ctrl - 2], last);
+            return SWING_STATUS_EINVAL;
+        }
+        for (i = 0; i < n_ctrl; i++)
+            sp->ctrl[j][i] = i >= n_ctrl - 3 ? last : P[i];
+    }
+    sp->n_ctrl = n_ctrl;
+    sp->ticks_per_seg = ticks_per_seg;
+    sp->tf_s = (double)ticks_per_seg * (double)(n_ctrl - 3) / (double)in->tick_hz;
+    for (i = 0; i < 7; i++)
+        sp->model[i] = model_after[i];
+    in->sections |= SWING_PARAMS_SEC_STOP;
+    return SWING_STATUS_OK;
+}
+
+void swing_header_set_est(swing_header_input *in, const swing_header_est *est)
+{
+    in->est = *est;
+    in->sections |= SWING_PARAMS_SEC_EST;
+}
+
 /* ---- values and checksums ----------------------------------------------------------------- */
 
-/* The value list in swing_params field order, with names for messages. */
-#define HDR_MAX_VALS (2 * SWING_PARAMS_MAX_CTRL + 1 + 7 + 8 + 2 + 3)
+/* Every field the checksum covers, in swing_params declaration order (swing_params.h): the
+ * uint32_t fields and the reals, each tagged with its field and index for messages. */
+#define HDR_MAX_VALS (4 + 2 * (2 * SWING_PARAMS_MAX_CTRL + 1) + 20 + 3 + 7 + 3 + 12)
+
+enum hdr_field {
+    HF_FORMAT, HF_N_CTRL, HF_TICK_HZ, HF_TICKS_PER_SEG, HF_CTRL, HF_TF, HF_STOP_CTRL, HF_STOP_TF,
+    HF_MODEL, HF_K, HF_TAU_MAX, HF_ERR_MAX, HF_Q_MAX, HF_QD_MAX, HF_SECTIONS, HF_STOP_N_CTRL,
+    HF_STOP_TICKS, HF_STOP_MODEL, HF_EST_COUNTS, HF_EST_BITS, HF_EST_GLITCH, HF_EST_L,
+    HF_EST_L_HOLD
+};
+
+typedef struct value_item {
+    double v;          /* the value (a uint32_t field exactly) */
+    unsigned char u32; /* 1: a uint32_t field (4 bytes LE), 0: a swing_pval */
+    unsigned char field;
+    unsigned short idx;
+} value_item;
 
 typedef struct value_list {
-    double v[HDR_MAX_VALS];
+    value_item it[HDR_MAX_VALS];
     int n;
 } value_list;
 
-static void value_name(const swing_header_input *in, int i, char *out, size_t cap)
+static void value_name(const value_item *it, char *out, size_t cap)
 {
     static const char *const model[7] = {"alpha", "beta", "delta", "g1", "g2", "b1", "b2"};
-    int n = in->n_ctrl;
-    if (i < 2 * n)
-        snprintf(out, cap, "ctrl[%d][%d]", i / n, i % n);
-    else if (i == 2 * n)
-        snprintf(out, cap, "tf_s");
-    else if ((i -= 2 * n + 1) < 7)
-        snprintf(out, cap, "model %s", model[i]);
-    else if ((i -= 7) < 8)
-        snprintf(out, cap, "K[%d][%d]", i / 4, i % 4);
-    else if ((i -= 8) < 2)
-        snprintf(out, cap, "tau_max_Nm[%d]", i);
-    else
-        snprintf(out, cap, "%s", i == 2 ? "err_max_rad" : i == 3 ? "meas_q_max_rad"
-                                                                  : "meas_qd_max_rad_s");
+    int i = it->idx;
+    switch (it->field) {
+    case HF_CTRL: snprintf(out, cap, "ctrl[%d][%d]", i >> 8, i & 0xFF); break;
+    case HF_TF: snprintf(out, cap, "tf_s"); break;
+    case HF_STOP_CTRL: snprintf(out, cap, "stop ctrl[%d][%d]", i >> 8, i & 0xFF); break;
+    case HF_STOP_TF: snprintf(out, cap, "stop tf_s"); break;
+    case HF_MODEL: snprintf(out, cap, "model %s", model[i]); break;
+    case HF_STOP_MODEL: snprintf(out, cap, "stop model %s", model[i]); break;
+    case HF_K: snprintf(out, cap, "K[%d][%d]", i / 4, i % 4); break;
+    case HF_TAU_MAX: snprintf(out, cap, "tau_max_Nm[%d]", i); break;
+    case HF_ERR_MAX: snprintf(out, cap, "err_max_rad"); break;
+    case HF_Q_MAX: snprintf(out, cap, "meas_q_max_rad"); break;
+    case HF_QD_MAX: snprintf(out, cap, "meas_qd_max_rad_s"); break;
+    case HF_EST_L: snprintf(out, cap, "est L[%d][%d]", i / 3, i % 3); break;
+    case HF_EST_L_HOLD: snprintf(out, cap, "est L_hold[%d][%d]", i / 3, i % 3); break;
+    default: snprintf(out, cap, "field %d", it->field); break;
+    }
+}
+
+static void add(value_list *vl, double v, int u32, int field, int idx)
+{
+    value_item *it = &vl->it[vl->n++];
+    it->v = v;
+    it->u32 = (unsigned char)u32;
+    it->field = (unsigned char)field;
+    it->idx = (unsigned short)idx;
 }
 
 static void collect(const swing_header_input *in, value_list *vl)
 {
+    const swing_header_stop *sp = &in->stop;
+    int stop = (in->sections & SWING_PARAMS_SEC_STOP) != 0, est = (in->sections & SWING_PARAMS_SEC_EST) != 0;
     int j, i;
     vl->n = 0;
+    add(vl, (double)SWING_PARAMS_FORMAT, 1, HF_FORMAT, 0);
+    add(vl, (double)in->n_ctrl, 1, HF_N_CTRL, 0);
+    add(vl, (double)in->tick_hz, 1, HF_TICK_HZ, 0);
+    add(vl, (double)in->ticks_per_seg, 1, HF_TICKS_PER_SEG, 0);
     for (j = 0; j < 2; j++)
         for (i = 0; i < in->n_ctrl; i++)
-            vl->v[vl->n++] = in->ctrl[j][i];
-    vl->v[vl->n++] = in->tf_s;
+            add(vl, in->ctrl[j][i], 0, HF_CTRL, j << 8 | i);
+    add(vl, in->tf_s, 0, HF_TF, 0);
+    if (stop) { /* the stop's points follow the main ones in traj[] */
+        for (j = 0; j < 2; j++)
+            for (i = 0; i < sp->n_ctrl; i++)
+                add(vl, sp->ctrl[j][i], 0, HF_STOP_CTRL, j << 8 | i);
+        add(vl, sp->tf_s, 0, HF_STOP_TF, 0);
+    }
     for (i = 0; i < 7; i++)
-        vl->v[vl->n++] = in->model[i];
+        add(vl, in->model[i], 0, HF_MODEL, i);
     for (j = 0; j < 2; j++)
         for (i = 0; i < 4; i++)
-            vl->v[vl->n++] = in->K[j][i];
-    vl->v[vl->n++] = in->tau_max_Nm[0];
-    vl->v[vl->n++] = in->tau_max_Nm[1];
-    vl->v[vl->n++] = in->err_max_rad;
-    vl->v[vl->n++] = in->meas_q_max_rad;
-    vl->v[vl->n++] = in->meas_qd_max_rad_s;
+            add(vl, in->K[j][i], 0, HF_K, j * 4 + i);
+    add(vl, in->tau_max_Nm[0], 0, HF_TAU_MAX, 0);
+    add(vl, in->tau_max_Nm[1], 0, HF_TAU_MAX, 1);
+    add(vl, in->err_max_rad, 0, HF_ERR_MAX, 0);
+    add(vl, in->meas_q_max_rad, 0, HF_Q_MAX, 0);
+    add(vl, in->meas_qd_max_rad_s, 0, HF_QD_MAX, 0);
+    /* format v2 sections: an absent one is all zero */
+    add(vl, (double)(in->sections & (SWING_PARAMS_SEC_STOP | SWING_PARAMS_SEC_EST)), 1,
+        HF_SECTIONS, 0);
+    add(vl, stop ? (double)sp->n_ctrl : 0.0, 1, HF_STOP_N_CTRL, 0);
+    add(vl, stop ? (double)sp->ticks_per_seg : 0.0, 1, HF_STOP_TICKS, 0);
+    for (i = 0; i < 7; i++)
+        add(vl, stop ? sp->model[i] : 0.0, 0, HF_STOP_MODEL, i);
+    add(vl, est ? (double)in->est.counts_per_turn : 0.0, 1, HF_EST_COUNTS, 0);
+    add(vl, est ? (double)in->est.counter_bits : 0.0, 1, HF_EST_BITS, 0);
+    add(vl, est ? (double)in->est.glitch_counts : 0.0, 1, HF_EST_GLITCH, 0);
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < 3; i++)
+            add(vl, est ? in->est.L[j][i] : 0.0, 0, HF_EST_L, j * 3 + i);
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < 3; i++)
+            add(vl, est ? in->est.L_hold[j][i] : 0.0, 0, HF_EST_L_HOLD, j * 3 + i);
 }
 
 /* Q16.16 exactly as SWING_PVAL does it: x * 65536 rounded half away from zero, then truncated
@@ -146,11 +256,50 @@ static int stores(const swing_header_input *in, unsigned storage)
     return in->storages == 0 || (in->storages & storage) != 0;
 }
 
+/* The format v2 sections: known bits only; the stop's sizes, its duration exactly
+ * ticks_per_seg (n_ctrl - 3) / tick_hz, at rest at its end (last three points equal). */
+static int check_sections(const swing_header_input *in, char *msg, size_t cap)
+{
+    const swing_header_stop *sp = &in->stop;
+    double tf_exact;
+    int j;
+    if (in->sections & ~(SWING_PARAMS_SEC_STOP | SWING_PARAMS_SEC_EST)) {
+        set_msg(msg, cap, "sections = 0x%x: unknown section bits (format v2 knows STOP 0x1, "
+                "EST 0x2)", in->sections);
+        return SWING_STATUS_EINVAL;
+    }
+    if (!(in->sections & SWING_PARAMS_SEC_STOP))
+        return SWING_STATUS_OK;
+    if (sp->n_ctrl < SWING_PARAMS_MIN_CTRL || sp->n_ctrl > SWING_PARAMS_MAX_CTRL ||
+        sp->ticks_per_seg < 1 || sp->ticks_per_seg > 65535u) {
+        set_msg(msg, cap, "stop n_ctrl = %d, ticks_per_seg = %lu: expected %d..%d and 1..65535",
+                sp->n_ctrl, (unsigned long)sp->ticks_per_seg, SWING_PARAMS_MIN_CTRL,
+                SWING_PARAMS_MAX_CTRL);
+        return SWING_STATUS_ERANGE;
+    }
+    tf_exact = (double)sp->ticks_per_seg * (double)(sp->n_ctrl - 3) / (double)in->tick_hz;
+    if (!(fabs(sp->tf_s - tf_exact) <= 1e-12 * tf_exact)) {
+        set_msg(msg, cap, "stop tf_s = %.17g is not ticks_per_seg * (n_ctrl - 3) / tick_hz = "
+                "%.17g", sp->tf_s, tf_exact);
+        return SWING_STATUS_EINVAL;
+    }
+    for (j = 0; j < 2; j++) {
+        const double *P = sp->ctrl[j];
+        int n = sp->n_ctrl;
+        if (!(P[n - 1] == P[n - 2] && P[n - 2] == P[n - 3])) {
+            set_msg(msg, cap, "stop ctrl[%d]: the last three points %.17g %.17g %.17g are not "
+                    "equal (the stop must end at rest)", j, P[n - 3], P[n - 2], P[n - 1]);
+            return SWING_STATUS_EINVAL;
+        }
+    }
+    return SWING_STATUS_OK;
+}
+
 static int check_input(const swing_header_input *in, value_list *vl, char *msg, size_t cap)
 {
     size_t i, nlen = strnlen(in->name, sizeof in->name);
     double tf_exact;
-    int k;
+    int k, rc;
     if (nlen == 0 || nlen >= sizeof in->name) {
         set_msg(msg, cap, "task name is empty or longer than %d bytes", (int)sizeof in->name - 1);
         return SWING_STATUS_EINVAL;
@@ -175,18 +324,23 @@ static int check_input(const swing_header_input *in, value_list *vl, char *msg, 
                 (unsigned long)in->tick_hz, (unsigned long)in->ticks_per_seg);
         return SWING_STATUS_ERANGE;
     }
+    rc = check_sections(in, msg, cap);
+    if (rc)
+        return rc;
     collect(in, vl);
     for (k = 0; k < vl->n; k++) {
         char name[40];
         int32_t q;
-        value_name(in, k, name, sizeof name);
-        if (!isfinite(vl->v[k])) {
+        if (vl->it[k].u32)
+            continue;
+        value_name(&vl->it[k], name, sizeof name);
+        if (!isfinite(vl->it[k].v)) {
             set_msg(msg, cap, "%s is not finite", name);
             return SWING_STATUS_ENONFINITE;
         }
-        if (stores(in, SWING_HEADER_STORAGE_Q16) && q16_of(vl->v[k], &q)) {
+        if (stores(in, SWING_HEADER_STORAGE_Q16) && q16_of(vl->it[k].v, &q)) {
             set_msg(msg, cap, "%s = %g does not fit Q16.16 (-32768 .. 32767.99998)", name,
-                    vl->v[k]);
+                    vl->it[k].v);
             return SWING_STATUS_ERANGE;
         }
     }
@@ -203,27 +357,23 @@ static int check_input(const swing_header_input *in, value_list *vl, char *msg, 
 int swing_header_checksums(const swing_header_input *in, uint32_t sums[3], char *msg,
                            size_t msg_cap)
 {
-    value_list vl;
-    uint32_t ints[4];
+    value_list vls; /* ~3 kB */
+    value_list *vl = &vls;
     int rc, s, k;
     if (!in || !sums) {
         set_msg(msg, msg_cap, "no input");
         return SWING_STATUS_EINVAL;
     }
-    rc = check_input(in, &vl, msg, msg_cap);
+    rc = check_input(in, vl, msg, msg_cap);
     if (rc)
         return rc;
-    ints[0] = SWING_PARAMS_FORMAT;
-    ints[1] = (uint32_t)in->n_ctrl;
-    ints[2] = in->tick_hz;
-    ints[3] = in->ticks_per_seg;
     for (s = 0; s < 3; s++) {
         uint32_t h = 0x811c9dc5u;
-        for (k = 0; k < 4; k++)
-            h = fnv32_bytes(h, ints[k], 4);
-        for (k = 0; k < vl.n; k++) {
-            double x = vl.v[k];
-            if (s == 0) {
+        for (k = 0; k < vl->n; k++) {
+            double x = vl->it[k].v;
+            if (vl->it[k].u32) {
+                h = fnv32_bytes(h, (uint32_t)x, 4);
+            } else if (s == 0) {
                 uint64_t b;
                 memcpy(&b, &x, sizeof b);
                 h = fnv32_bytes(h, b, 8);
@@ -352,6 +502,67 @@ static void render_storage_guard(const swing_header_input *in, sink *s)
          "regenerate it for this build\"\n#endif\n\n", in->name, list);
 }
 
+/* The planned stop's points in traj[], after t_f (format v2, SWING_PARAMS_SEC_STOP). */
+static void render_stop_points(const swing_header_input *in, sink *s)
+{
+    const swing_header_stop *sp = &in->stop;
+    int n = sp->n_ctrl;
+    putf(s, "    /* planned stop after t_f: joint 1 control points p_0 .. p_%d [rad] */\n", n - 1);
+    put_vals(s, sp->ctrl[0], n, 0, 4);
+    putf(s, "    /* planned stop: joint 2 control points p_0 .. p_%d [rad] */\n", n - 1);
+    put_vals(s, sp->ctrl[1], n, 0, 4);
+    PUTS(s, "    /* planned stop duration [s] = stop.ticks_per_seg * (stop.n_ctrl - 3) / tick_hz */\n");
+    put_vals(s, &sp->tf_s, 1, 1, 4);
+}
+
+/* The format v2 sections of the struct: sections, stop, est (absent: all zero). */
+static void render_sections(const swing_header_input *in, const char *up, sink *s)
+{
+    static const double zero[7] = {0, 0, 0, 0, 0, 0, 0};
+    int stop = (in->sections & SWING_PARAMS_SEC_STOP) != 0;
+    int est = (in->sections & SWING_PARAMS_SEC_EST) != 0;
+    int j, k;
+    putf(s, "    %uu, /* sections:%s%s%s */\n", in->sections,
+         stop ? " SWING_PARAMS_SEC_STOP" : "", est ? " SWING_PARAMS_SEC_EST" : "",
+         (stop || est) ? "" : " none (after t_f: the runtime's braking tail, then hold)");
+    if (stop) {
+        PUTS(s, "    /* stop: the planned stop after t_f and the model after t_f (alpha, beta, "
+               "delta, g1, g2, b1, b2) */\n");
+        putf(s, "    {SWING_GEN_%s_STOP_N_CTRL, %luu, {\n", up,
+             (unsigned long)in->stop.ticks_per_seg);
+        put_vals(s, in->stop.model, 7, 1, 8);
+        PUTS(s, "    }},\n");
+    } else {
+        PUTS(s, "    /* stop: none */\n    {0u, 0u, {\n");
+        put_vals(s, zero, 7, 1, 8);
+        PUTS(s, "    }},\n");
+    }
+    if (est) {
+        PUTS(s, "    /* est: counts_per_turn, counter_bits, glitch_counts, L[2][3], L_hold[2][3] "
+               "(swing_est.h) */\n");
+        putf(s, "    {%luu, %luu, %luu,\n", (unsigned long)in->est.counts_per_turn,
+             (unsigned long)in->est.counter_bits, (unsigned long)in->est.glitch_counts);
+    } else {
+        PUTS(s, "    /* est: none */\n    {0u, 0u, 0u,\n");
+    }
+    for (k = 0; k < 2; k++) { /* L, then L_hold */
+        PUTS(s, "        {\n");
+        for (j = 0; j < 2; j++) {
+            PUTS(s, "            {\n");
+            put_vals(s, !est ? zero : k ? in->est.L_hold[j] : in->est.L[j], 3, 1, 16);
+            if (j == 0)
+                PUTS(s, "            },\n");
+            else
+                PUTS(s, "            }\n");
+        }
+        if (k == 0)
+            PUTS(s, "        },\n");
+        else
+            PUTS(s, "        }\n");
+    }
+    PUTS(s, "    },\n");
+}
+
 static void render(const swing_header_input *in, const uint32_t sums[3], sink *s)
 {
     char up[64], r[40];
@@ -393,20 +604,29 @@ static void render(const swing_header_input *in, const uint32_t sums[3], sink *s
     putf(s, "#ifndef SWING_GEN_%s_H\n#define SWING_GEN_%s_H\n\n", up, up);
     PUTS(s, "#include \"swing_params.h\"\n\n");
     render_storage_guard(in, s);
-    putf(s, "#define SWING_GEN_%s_N_CTRL %d\n\n", up, n);
+    putf(s, "#define SWING_GEN_%s_N_CTRL %d\n", up, n);
+    if (in->sections & SWING_PARAMS_SEC_STOP)
+        putf(s, "#define SWING_GEN_%s_STOP_N_CTRL %d\n", up, in->stop.n_ctrl);
+    PUTS(s, "\n");
 
     PUTS(s, "/* ==== trajectory ========================================================="
            "==================\n");
     putf(s, " * 2 * %d + 1 values: uniform cubic B-spline control points (report eq. 1.20), "
          "then t_f. */\n", n);
-    putf(s, "static const swing_pval swing_gen_%s_traj[2 * SWING_GEN_%s_N_CTRL + 1] = {\n", name,
-         up);
+    if (in->sections & SWING_PARAMS_SEC_STOP)
+        putf(s, "static const swing_pval swing_gen_%s_traj[2 * SWING_GEN_%s_N_CTRL + 1 + "
+             "2 * SWING_GEN_%s_STOP_N_CTRL + 1] = {\n", name, up, up);
+    else
+        putf(s, "static const swing_pval swing_gen_%s_traj[2 * SWING_GEN_%s_N_CTRL + 1] = {\n",
+             name, up);
     putf(s, "    /* joint 1 control points p_0 .. p_%d [rad] */\n", n - 1);
     put_vals(s, in->ctrl[0], n, 0, 4);
     putf(s, "    /* joint 2 control points p_0 .. p_%d [rad] */\n", n - 1);
     put_vals(s, in->ctrl[1], n, 0, 4);
     PUTS(s, "    /* t_f [s] = ticks_per_seg * (n_ctrl - 3) / tick_hz */\n");
-    put_vals(s, &in->tf_s, 1, 1, 4);
+    put_vals(s, &in->tf_s, 1, !(in->sections & SWING_PARAMS_SEC_STOP), 4);
+    if (in->sections & SWING_PARAMS_SEC_STOP)
+        render_stop_points(in, s);
     PUTS(s, "};\n\n");
 
     PUTS(s, "/* ==== runtime extras ====================================================="
@@ -442,6 +662,7 @@ static void render(const swing_header_input *in, const uint32_t sums[3], sink *s
     putf(s, "    SWING_PVAL(%s), /* meas_q_max_rad: |q| sensor-fault bound */\n", r);
     fmt_real(in->meas_qd_max_rad_s, r);
     putf(s, "    SWING_PVAL(%s), /* meas_qd_max_rad_s: |qd| sensor-fault bound */\n", r);
+    render_sections(in, up, s);
     PUTS(s, "    /* checksum: FNV-1a 32 for double, float, q16 storage */\n");
     putf(s, "    SWING_PVAL_CHECKSUM(0x%08lxu, 0x%08lxu, 0x%08lxu)\n", (unsigned long)sums[0],
          (unsigned long)sums[1], (unsigned long)sums[2]);

@@ -14,6 +14,37 @@
 #include "swing_header.h"
 #include "swing_status.h"
 
+/* The format v2 sections of in into *p (swing_params.h): sections, the stop section and its
+ * points after the main ones in traj (SWING_PARAMS_MAX_TRAJ values), the est section. Absent
+ * sections stay as they are (zero after a memset). The caller seals the checksum. */
+static inline void swing_pset_sections(const swing_header_input *in, swing_pval *traj,
+                                       swing_params *p)
+{
+    int i, j, n = in->n_ctrl, ns = in->stop.n_ctrl;
+    p->sections = in->sections & (SWING_PARAMS_SEC_STOP | SWING_PARAMS_SEC_EST);
+    if (in->sections & SWING_PARAMS_SEC_STOP) {
+        swing_pval *P = traj + 2 * n + 1;
+        for (j = 0; j < 2; j++)
+            for (i = 0; i < ns; i++)
+                P[j * ns + i] = SWING_R_FROM_DOUBLE(in->stop.ctrl[j][i]);
+        P[2 * ns] = SWING_R_FROM_DOUBLE(in->stop.tf_s);
+        p->stop.n_ctrl = (uint32_t)ns;
+        p->stop.ticks_per_seg = in->stop.ticks_per_seg;
+        for (i = 0; i < 7; i++)
+            p->stop.model[i] = SWING_R_FROM_DOUBLE(in->stop.model[i]);
+    }
+    if (in->sections & SWING_PARAMS_SEC_EST) {
+        p->est.counts_per_turn = in->est.counts_per_turn;
+        p->est.counter_bits = in->est.counter_bits;
+        p->est.glitch_counts = in->est.glitch_counts;
+        for (j = 0; j < 2; j++)
+            for (i = 0; i < 3; i++) {
+                p->est.L[j][i] = SWING_R_FROM_DOUBLE(in->est.L[j][i]);
+                p->est.L_hold[j][i] = SWING_R_FROM_DOUBLE(in->est.L_hold[j][i]);
+            }
+    }
+}
+
 /* Fill *p from in for this build's scalar type: every real through SWING_R_FROM_DOUBLE,
  * traj[0 .. 2 n_ctrl] = joint-1 points, joint-2 points, t_f (p->traj points at traj: keep the
  * array alive as long as p, do not copy p away from it), checksum by swing_params_checksum over
@@ -21,7 +52,7 @@
  * swing_header_checksums (ERANGE: n_ctrl or a value outside the Q16.16 range, ENONFINITE, EINVAL:
  * name not a C identifier or t_f not ticks_per_seg (n_ctrl - 3) / tick_hz), *p then zeroed. */
 static inline int swing_pset_build(const swing_header_input *in,
-                                   swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1],
+                                   swing_pval traj[SWING_PARAMS_MAX_TRAJ],
                                    swing_params *p)
 {
     uint32_t sums[3];
@@ -50,6 +81,7 @@ static inline int swing_pset_build(const swing_header_input *in,
     p->err_max_rad = SWING_R_FROM_DOUBLE(in->err_max_rad);
     p->meas_q_max_rad = SWING_R_FROM_DOUBLE(in->meas_q_max_rad);
     p->meas_qd_max_rad_s = SWING_R_FROM_DOUBLE(in->meas_qd_max_rad_s);
+    swing_pset_sections(in, traj, p);
     p->checksum = swing_params_checksum(p);
     return SWING_STATUS_OK;
 }

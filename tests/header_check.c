@@ -10,7 +10,7 @@
 
 #include "swing_gen_sample.h"
 
-#define N_VALS (2 * SWING_GEN_SAMPLE_N_CTRL + 1 + 7 + 8 + 2 + 3)
+#define N_VALS (SWING_PARAMS_MAX_TRAJ + 20 + 19) /* traj[] with a stop, the v1 and v2 reals */
 
 static uint32_t fnv_byte(uint32_t h, unsigned b)
 {
@@ -47,7 +47,8 @@ static uint32_t fnv_pval(uint32_t h, swing_pval v)
 static int struct_values(const swing_params *p, swing_pval *v)
 {
     int n = 0, i, j;
-    for (i = 0; i < 2 * (int)p->n_ctrl + 1; i++)
+    int nt = 2 * (int)p->n_ctrl + 1 + (p->stop.n_ctrl ? 2 * (int)p->stop.n_ctrl + 1 : 0);
+    for (i = 0; i < nt; i++)
         v[n++] = p->traj[i];
     for (i = 0; i < 7; i++)
         v[n++] = p->model[i];
@@ -59,6 +60,15 @@ static int struct_values(const swing_params *p, swing_pval *v)
     v[n++] = p->err_max_rad;
     v[n++] = p->meas_q_max_rad;
     v[n++] = p->meas_qd_max_rad_s;
+    /* format v2 sections: the stop's model after t_f, the estimator gains */
+    for (i = 0; i < 7; i++)
+        v[n++] = p->stop.model[i];
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < 3; i++)
+            v[n++] = p->est.L[j][i];
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < 3; i++)
+            v[n++] = p->est.L_hold[j][i];
     return n;
 }
 
@@ -103,7 +113,17 @@ int main(int argc, char **argv)
     h = fnv_u32(h, p->n_ctrl);
     h = fnv_u32(h, p->tick_hz);
     h = fnv_u32(h, p->ticks_per_seg);
-    for (i = 0; i < n; i++)
+    for (i = 0; i < n - 19; i++) /* traj[] and the v1 reals */
+        h = fnv_pval(h, v[i]);
+    h = fnv_u32(h, p->sections); /* then the sections in declaration order */
+    h = fnv_u32(h, p->stop.n_ctrl);
+    h = fnv_u32(h, p->stop.ticks_per_seg);
+    for (; i < n - 12; i++)
+        h = fnv_pval(h, v[i]);
+    h = fnv_u32(h, p->est.counts_per_turn);
+    h = fnv_u32(h, p->est.counter_bits);
+    h = fnv_u32(h, p->est.glitch_counts);
+    for (; i < n; i++)
         h = fnv_pval(h, v[i]);
     if (h != p->checksum) {
         printf("FAIL: checksum in header 0x%08lx, recomputed 0x%08lx\n",

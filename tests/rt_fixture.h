@@ -14,8 +14,8 @@
 
 typedef struct rt_fixture {
     swing_params p;
-    swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
-    double traj_d[2 * SWING_PARAMS_MAX_CTRL + 1]; /* the stored values, read back as double */
+    swing_pval traj[SWING_PARAMS_MAX_TRAJ];
+    double traj_d[SWING_PARAMS_MAX_TRAJ]; /* the stored values, read back as double */
     swing_model mdl;                              /* the double model the params encode */
 } rt_fixture;
 

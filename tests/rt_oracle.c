@@ -16,8 +16,8 @@
 #if defined(SWING_SCALAR_Q16)
 swing_arith_oracle_count swing_arith_oracle;
 
-#define OR_SETS 2500      /* random directions; most give a set at the edge of acceptance */
-#define OR_TICKS 200u     /* ticks per run (three runs per set: track, brake, sensor fault) */
+#define OR_SETS 3000      /* random directions; most give a set at the edge of acceptance */
+#define OR_TICKS 240u     /* ticks per run (three runs per set: track, brake, sensor fault) */
 
 typedef struct or_rng {
     uint64_t s;
@@ -51,16 +51,18 @@ static swing_pval or_pv(double x)
 
 /* A parameter set in double, in groups the bisection scales together. */
 enum { OR_G_PTS, OR_G_INERTIA, OR_G_GRAV, OR_G_DAMP, OR_G_KP, OR_G_KD, OR_G_QM, OR_G_W, OR_G_ERR,
-       OR_NG };
+       OR_G_AFTER, OR_NG }; /* OR_G_AFTER: the model after t_f of a planned stop, on its own */
 typedef struct or_set {
     uint32_t n_ctrl, hz, seg;
     double pts[2][SWING_PARAMS_MAX_CTRL];
     double model[7], K[2][4], tau_max[2], err, qm, w;
+    uint32_t stop_n, stop_seg; /* a planned stop after t_f (format v2) when stop_n > 0 */
+    double stop_pts[2][SWING_PARAMS_MAX_CTRL], after[7];
 } or_set;
 
 typedef struct or_params {
     swing_params p;
-    swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
+    swing_pval traj[SWING_PARAMS_MAX_TRAJ];
 } or_params;
 
 static void or_random(or_rng *r, or_set *s)
@@ -97,6 +99,20 @@ static void or_random(or_rng *r, or_set *s)
     s->err = or_logu(r, 0.01, 5.0);
     s->qm = or_logu(r, 1.0, 100.0);
     s->w = or_logu(r, 1.0, 50.0);
+    if (or_u(r) < 0.5) {
+        /* half the sets carry a planned stop: its own points (ending at rest), segment length
+         * and a model after t_f (inertia and gravity scaled by their own factors) */
+        s->stop_n = 5u + (uint32_t)(or_u(r) * 4.0);
+        s->stop_seg = 2u + (uint32_t)(or_u(r) * 16.0);
+        for (j = 0; j < 2; ++j) {
+            double amp = or_logu(r, 0.05, 2.0);
+            for (k = 0; k < s->stop_n; ++k)
+                s->stop_pts[j][k] = k + 3u >= s->stop_n ? s->stop_pts[j][s->stop_n - 4u]
+                                                        : amp * (2.0 * or_u(r) - 1.0);
+        }
+        for (k = 0; k < 7; ++k)
+            s->after[k] = s->model[k] * (k < 3 ? 0.5 + or_u(r) : k < 5 ? 2.0 * or_u(r) : 1.0);
+    }
 }
 
 /* The set scaled by exp(t w[g]) per group g, stored and sealed. */
@@ -131,11 +147,25 @@ static void or_build(const or_set *s, const double w[OR_NG], double t, or_params
     o->p.err_max_rad = or_pv(s->err * f[OR_G_ERR]);
     o->p.meas_q_max_rad = or_pv(s->qm * f[OR_G_QM]);
     o->p.meas_qd_max_rad_s = or_pv(s->w * f[OR_G_W]);
+    if (s->stop_n) {
+        uint32_t ns = s->stop_n;
+        swing_pval *P = o->traj + 2u * n + 1u;
+        for (j = 0; j < 2; ++j)
+            for (k = 0; k < ns; ++k)
+                P[j * ns + k] = or_pv(s->stop_pts[j][k] * f[OR_G_PTS]);
+        P[2u * ns] = or_pv((double)s->stop_seg * (double)(ns - 3u) / (double)s->hz);
+        o->p.sections = SWING_PARAMS_SEC_STOP;
+        o->p.stop.n_ctrl = ns;
+        o->p.stop.ticks_per_seg = s->stop_seg;
+        for (k = 0; k < 7; ++k)
+            o->p.stop.model[k] = or_pv(s->after[k] * f[OR_G_AFTER] *
+                                       f[k < 3 ? OR_G_INERTIA : k < 5 ? OR_G_GRAV : OR_G_DAMP]);
+    }
     o->p.checksum = swing_params_checksum(&o->p);
 }
 
 typedef struct or_tally {
-    uint32_t sets, unbounded, runs, ticks, init_ov, tick_ov, refused_ok, statuses_bad;
+    uint32_t sets, unbounded, runs, ticks, init_ov, tick_ov, refused_ok, statuses_bad, stops;
     uint32_t peak;        /* largest |unchecked result| on any accepted set, Q16.16 */
     uint32_t seen[3];     /* ticks in tracking / latched brake / safe torque off */
 } or_tally;
@@ -259,14 +289,17 @@ static void oracle_should_find_no_overflow_at_the_edge_of_acceptance(void)
         if (swing_arith_oracle.peak > ty.peak)
             ty.peak = swing_arith_oracle.peak;
         ++ty.sets;
+        ty.stops += s.stop_n != 0;
     }
-    printf("  %u sets at the edge of acceptance (%u directions without an edge skipped), "
-           "%u refused with ERANGE just outside\n", ty.sets, ty.unbounded, ty.refused_ok);
+    printf("  %u sets at the edge of acceptance (%u with a planned stop and its model after t_f; "
+           "%u directions without an edge skipped), %u refused with ERANGE just outside\n",
+           ty.sets, ty.stops, ty.unbounded, ty.refused_ok);
     printf("  %u runs, %u ticks (%u tracking, %u braking, %u torque off): overflow events "
            "%u in init, %u in ticks; largest |value| %.1f = %.4f of SWING_R_TICK_MAX\n",
            ty.runs, ty.ticks, ty.seen[0], ty.seen[1], ty.seen[2], ty.init_ov, ty.tick_ov,
            (double)ty.peak / 65536.0, (double)ty.peak / (double)SWING_R_TICK_MAX);
     CHECK(ty.sets >= 1500u);
+    CHECK(ty.stops >= 500u);
     CHECK(ty.seen[0] > 0u && ty.seen[1] > 0u && ty.seen[2] > 0u);
     CHECK_INT(ty.init_ov, 0);
     CHECK_INT(ty.tick_ov, 0);

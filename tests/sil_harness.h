@@ -93,7 +93,7 @@ static inline void sil_ref(const sil_case *c, double t_s, double q[2], double qd
 
 typedef struct sil_params {
     swing_params p;        /* p.traj points at traj below: do not copy the struct */
-    swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
+    swing_pval traj[SWING_PARAMS_MAX_TRAJ];
 } sil_params;
 
 /* What the offline tool would generate for c (swing_header_input_from_task for the limits),

@@ -12,12 +12,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "swing_ctrl.h"
 #include "swing_header.h"
+#include "swing_pset.h"
 #include "swing_status.h"
 #include "swing_test.h"
 
 #define PI 3.14159265358979323846
-#define N_VALS(n) (2 * (n) + 1 + 7 + 8 + 2 + 3)
+#define N_VALS(n) (4 * (n) + 2 + 7 + 8 + 2 + 3 + 19) /* with a stop; + the v2 sections' reals */
 
 /* Awkward but legal values: non-terminating binary fractions, -0, the Q16.16 extremes,
  * values at a Q16 rounding tie, tiny and large magnitudes. */
@@ -58,6 +60,24 @@ static void sample_input(swing_header_input *in)
     strcpy(in->summary, "J = 3.25 (baseline 11.468, saving 71.7 %)\n\nsolver: builtin, */ end");
 }
 
+/* The sample with a planned stop after t_f (format v2 section SWING_PARAMS_SEC_STOP): 6 points
+ * per joint ending at rest (the last three equal to 1e-12: stored as one), the arm lighter
+ * after t_f. */
+static void sample_input_stop(swing_header_input *in)
+{
+    static double ctrl[2][SWING_PARAMS_MAX_CTRL] = {
+        {1.0 / 3.0, 0.5, 0.7, 0.75, 0.75 + 1e-12, 0.75},
+        {-0.1, -0.2, -0.25, -0.3, -0.3, -0.3 - 1e-12}};
+    double after[7];
+    int i;
+    sample_input(in);
+    for (i = 0; i < 7; i++)
+        after[i] = in->model[i] * (i == 3 || i == 4 ? 0.7 : 1.0);
+    CHECK_INT(swing_header_set_stop(in, 6, (const double(*)[SWING_PARAMS_MAX_CTRL])ctrl, 150u,
+                                    after, 0, 0),
+              SWING_STATUS_OK);
+}
+
 /* Values in swing_params field order, as the header must hold them. */
 static int sample_values(const swing_header_input *in, double *v)
 {
@@ -66,6 +86,12 @@ static int sample_values(const swing_header_input *in, double *v)
         for (i = 0; i < in->n_ctrl; i++)
             v[n++] = in->ctrl[j][i];
     v[n++] = in->tf_s;
+    if (in->sections & SWING_PARAMS_SEC_STOP) {
+        for (j = 0; j < 2; j++)
+            for (i = 0; i < in->stop.n_ctrl; i++)
+                v[n++] = in->stop.ctrl[j][i];
+        v[n++] = in->stop.tf_s;
+    }
     for (i = 0; i < 7; i++)
         v[n++] = in->model[i];
     for (j = 0; j < 2; j++)
@@ -76,6 +102,10 @@ static int sample_values(const swing_header_input *in, double *v)
     v[n++] = in->err_max_rad;
     v[n++] = in->meas_q_max_rad;
     v[n++] = in->meas_qd_max_rad_s;
+    for (i = 0; i < 7; i++) /* format v2: stop.model (zero when absent), est.L, est.L_hold */
+        v[n++] = (in->sections & SWING_PARAMS_SEC_STOP) ? in->stop.model[i] : 0.0;
+    for (i = 0; i < 12; i++)
+        v[n++] = 0.0;
     return n;
 }
 
@@ -371,12 +401,65 @@ not_a_folder:
     CHECK_INT(count_entries(tmpdir), 1);
 }
 
+/* Format v2 with a planned stop: the stop's points after t_f in traj[], the stop section in
+ * the struct, every literal reads back, and the runtime accepts what the writer wrote (its
+ * checksum over the same fields). The setter refuses a stop that does not end at rest. */
+static void stop_section_should_render_and_init(void)
+{
+    static swing_header_input in;
+    static swing_pval traj[SWING_PARAMS_MAX_TRAJ];
+    static swing_params p;
+    static swing_ctrl ctl;
+    double want[N_VALS(SWING_PARAMS_MAX_CTRL)], bad_ctrl[2][SWING_PARAMS_MAX_CTRL] = {{0}};
+    const char *t = render_buf;
+    char msg[256];
+    size_t len;
+    int n, k = 0, bad = 0;
+    sample_input_stop(&in);
+    CHECK(in.sections == SWING_PARAMS_SEC_STOP);
+    CHECK(in.stop.ctrl[0][4] == in.stop.ctrl[0][5] && in.stop.ctrl[1][3] == in.stop.ctrl[1][5]);
+    CHECK_NEAR(in.stop.tf_s, 150.0 * 3.0 / 1000.0, 0.0);
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_OK);
+    CHECK(strstr(t, "#define SWING_GEN_SAMPLE_STOP_N_CTRL 6") != NULL);
+    CHECK(strstr(t, "[2 * SWING_GEN_SAMPLE_N_CTRL + 1 + 2 * SWING_GEN_SAMPLE_STOP_N_CTRL + 1]"));
+    CHECK(strstr(t, "1u, /* sections: SWING_PARAMS_SEC_STOP */") != NULL);
+    CHECK(strstr(t, "{SWING_GEN_SAMPLE_STOP_N_CTRL, 150u, {") != NULL);
+    n = sample_values(&in, want);
+    while ((t = strstr(t, "SWING_PVAL(")) != NULL) {
+        char *end;
+        double x;
+        t += 11;
+        if (*t == ')')
+            continue;
+        x = strtod(t, &end);
+        if (*end != ')' || k >= n || memcmp(&x, &want[k], sizeof x) != 0)
+            bad++;
+        k++;
+    }
+    CHECK_INT(k, n);
+    CHECK_INT(bad, 0);
+    CHECK_INT(swing_pset_build(&in, traj, &p), SWING_STATUS_OK);
+    CHECK(p.sections == SWING_PARAMS_SEC_STOP && p.stop.n_ctrl == 6u && p.stop.ticks_per_seg == 150u);
+    CHECK_INT(swing_ctrl_init(&ctl, &p), SWING_STATUS_OK);
+    CHECK_INT(swing_ctrl_motion_ticks(&ctl), 401u * 5u + 150u * 3u);
+    /* a stop that does not end at rest, or too short a spline: refused by the setter */
+    bad_ctrl[0][5] = 0.1;
+    CHECK_INT(swing_header_set_stop(&in, 6, (const double(*)[SWING_PARAMS_MAX_CTRL])bad_ctrl, 10u,
+                                    in.model, msg, sizeof msg),
+              SWING_STATUS_EINVAL);
+    CHECK(strstr(msg, "must end at rest") != NULL);
+    CHECK_INT(swing_header_set_stop(&in, 4, (const double(*)[SWING_PARAMS_MAX_CTRL])bad_ctrl, 10u,
+                                    in.model, msg, sizeof msg),
+              SWING_STATUS_ERANGE);
+}
+
 static int emit(const char *path)
 {
     swing_header_input in;
     char msg[256];
     int rc;
-    sample_input(&in);
+    sample_input_stop(&in); /* format v2 with a stop section: header_check compiles it */
     rc = swing_header_write(path, &in, msg, sizeof msg);
     printf("%s\n", msg);
     return rc == SWING_STATUS_OK ? 0 : 1;
@@ -396,6 +479,7 @@ int main(int argc, char **argv)
     RUN(render_should_be_deterministic_and_measurable);
     RUN(header_should_be_self_describing);
     RUN(every_real_should_round_trip_exactly);
+    RUN(stop_section_should_render_and_init);
     RUN(unstorable_values_should_be_refused_with_their_name);
     RUN(input_from_task_should_take_runtime_fields);
     RUN(write_should_match_render_and_replace_atomically);

@@ -11,6 +11,7 @@
 
 #include "swing_arith.h" /* the runtime's own helpers: the same arithmetic as its init */
 #include "swing_ctrl.h"
+#include "swing_pset.h" /* the format v2 sections, as every parameter-set builder fills them */
 #include "swing_rtgate.h"
 
 #ifndef SWING_RTGATE_ENTRY
@@ -84,7 +85,7 @@ static swing_pval pv_of(double x)
 
 typedef struct pset {
     swing_params p;
-    swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
+    swing_pval traj[SWING_PARAMS_MAX_TRAJ];
 } pset;
 
 static void build(const swing_header_input *in, const double *v, pset *s)
@@ -108,6 +109,7 @@ static void build(const swing_header_input *in, const double *v, pset *s)
     s->p.err_max_rad = pv_of(v[k++]);
     s->p.meas_q_max_rad = pv_of(v[k++]);
     s->p.meas_qd_max_rad_s = pv_of(v[k++]);
+    swing_pset_sections(in, s->traj, &s->p);
     s->p.checksum = swing_params_checksum(&s->p);
 }
 
