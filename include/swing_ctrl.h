@@ -194,10 +194,11 @@ int swing_ctrl_reset(swing_ctrl *ctl);
  * (p->stop, its points after the main ones in p->traj) that starts at the main spline's state
  * at t_f and ends at rest, evaluated like the main spline on the integer clock; from t_f on the
  * law (tracking and brake) uses stop.model, the model after the payload's release; after the
- * stop, hold its end. Without SWING_PARAMS_SEC_STOP: a braking tail, qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for
- * both joints, T = max_j 4 |v_j| M_jj,max / tau_max_j (the deceleration 2|v_j|/T then takes at
- * most half the torque budget at the largest inertia) but at least 1/64 s, so q_d and qd_d are continuous at t_f and
- * reach rest with zero acceleration; then hold q_d = the tail's end, q(t_f) + v T / 3.
+ * stop, hold its end. Without SWING_PARAMS_SEC_STOP: a braking tail,
+ * qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for both joints,
+ * T = max_j 4 |v_j| M_jj,max / tau_max_j (the deceleration 2|v_j|/T then takes at most half the
+ * torque budget at the largest inertia) but at least 1/64 s, so q_d and qd_d are continuous at
+ * t_f and reach rest with zero acceleration; then hold q_d = the tail's end, q(t_f) + v T / 3.
  * qdd_d steps at t_f from qdd(t_f) to -2 v / T. For a rest-to-rest task v = 0 and this is
  * "hold the final posture" (qdd_d steps to 0). Whether the hold posture is reachable within
  * tau_max is the task's business: the command is clipped, the watchdog guards the rest
@@ -205,8 +206,8 @@ int swing_ctrl_reset(swing_ctrl *ctl);
 int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd);
 
 /* Length of the planned motion in ticks: from tick 0 to the first tick of the final hold (the
- * spline to t_f, then the planned stop or the braking tail). The reference is constant from this tick on. 0 when
- * ctl is NULL or not initialised. */
+ * spline to t_f, then the planned stop or the braking tail). The reference is constant from
+ * this tick on. 0 when ctl is NULL or not initialised. */
 uint32_t swing_ctrl_motion_ticks(const swing_ctrl *ctl);
 
 /* The desired state at tick k (t = k / tick_hz) without stepping, for tests and SIL.

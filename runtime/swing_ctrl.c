@@ -360,22 +360,24 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
  * each Horner step). Every partial sum of the evaluation is <= s6 <= the |q| bound, so the
  * range proof's check of Q + Qm covers them. Bound arithmetic (swing_r_badd/bmul: plain in
  * float, clipped in q16). */
+static void swing_ctrl_bd_max(swing_real *bd, swing_real x)
+{
+    if (x > *bd)
+        *bd = x;
+}
+
 static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing_real k2,
                                   swing_real bd[3])
 {
-    swing_real a = swing_r_abs(f->a), b = swing_r_abs(f->b), cd = swing_r_abs(f->cd);
-    swing_real b2 = swing_r_badd(b, b);
-    swing_real b3 = swing_r_badd(b2, b), cd3 = swing_r_badd(swing_r_badd(cd, cd), cd);
-    swing_real s6 = swing_r_badd(swing_r_badd(swing_r_badd(a, b3), swing_r_badd(b3, b3)),
-                                 swing_r_badd(swing_r_abs(f->c0), cd3));
-    swing_real x[3];
-    int i;
-    x[0] = swing_r_badd(swing_r_abs(f->base), s6); /* >= |base| + s6 / 6 */
-    x[1] = swing_r_bmul(swing_r_badd(swing_r_badd(a, b2), cd), k1);
-    x[2] = swing_r_bmul(swing_r_badd(a, b), k2);
-    for (i = 0; i < 3; ++i)
-        if (x[i] > bd[i])
-            bd[i] = x[i];
+    /* each bound goes into bd at once: fewer live values (a smaller frame on a Cortex-M0+) */
+    swing_real a = swing_r_abs(f->a), b = swing_r_abs(f->b), cd = swing_r_abs(f->cd), b3, s6;
+    swing_ctrl_bd_max(&bd[2], swing_r_bmul(swing_r_badd(a, b), k2));
+    swing_ctrl_bd_max(&bd[1], swing_r_bmul(swing_r_badd(swing_r_badd(a, swing_r_badd(b, b)), cd),
+                                           k1));
+    b3 = swing_r_badd(swing_r_badd(b, b), b);
+    s6 = swing_r_badd(swing_r_badd(swing_r_badd(a, b3), swing_r_badd(b3, b3)),
+                      swing_r_badd(swing_r_abs(f->c0), swing_r_badd(swing_r_badd(cd, cd), cd)));
+    swing_ctrl_bd_max(&bd[0], swing_r_badd(swing_r_abs(f->base), s6)); /* >= |base| + s6 / 6 */
 }
 
 /* The range proof behind the tick's unsaturated arithmetic (swing_arith.h, "tick
@@ -433,7 +435,8 @@ typedef char swing_ctrl_breg_block_first[SWING_CTRL_B_IN == SWING_CTRL_NPV ? 1 :
 #define SWING_CTRL_B_MAC 0x40u
 #define SWING_CTRL_B_MIN 0x80u
 static const uint8_t swing_ctrl_bprog[][3] = {
-#define B_(op, d, a, b) {SWING_CTRL_B_##op | SWING_CTRL_BR_##d, SWING_CTRL_BR_##a, SWING_CTRL_BR_##b}
+#define B_(op, d, a, b)                                                                    \
+    {SWING_CTRL_B_##op | SWING_CTRL_BR_##d, SWING_CTRL_BR_##a, SWING_CTRL_BR_##b}
     B_(ADD, EQM, Q, QM),       /* |q_d - q| <= Q + Qm */
     B_(MIN, EQ, EQM, ERR),     /* |e_q| <= min(Q + Qm, err_max) */
     B_(ADD, EQD, QD, W),       /* |e_qd| <= QD + W */

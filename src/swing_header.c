@@ -184,7 +184,8 @@ static void add(value_list *vl, double v, int u32, int field, int idx)
 static void collect(const swing_header_input *in, value_list *vl)
 {
     const swing_header_stop *sp = &in->stop;
-    int stop = (in->sections & SWING_PARAMS_SEC_STOP) != 0, est = (in->sections & SWING_PARAMS_SEC_EST) != 0;
+    int stop = (in->sections & SWING_PARAMS_SEC_STOP) != 0;
+    int est = (in->sections & SWING_PARAMS_SEC_EST) != 0;
     int j, i;
     vl->n = 0;
     add(vl, (double)SWING_PARAMS_FORMAT, 1, HF_FORMAT, 0);
@@ -511,7 +512,8 @@ static void render_stop_points(const swing_header_input *in, sink *s)
     put_vals(s, sp->ctrl[0], n, 0, 4);
     putf(s, "    /* planned stop: joint 2 control points p_0 .. p_%d [rad] */\n", n - 1);
     put_vals(s, sp->ctrl[1], n, 0, 4);
-    PUTS(s, "    /* planned stop duration [s] = stop.ticks_per_seg * (stop.n_ctrl - 3) / tick_hz */\n");
+    PUTS(s, "    /* planned stop duration [s] = stop.ticks_per_seg * (stop.n_ctrl - 3) / tick_hz "
+           "*/\n");
     put_vals(s, &sp->tf_s, 1, 1, 4);
 }
 

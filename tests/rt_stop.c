@@ -57,7 +57,9 @@ static void stop_make(stop_case *sc)
         start_points(sc->rel[0][j], sc->rel[1][j], sc->rel[2][j], h, S);
         end = sc->rel[0][j] + sc->rel[1][j] * T / 3.0;
         for (i = 0; i < STOP_N; ++i) {
-            double x = i < 3u ? S[i] : i + 3u >= STOP_N ? end : S[2] + (end - S[2]) * (double)(i - 2u) / 3.0;
+            double x = i < 3u            ? S[i]
+                       : i + 3u >= STOP_N ? end
+                                          : S[2] + (end - S[2]) * (double)(i - 2u) / 3.0;
             P[j * STOP_N + i] = SWING_R_FROM_DOUBLE(x);
         }
         sc->q_end[j] = D(P[j * STOP_N + STOP_N - 1u]);
@@ -270,7 +272,8 @@ static void stop_init_should_refuse_bad_sections(void)
     /* duration not ticks_per_seg (n - 3) / tick_hz: one tick too long */
     EXPECT(P[2u * STOP_N] = SWING_R_FROM_DOUBLE(0.501), SWING_STATUS_ERANGE,
            P[2u * STOP_N] = SWING_R_FROM_DOUBLE(0.5));
-    EXPECT(sc.f.p.stop.ticks_per_seg = 0, SWING_STATUS_ERANGE, sc.f.p.stop.ticks_per_seg = STOP_SEG);
+    EXPECT(sc.f.p.stop.ticks_per_seg = 0, SWING_STATUS_ERANGE,
+           sc.f.p.stop.ticks_per_seg = STOP_SEG);
     EXPECT(sc.f.p.stop.ticks_per_seg = 65536u, SWING_STATUS_ERANGE,
            sc.f.p.stop.ticks_per_seg = STOP_SEG);
     EXPECT(sc.f.p.stop.n_ctrl = 4u, SWING_STATUS_ERANGE, sc.f.p.stop.n_ctrl = STOP_N);
