@@ -214,6 +214,66 @@ static void stop_should_switch_the_model_at_tf(void)
     }
 }
 
+/* Closed loop on the double plant (RK4, 4 substeps per tick) through the stop, with the model
+ * after t_f equal to the motion's (no payload to release: the plant is the fixture's model
+ * throughout): no fault, DONE, the arm at rest at the stop's end 1 s after it, torque within
+ * tau_max (this hand-made stop is no minimum-effort one: it needs up to 16.8 N m of the 20). */
+static void stop_closed_loop_should_come_to_rest(void)
+{
+    static stop_case sc;
+    static swing_ctrl ctl;
+    double x[4], dt = 1e-3 / 4.0, peak = 0.0, rq[2], rqd[2], rqdd[2];
+    uint32_t k, kend;
+    int st = 0, sub, i, j, faults = 0;
+    stop_make(&sc);
+    for (i = 0; i < 7; ++i)
+        sc.f.p.stop.model[i] = sc.f.p.model[i];
+    rt_fixture_seal(&sc.f);
+    CHECK_INT(swing_ctrl_init(&ctl, &sc.f.p), SWING_STATUS_OK);
+    kend = swing_ctrl_motion_ticks(&ctl) + 1000u;
+    rt_ref_double(&sc.f, 0, rq, rqd, rqdd);
+    x[0] = rq[0], x[1] = rq[1], x[2] = rqd[0], x[3] = rqd[1];
+    for (k = 0; k < kend; ++k) {
+        swing_meas m;
+        swing_cmd cmd;
+        double tau[2];
+        for (j = 0; j < 2; ++j) {
+            m.q_rad[j] = SWING_R_FROM_DOUBLE(x[j]);
+            m.qd_rad_s[j] = SWING_R_FROM_DOUBLE(x[2 + j]);
+        }
+        st = swing_ctrl_step(&ctl, &m, &cmd);
+        faults += st < 0;
+        for (j = 0; j < 2; ++j) {
+            tau[j] = D(cmd.tau_Nm[j]);
+            peak = fmax(peak, fabs(tau[j]));
+        }
+        for (sub = 0; sub < 4; ++sub) {
+            double k1[4], k2[4], k3[4], k4[4], y[4];
+            swing_model_forward(&sc.f.mdl, x, x + 2, tau, k1 + 2);
+            k1[0] = x[2], k1[1] = x[3];
+            for (i = 0; i < 4; ++i) y[i] = x[i] + 0.5 * dt * k1[i];
+            swing_model_forward(&sc.f.mdl, y, y + 2, tau, k2 + 2);
+            k2[0] = y[2], k2[1] = y[3];
+            for (i = 0; i < 4; ++i) y[i] = x[i] + 0.5 * dt * k2[i];
+            swing_model_forward(&sc.f.mdl, y, y + 2, tau, k3 + 2);
+            k3[0] = y[2], k3[1] = y[3];
+            for (i = 0; i < 4; ++i) y[i] = x[i] + dt * k3[i];
+            swing_model_forward(&sc.f.mdl, y, y + 2, tau, k4 + 2);
+            k4[0] = y[2], k4[1] = y[3];
+            for (i = 0; i < 4; ++i)
+                x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+    }
+    printf("  [%s] closed loop through the stop: end q = [%.4f %.4f] (stop end [%.4f %.4f]), "
+           "qd = [%.2g %.2g] rad/s 1 s after it, peak |tau| %.2f N m, status %d\n",
+           SWING_SCALAR_NAME, x[0], x[1], sc.q_end[0], sc.q_end[1], x[2], x[3], peak, st);
+    CHECK_INT(faults, 0);
+    CHECK_INT(st, SWING_STATUS_DONE);
+    CHECK(fabs(x[2]) < 0.01 && fabs(x[3]) < 0.01);
+    CHECK(fabs(x[0] - sc.q_end[0]) < 0.01 && fabs(x[1] - sc.q_end[1]) < 0.01);
+    CHECK(peak <= D(sc.f.p.tau_max_Nm[0]));
+}
+
 /* Every field of format v2 is under the checksum: changed without resealing, init refuses. */
 static void stop_checksum_should_cover_every_new_field(void)
 {
@@ -311,6 +371,7 @@ int main(void)
     RUN(stop_should_continue_the_release_state_at_tf);
     RUN(stop_should_end_at_rest_and_hold);
     RUN(stop_should_switch_the_model_at_tf);
+    RUN(stop_closed_loop_should_come_to_rest);
     RUN(stop_checksum_should_cover_every_new_field);
     RUN(stop_init_should_refuse_bad_sections);
     return TEST_SUMMARY();
