@@ -153,7 +153,7 @@ int FUZZ_RT_ENTRY(const uint8_t *data, size_t size)
 {
     static swing_ctrl ctl;
     static swing_params p;
-    static swing_pval traj[2 * SWING_PARAMS_MAX_CTRL + 1];
+    static swing_pval traj[SWING_PARAMS_MAX_TRAJ];
     swing_pval *blk = &p.model[0];
     rd r;
     uint32_t nops, i, keep_bad_sum = 0, steps;
@@ -189,7 +189,7 @@ int FUZZ_RT_ENTRY(const uint8_t *data, size_t size)
     p.meas_q_max_rad = pv(100.0);
     p.meas_qd_max_rad_s = pv(100.0);
 
-    nops = take(&r, 1) % 12u;
+    nops = take(&r, 1) % 13u;
     for (i = 0; i < nops; i++) {
         uint32_t op = take(&r, 1), a = take(&r, 4);
         uint32_t nn = p.n_ctrl <= SWING_PARAMS_MAX_CTRL ? p.n_ctrl : SWING_PARAMS_MAX_CTRL;
@@ -224,6 +224,24 @@ int FUZZ_RT_ENTRY(const uint8_t *data, size_t size)
         case 10: /* keep t_f consistent with the clock after changing it (reach deeper) */
             if (p.tick_hz && p.n_ctrl >= 4u && p.n_ctrl <= SWING_PARAMS_MAX_CTRL)
                 traj[2u * p.n_ctrl] = pv((double)p.ticks_per_seg * (p.n_ctrl - 3u) / p.tick_hz);
+            break;
+        case 11: /* format v2: a planned stop after t_f (its points after t_f in traj[], a
+                  * model after t_f), valid or mutated by the ops that follow */
+            if (p.n_ctrl >= 5u && p.n_ctrl <= SWING_PARAMS_MAX_CTRL) {
+                uint32_t ns = 5u + a % 8u, k, base = 2u * p.n_ctrl + 1u;
+                p.sections = (a & 0x100u) ? (a >> 9) & 0x7u : SWING_PARAMS_SEC_STOP;
+                p.stop.n_ctrl = (a & 0x200u) ? ns + 40u * (a >> 31) : ns;
+                p.stop.ticks_per_seg = 1u + (a >> 12) % 200u;
+                for (k = 0; k < ns; ++k) {
+                    traj[base + k] = traj[p.n_ctrl - 1u];
+                    traj[base + ns + k] = traj[2u * p.n_ctrl - 1u];
+                }
+                if (p.tick_hz)
+                    traj[base + 2u * ns] =
+                        pv((double)p.stop.ticks_per_seg * (ns - 3u) / p.tick_hz);
+                for (k = 0; k < 7u; ++k)
+                    p.stop.model[k] = (a & 0x400u) ? pv(real_of(a ^ k)) : blk[k];
+            }
             break;
         default: /* scale the whole trajectory */
             for (j = 0; j < 2 * (int)nn; j++)
