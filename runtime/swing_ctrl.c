@@ -813,6 +813,7 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
     {
         /* 0 in every real build (the range proof); the oracle test build counts (swing_arith.h) */
         uint32_t ov = SWING_ARITH_OV_TAKE();
+        /* cppcheck-suppress knownConditionTrueFalse ; the constant 0 of every real build */
         if (ov) {
             ctl->d.fixov_count += ov;
             flags |= SWING_CTRL_FLAG_FIXOV;
