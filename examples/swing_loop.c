@@ -1,8 +1,11 @@
 /* swing_loop.c - how a firmware control loop drives the swingopt runtime: a timer interrupt at
  * tick_hz, raw encoder counts read, swing_est_step (counts -> q, qd), swing_ctrl_step, torque
- * commands written, every status handled. On the host the board is simulated (timer, 16-bit
- * encoders on 24-bit hardware counters that wrap, motor drivers, the arm itself as swing_plant
+ * commands written, every status handled. On the host the board is simulated (timer, the
+ * encoders and hardware counters the header's estimator section describes - tasks/shoulder.task:
+ * 4096 counts/turn on 16-bit counters that wrap - motor drivers, the arm itself as swing_plant
  * from the host library); on a microcontroller only the board_* functions change.
+ * The estimator's gains come from the generated header (format v2 section SWING_PARAMS_SEC_EST,
+ * written by swingopt when the task has encoder_counts): nothing is designed at start-up.
  *
  * Build (installed library):
  *   cc -std=c99 swing_loop.c -I<folder with swing_gen_shoulder.h> \
@@ -16,7 +19,6 @@
 #include <string.h>
 #include "swing_ctrl.h"
 #include "swing_est.h"
-#include "swing_estdesign.h"
 #include "swing_plant.h"
 #include "swing_status.h"
 
@@ -27,8 +29,6 @@
 #include SWING_EXAMPLE_HEADER
 
 #define EX_PI 3.14159265358979323846
-#define ENC_COUNTS_PER_REV 65536u      /* 16-bit incremental encoders ... */
-#define ENC_COUNTER_BITS 24u           /* ... counted by 24-bit hardware counters (they wrap) */
 #define HOLD_AFTER_DONE_TICKS 200u     /* keep holding this long after the motion is done */
 
 /* ==== the board: replace these on real hardware ============================================ */
@@ -50,6 +50,8 @@ typedef struct board_sim {
     double dt_s;
     uint32_t tick;
     scenario sc;
+    uint32_t enc_cpt;         /* encoder counts per turn (the header's est.counts_per_turn) */
+    uint32_t enc_mask;        /* hardware counter mask, 2^est.counter_bits - 1 */
 } board_sim;
 
 static board_sim board;
@@ -74,12 +76,15 @@ static void world_disturbance(void *ctx, double t_s, const double x[4], double t
         tau_Nm[0] = -40.0 * x[2] - 60.0 * (x[0] - (-0.3)); /* a stiff, damped obstacle */
 }
 
-static int board_init(scenario sc, double tick_hz, const double x0[4])
+static int board_init(scenario sc, double tick_hz, const swing_params_est *enc,
+                      const double x0[4])
 {
     swing_plant_opts o;
     swing_model m;
     memset(&board, 0, sizeof(board));
     board.sc = sc;
+    board.enc_cpt = enc->counts_per_turn;
+    board.enc_mask = enc->counter_bits >= 32u ? 0xFFFFFFFFu : (1u << enc->counter_bits) - 1u;
     board.dt_s = 1.0 / tick_hz;
     swing_model_default(&m);   /* report Table 3.1: the model the shipped tasks use */
     swing_plant_opts_default(&o, &m);
@@ -101,20 +106,20 @@ static void board_wait_for_tick(void)
     tick_pending--;
 }
 
-/* Read both hardware counters: raw counts, modulo 2^ENC_COUNTER_BITS (the counters start at
- * an arbitrary value: here close to their wrap). swing_est turns them into q and qd. A garbled
+/* Read both hardware counters: raw counts, modulo 2^counter_bits (the counters start at an
+ * arbitrary value: here close to their wrap). swing_est turns them into q and qd. A garbled
  * read (scenario 3) returns a count far from the last one: the estimator's glitch check. */
 static void board_read_counts(uint32_t counts[2])
 {
-    static const uint32_t start[2] = {0xFFFF00u, 0x000123u};
-    const double rad_per_count = 2.0 * EX_PI / (double)ENC_COUNTS_PER_REV;
+    const uint32_t start[2] = {board.enc_mask - 0xFFu, 0x000123u};
+    const double rad_per_count = 2.0 * EX_PI / (double)board.enc_cpt;
     int j;
     for (j = 0; j < 2; j++) {
         double n = floor(board.arm.x[j] / rad_per_count + 0.5);
-        counts[j] = (start[j] + (uint32_t)(int32_t)n) & ((1u << ENC_COUNTER_BITS) - 1u);
+        counts[j] = (start[j] + (uint32_t)(int32_t)n) & board.enc_mask;
     }
     if (board.sc == SCENARIO_ENCODER && board.tick == 1000u)
-        counts[1] ^= 0x5A5A5Au;
+        counts[1] ^= 0x5A5A5Au & board.enc_mask;
 }
 
 /* Write the torque commands to the motor drivers (MCU: current set-points, tau / K_t). */
@@ -203,50 +208,10 @@ static void control_loop(swing_ctrl *ctl, swing_est *est, run_log *log, uint32_t
     }
 }
 
-/* The estimator section for these encoders. With parameter-set format v2 the offline tool
- * writes it into the generated header (task keys encoder_counts, encoder_noise, encoder_bits);
- * until then the host design function makes it from the parameter set (double/float builds):
- * the unpredicted acceleration from the actuator authority tau_max_j / M_jj,max. */
-static int est_section(const swing_params *p, swing_params_est *pe)
-{
-    swing_estdesign_in in;
-    swing_estdesign_out out;
-    double mjj[2], st[3];
-    int j, k;
-    memset(&in, 0, sizeof(in));
-    in.counts_per_turn = ENC_COUNTS_PER_REV;
-    in.counter_bits = ENC_COUNTER_BITS;
-    in.tick_hz = p->tick_hz;
-    in.meas_qd_max_rad_s = (double)p->meas_qd_max_rad_s;
-    in.hold_factor = 0.01;
-    mjj[0] = (double)p->model[0] + 2.0 * fabs((double)p->model[1]);
-    mjj[1] = (double)p->model[2];
-    for (j = 0; j < 2; j++) {
-        in.acc_white_rad_s2[j] = 0.02 * (double)p->tau_max_Nm[j] / mjj[j];
-        in.acc_walk_rad_s2[j] = 0.2 * (double)p->tau_max_Nm[j] / mjj[j];
-    }
-    if (swing_estdesign(&in, &out) != SWING_STATUS_OK)
-        return -1;
-    memset(pe, 0, sizeof(*pe));
-    pe->counts_per_turn = in.counts_per_turn;
-    pe->counter_bits = in.counter_bits;
-    pe->glitch_counts = out.glitch_counts;
-    for (j = 0; j < 2; j++) {
-        swing_estdesign_stored(out.L[j], st);
-        for (k = 0; k < 3; k++)
-            pe->L[j][k] = (swing_pval)st[k];
-        swing_estdesign_stored(out.L_hold[j], st);
-        for (k = 0; k < 3; k++)
-            pe->L_hold[j][k] = (swing_pval)st[k];
-    }
-    return 0;
-}
-
 static int run_scenario(scenario sc, const swing_params *params)
 {
     static swing_ctrl ctl;   /* the controller's whole memory: static, no heap */
     static swing_est est;    /* the estimator's */
-    static swing_params_est pe;
     double q0[4];
     run_log log;
     uint32_t max_ticks;
@@ -266,17 +231,19 @@ static int run_scenario(scenario sc, const swing_params *params)
         q0[2] = (double)qd[0];
         q0[3] = (double)qd[1];
     }
-    if (board_init(sc, (double)params->tick_hz, q0) != SWING_STATUS_OK)
+    if (board_init(sc, (double)params->tick_hz, &params->est, q0) != SWING_STATUS_OK)
         return 0;
-    /* the estimator: after swing_ctrl_init (it takes the tick rate and limits from the same
-     * set); started with the counters' readings where the arm is known to be (homing) */
+    /* the estimator: after swing_ctrl_init, from the same set (its estimator section p->est,
+     * the tick rate and limits); started with the counters' readings where the arm is known to
+     * be (homing) */
     {
         uint32_t counts[2];
         swing_real qh[2];
-        const double rpc = 2.0 * EX_PI / (double)ENC_COUNTS_PER_REV;
-        st = est_section(params, &pe) != 0 ? SWING_STATUS_ERANGE : swing_est_init(&est, params, &pe);
+        const double rpc = 2.0 * EX_PI / (double)params->est.counts_per_turn;
+        st = swing_est_init(&est, params);
         if (st != SWING_STATUS_OK) {
-            printf("swing_est_init: %s\n", swing_status_str(st));
+            printf("swing_est_init: %s%s\n", swing_status_str(st), st == SWING_STATUS_EFORMAT
+                   ? " (the header has no estimator section: give the task encoder_counts)" : "");
             return 0;
         }
         board_read_counts(counts);

@@ -14,23 +14,9 @@
 #include "swing_scalar.h"
 #include "swing_status.h"
 
-#if !defined(SWING_PARAMS_SEC_EST)
-/* The estimator section of parameter-set format v2 (/work FORMAT-v2.md). Until the v2 format
- * is in swing_params.h, swing_est_init takes it as a separate struct; with v2 it is p->est. */
-typedef struct swing_params_est {
-    uint32_t counts_per_turn;   /* encoder counts per revolution (both joints), 16..2^24 */
-    uint32_t counter_bits;      /* hardware counter width 8..32: readings wrap mod 2^bits */
-    uint32_t glitch_counts;     /* a one-tick count jump, or a count that differs from the
-                                   prediction, by more than this latches EFAULT; 1..4096 and
-                                   < 2^(counter_bits - 2) */
-    swing_pval L[2][3];         /* per joint: steady-state Kalman gains on the innovation [counts]
-                                   for the position offset (L[j][0], 0 < L1 <= 1), the velocity
-                                   [1/tick] and the acceleration bias [1/tick^2]; the last two
-                                   stored times 65536 (in units of 2^-16: their q16 storage is
-                                   then Q0.32), each 0..16383.99 (gain < 0.25) */
-    swing_pval L_hold[2][3];    /* the same for the quiet hold, used after DONE */
-} swing_params_est;
-#endif
+/* The gains, counter and glitch bound come from the parameter set's estimator section
+ * (swing_params.h: p->est, SWING_PARAMS_SEC_EST, written by the offline tool when the task has
+ * encoder_counts). */
 
 /* est->faults bits (latched until swing_est_start / swing_est_init) */
 #define SWING_EST_FAULT_GLITCH 0x1u /* a count jump beyond glitch_counts in one tick, or a count
@@ -91,11 +77,13 @@ typedef struct swing_est {
     swing_est_state s;
 } swing_est;
 
-/* Check pe against p (tick rate and measurement limits come from the controller's set) and
- * derive everything the tick needs. p must have passed swing_ctrl_init (it is not re-checked).
- * Returns OK, EINVAL (NULL), ERANGE (a field outside its documented range, or a value a tick
- * can compute beyond the q16 range: swing_est.c has the proof), ENONFINITE. */
-int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est *pe);
+/* Check p's estimator section p->est against p (tick rate and measurement limits come from the
+ * same set) and derive everything the tick needs. p must have passed swing_ctrl_init (it is not
+ * re-checked: its checksum covers the section). Returns OK, EINVAL (NULL), EFORMAT (p has no
+ * estimator section: SWING_PARAMS_SEC_EST not in p->sections), ERANGE (a field outside its
+ * documented range, or a value a tick can compute beyond the q16 range: swing_est.c has the
+ * proof), ENONFINITE. */
+int swing_est_init(swing_est *est, const swing_params *p);
 
 /* Take the current raw counter readings as the angles q_rad (homing: the caller knows where
  * the arm is, e.g. the task's q0), at rest. Clears the faults. Returns OK or EINVAL. */

@@ -6,6 +6,7 @@
 #define SWING_ESTDESIGN_H
 
 #include <stdint.h>
+#include "swing_header.h"
 #include "swing_task.h"
 
 typedef struct swing_estdesign_in {
@@ -46,5 +47,13 @@ void swing_estdesign_stored(const double L[3], double stored[3]);
  * tau_sat_j / M_jj,max (see docs/runtime.md "Estimator"). Returns OK, or EINVAL when the task
  * has no encoder (encoder_counts = 0). */
 int swing_estdesign_from_task(const swing_task *task, swing_estdesign_in *in);
+
+/* The estimator section of the task's generated header (format v2, SWING_PARAMS_SEC_EST):
+ * nothing when task->encoder_counts = 0 (returns OK, hin untouched); else the design of
+ * swing_estdesign_from_task at hin's tick rate and sensor bound meas_qd_max_rad_s, stored by
+ * swing_estdesign_stored, given to hin with swing_header_set_est. Returns OK, or the design's
+ * EINVAL / ENUMERIC with msg (what was refused). */
+int swing_estdesign_header(const swing_task *task, swing_header_input *hin, char *msg,
+                           size_t msg_cap);
 
 #endif

@@ -9,7 +9,8 @@
 #include "est_vectors.h"
 
 static swing_est est;
-static swing_params prm;  /* swing_est_init reads tick_hz, the limits and the model */
+static swing_params prm;  /* swing_est_init reads tick_hz, the limits, the model and the
+                             estimator section (p->est) */
 static swing_ctrl ctl;    /* swing_est_tick reads only s.qdd_cmd and s.tau_law */
 
 static void est_hex(char *p, uint32_t v)
@@ -100,7 +101,9 @@ int rt_image_main(void)
     prm.model[0] = SWING_PVAL(EST_ALPHA);
     prm.model[1] = SWING_PVAL(EST_BETA);
     prm.model[2] = SWING_PVAL(EST_DELTA);
-    st = swing_est_init(&est, &prm, &est_section);
+    prm.sections = SWING_PARAMS_SEC_EST;
+    prm.est = est_section;
+    st = swing_est_init(&est, &prm);
     est_line('I', (uint32_t)st, (uint32_t)sizeof(swing_est), rt_plat_counts_per_kinsn(), 0);
     if (st != SWING_STATUS_OK)
         return 2;

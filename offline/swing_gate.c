@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "swing_ctrl.h"
+#include "swing_estdesign.h"
 #include "swing_gate.h"
 #include "swing_lqr.h"
 #include "swing_model.h"
@@ -186,6 +187,13 @@ static int blame_rtgate(swing_task_error *err, const swing_task *t, const swing_
         return blame(err, t, later_key(t, k, 2), "even the longest segment the task allows "
                      "(tf_max = %g s, n_ctrl %d): %s", t->tf_max_s, n, w->what);
     }
+    case SWING_RTGATE_F_EST: {
+        static const char *const k[4] = {"encoder_counts", "encoder_bits", "encoder_noise",
+                                         "tick_hz"};
+        return blame(err, t, later_key(t, k, 4), "the %s runtime's estimator refuses the "
+                     "encoder (encoder_counts %d, encoder_bits %d): %s", sn, t->encoder_counts,
+                     t->encoder_bits, w->what);
+    }
     case SWING_RTGATE_F_MASS:
         return blame(err, t, later_key(t, keys_model_all, 8), "the %s runtime refuses the "
                      "model (keys m1 m2 l1 r1 r2 I1 I2): %s", sn, w->what);
@@ -273,6 +281,12 @@ int swing_gate_task(swing_task *t, unsigned storages, swing_header_input *hin,
     }
 
     swing_header_input_from_task(t, hin);
+    { /* the estimator section (format v2) when the task has an encoder */
+        static const char *const k[3] = {"encoder_counts", "encoder_noise", "tick_hz"};
+        char m[256];
+        if (swing_estdesign_header(t, hin, m, sizeof m) != SWING_STATUS_OK)
+            return blame(err, t, later_key(t, k, 3), "%s", m);
+    }
     if (swing_lqr_error_gain(t->lqr_q, t->lqr_r, hin->K) != SWING_STATUS_OK)
         return blame(err, t, later_key(t, keys_lqr, 2), "the Riccati equation has no "
                      "stabilising solution for lqr_q = %g %g %g %g, lqr_r = %g %g (keys lqr_q, "

@@ -28,6 +28,7 @@ typedef enum swing_rtgate_field {
                                  beyond the tick range: init accepts it with a flat reference */
     SWING_RTGATE_F_GAIN,      /* the tick-range proof fails because of K: accepted with K = 0 */
     SWING_RTGATE_F_RANGE,     /* the tick-range proof fails (model, limits, measurement bounds) */
+    SWING_RTGATE_F_EST,       /* swing_est_init refuses the estimator section (SEC_EST) */
     SWING_RTGATE_F_OTHER
 } swing_rtgate_field;
 
@@ -40,7 +41,8 @@ typedef struct swing_rtgate_why {
     char what[320];           /* one line naming the field and the runtime's limit */
 } swing_rtgate_why;
 
-/* Run swing_ctrl_init of storage s on in's parameter set. Returns its status (OK or the init
+/* Run swing_ctrl_init of storage s on in's parameter set (then swing_est_init when it has the
+ * estimator section). Returns its status (OK or the init
  * error); why (may be NULL) says what was refused. */
 int swing_rtgate_check(int storage, const swing_header_input *in, swing_rtgate_why *why);
 

@@ -156,15 +156,19 @@ static inline int est_le(swing_real x, swing_rmag lim_m)
     return swing_r_mag(x) <= lim_m;
 }
 
-int swing_est_init(swing_est *est, const swing_params *p, const swing_params_est *pe)
+int swing_est_init(swing_est *est, const swing_params *p)
 {
+    const swing_params_est *pe;
     swing_est_const *c;
     swing_real lim = SWING_R_TICK_MAX, g, s, w_max, d_max;
     uint32_t hz, ov = 0, w;
     int j, k;
-    if (!est || !p || !pe)
+    if (!est || !p)
         return SWING_STATUS_EINVAL;
     est->s.magic = 0;
+    if (!(p->sections & SWING_PARAMS_SEC_EST))
+        return SWING_STATUS_EFORMAT;
+    pe = &p->est;
     c = &est->c;
     hz = p->tick_hz;
     for (j = 0; j < 2; ++j)

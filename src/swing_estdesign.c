@@ -2,6 +2,7 @@
  * runtime/swing_est.c): the discrete Riccati recursion on the per-joint constant-acceleration
  * model in count units. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include "swing_estdesign.h"
 #include "swing_model.h"
@@ -196,5 +197,43 @@ int swing_estdesign_from_task(const swing_task *task, swing_estdesign_in *in)
         in->acc_walk_rad_s2[j] = ED_WALK * a;
     }
     in->hold_factor = ED_HOLD;
+    return SWING_STATUS_OK;
+}
+
+int swing_estdesign_header(const swing_task *task, swing_header_input *hin, char *msg,
+                           size_t msg_cap)
+{
+    swing_estdesign_in in;
+    swing_estdesign_out out;
+    swing_header_est e;
+    int st, j;
+    if (!task || !hin)
+        return SWING_STATUS_EINVAL;
+    if (task->encoder_counts <= 0)
+        return SWING_STATUS_OK;
+    st = swing_estdesign_from_task(task, &in);
+    if (st == SWING_STATUS_OK) {
+        in.tick_hz = hin->tick_hz;
+        in.meas_qd_max_rad_s = hin->meas_qd_max_rad_s;
+        st = swing_estdesign(&in, &out);
+    }
+    if (st != SWING_STATUS_OK) {
+        if (msg && msg_cap)
+            snprintf(msg, msg_cap, "no estimator design for encoder_counts = %d, encoder_bits "
+                     "= %d, encoder_noise = %g at tick_hz = %u (%s)", task->encoder_counts,
+                     task->encoder_bits, task->encoder_noise, (unsigned)hin->tick_hz,
+                     st == SWING_STATUS_ENUMERIC ? "the Riccati recursion gives gains outside "
+                     "the runtime's ranges or does not converge" : "a design input out of range");
+        return st;
+    }
+    memset(&e, 0, sizeof(e));
+    e.counts_per_turn = in.counts_per_turn;
+    e.counter_bits = in.counter_bits;
+    e.glitch_counts = out.glitch_counts;
+    for (j = 0; j < 2; j++) {
+        swing_estdesign_stored(out.L[j], e.L[j]);
+        swing_estdesign_stored(out.L_hold[j], e.L_hold[j]);
+    }
+    swing_header_set_est(hin, &e);
     return SWING_STATUS_OK;
 }

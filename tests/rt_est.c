@@ -11,7 +11,7 @@
 #define PI 3.14159265358979323846
 
 /* A parameter set with only what swing_est_init reads (tick rate, measurement limits,
- * err_max), and the estimator section of a 4096-count encoder on a 16-bit counter. */
+ * err_max, the estimator section P.est = E: a 4096-count encoder on a 16-bit counter). */
 static swing_params P;
 static swing_params_est E;
 static swing_estdesign_out D;
@@ -49,6 +49,17 @@ static void setup(uint32_t cpt, uint32_t bits, uint32_t hz)
         for (k = 0; k < 3; k++)
             E.L_hold[j][k] = SWING_R_FROM_DOUBLE(st[k]);
     }
+    P.sections = SWING_PARAMS_SEC_EST;
+    P.est = E;
+}
+
+/* swing_est_init of P with the estimator section e instead of E */
+static int init_e(swing_est *est, const swing_params_est *e)
+{
+    static swing_params q;
+    q = P;
+    q.est = *e;
+    return swing_est_init(est, &q);
 }
 
 static uint32_t count_of(double q, uint32_t cpt, uint32_t bits, uint32_t c0)
@@ -84,51 +95,58 @@ static void est_init_should_refuse_bad_sections(void)
     static swing_est est;
     swing_params_est e;
     setup(4096, 16, 1000);
-    CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
-    CHECK_INT(swing_est_init(NULL, &P, &E), SWING_STATUS_EINVAL);
-    CHECK_INT(swing_est_init(&est, NULL, &E), SWING_STATUS_EINVAL);
-    CHECK_INT(swing_est_init(&est, &P, NULL), SWING_STATUS_EINVAL);
+    CHECK_INT(swing_est_init(&est, &P), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(NULL, &P), SWING_STATUS_EINVAL);
+    CHECK_INT(swing_est_init(&est, NULL), SWING_STATUS_EINVAL);
+    {   /* a set without the section (SWING_PARAMS_SEC_EST not in sections) */
+        static swing_params q;
+        q = P;
+        q.sections = 0;
+        CHECK_INT(swing_est_init(&est, &q), SWING_STATUS_EFORMAT);
+        q.sections = SWING_PARAMS_SEC_STOP;
+        CHECK_INT(swing_est_init(&est, &q), SWING_STATUS_EFORMAT);
+    }
     e = E;
     e.counts_per_turn = 31;
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.counts_per_turn = 1048577;
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.counter_bits = 7;
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.counter_bits = 33;
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.glitch_counts = 0;
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.counter_bits = 8; /* 68 >= 2^6 */
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.L[0][0] = SWING_R_ZERO;
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.L[1][0] = SWING_R_LIT(1.5);
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.L_hold[0][1] = SWING_R_LIT(-1.0);
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     e = E;
     e.L[1][2] = SWING_R_LIT(16384.0);
-    CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ERANGE);
+    CHECK_INT(init_e(&est, &e), SWING_STATUS_ERANGE);
     if (!SWING_R_FIXED) {
         e = E;
         e.L[0][1] = SWING_R_FROM_DOUBLE((double)NAN);
-        CHECK_INT(swing_est_init(&est, &P, &e), SWING_STATUS_ENONFINITE);
+        CHECK_INT(init_e(&est, &e), SWING_STATUS_ENONFINITE);
     }
     /* not started: step refuses */
     {
         uint32_t c[2] = {0, 0};
         swing_real a[2] = {SWING_R_ZERO, SWING_R_ZERO};
         swing_meas m;
-        CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+        CHECK_INT(swing_est_init(&est, &P), SWING_STATUS_OK);
         CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_EINVAL);
         CHECK_INT(swing_est_step(NULL, c, a, 0, &m), SWING_STATUS_EINVAL);
     }
@@ -180,7 +198,7 @@ static void est_should_track_through_the_wrap_without_lag(void)
     swing_real q0r[2], ar[2];
     int k, j;
     setup(cpt, bits, hz);
-    CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&est, &P), SWING_STATUS_OK);
     memset(&ref, 0, sizeof(ref));
     for (j = 0; j < 2; j++) {
         /* the start angle is a count's own angle (homing) */
@@ -240,7 +258,7 @@ static void est_glitch_should_latch_until_start(void)
     swing_meas m;
     int k;
     setup(4096, 16, 1000);
-    CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&est, &P), SWING_STATUS_OK);
     CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
     for (k = 0; k < 10; k++)
         CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_OK);
@@ -273,7 +291,7 @@ static void est_frozen_count_should_trip_the_stale_rule(void)
     swing_real a[2] = {SWING_R_ZERO, SWING_R_ZERO}, q0[2] = {SWING_R_ZERO, SWING_R_ZERO};
     swing_meas m;
     setup(4096, 32, 1000);
-    CHECK_INT(swing_est_init(&est, &P, &E), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&est, &P), SWING_STATUS_OK);
     CHECK_INT(est.c.stale_ticks, 40u); /* round(8 0.5 1000 / 100) */
     CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
     for (k = 1; k < 2000 && !tripped; k++) {
@@ -317,8 +335,8 @@ static void est_tick_should_add_the_clip_acceleration(void)
     pm.model[2] = SWING_R_FROM_DOUBLE(de);
     q0[0] = SWING_R_ZERO;
     q0[1] = SWING_R_FROM_DOUBLE(2.0 * PI / 4096 * floor(q2 / (2.0 * PI / 4096) + 0.5));
-    CHECK_INT(swing_est_init(&e1, &pm, &E), SWING_STATUS_OK);
-    CHECK_INT(swing_est_init(&e2, &pm, &E), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&e1, &pm), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&e2, &pm), SWING_STATUS_OK);
     CHECK_INT(swing_est_start(&e1, c, q0), SWING_STATUS_OK);
     CHECK_INT(swing_est_start(&e2, c, q0), SWING_STATUS_OK);
     memset(&ctl, 0, sizeof(ctl));
@@ -349,7 +367,7 @@ static void est_tick_should_add_the_clip_acceleration(void)
     {
         static swing_est e3;
         swing_meas m3;
-        CHECK_INT(swing_est_init(&e3, &pm, &E), SWING_STATUS_OK);
+        CHECK_INT(swing_est_init(&e3, &pm), SWING_STATUS_OK);
         CHECK_INT(swing_est_start(&e3, c, q0), SWING_STATUS_OK);
         CHECK_INT(swing_est_step(&e3, c, ctl.s.qdd_cmd, last.flags, &m3), SWING_STATUS_OK);
         printf("  without the correction: qd %.6f %.6f\n", SWING_R_TO_DOUBLE(m3.qd_rad_s[0]),

@@ -64,6 +64,9 @@ typedef struct enc_scn {
     int freeze_tick;     /* joint 2's reading freezes from this tick (0: none) */
     double diff_fc_hz;   /* > 0: no estimator, the user's first attempt instead: the count's
                             angle and its difference through a first-order low-pass (docs/sil.md) */
+    const swing_params *hdr; /* non-NULL: controller and estimator straight from this generated
+                            header (its est section: cpt and bits must be the header's); NULL:
+                            the case's set with the section make_est designs */
 } enc_scn;
 
 typedef struct enc_out {
@@ -142,6 +145,7 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
     static sil_params sp;
     static swing_ctrl ctl;
     static swing_est est;
+    const swing_params *pp = &sp.p;
     swing_params_est pe;
     swing_estdesign_out dout;
     swing_plant_opts po;
@@ -168,13 +172,22 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
     swing_plant_init(&pl, &po, c->task.q0);
     memcpy(x_prev, c->task.q0, sizeof(x_prev));
     o->init_st = sil_params_make(&sp, c, c->K, 0.0);
+    if (s->hdr) {
+        pp = s->hdr;
+        pe = s->hdr->est;
+    } else {
+        /* the case's set with the designed section (what swingopt writes for the task) */
+        o->est_init_st = make_est(c, s, &pe, &dout);
+        sp.p.est = pe;
+        sp.p.sections |= SWING_PARAMS_SEC_EST;
+        sp.p.checksum = swing_params_checksum(&sp.p);
+    }
     if (o->init_st == SWING_STATUS_OK)
-        o->init_st = swing_ctrl_init(&ctl, &sp.p);
+        o->init_st = swing_ctrl_init(&ctl, pp);
     if (o->init_st != SWING_STATUS_OK)
         return;
-    o->est_init_st = make_est(c, s, &pe, &dout);
     if (o->est_init_st == SWING_STATUS_OK)
-        o->est_init_st = swing_est_init(&est, &sp.p, &pe);
+        o->est_init_st = swing_est_init(&est, pp);
     if (o->est_init_st != SWING_STATUS_OK)
         return;
     {
@@ -507,6 +520,66 @@ static void enc_faults_should_latch(void)
     failed(c, &s, before);
 }
 
+/* The generated header's estimator section (tasks/shoulder.task: encoder_counts 4096,
+ * encoder_bits 16, written by swingopt as format v2 SWING_PARAMS_SEC_EST) drives the estimator
+ * in this build's scalar type: it is exactly the section the design gives the task (every field,
+ * in its storage bits), the header's own set meets the issue-14 targets through swing_ctrl_init +
+ * swing_est_init(&est, &swing_gen_shoulder), and the run is the designed set's, bit for bit.
+ * The checksum covers the section; a set without it is refused. */
+static void enc_header_section_should_drive_the_estimator(void)
+{
+    static swing_params q;
+    static swing_ctrl ctl;
+    static swing_est est;
+    const swing_params *h = &swing_gen_shoulder;
+    const sil_case *c = &cases[0];
+    int before = swing_test_failures, j, k;
+    swing_params_est pe;
+    swing_estdesign_out dout;
+    enc_scn s;
+    enc_out oh, od;
+    CHECK(h->sections & SWING_PARAMS_SEC_EST);
+    CHECK_INT(h->est.counts_per_turn, 4096u);
+    CHECK_INT(h->est.counter_bits, 16u);
+    scn0(&s, "header", 4096);
+    s.bits = h->est.counter_bits;
+    CHECK_INT(make_est(c, &s, &pe, &dout), SWING_STATUS_OK);
+    CHECK_INT(h->est.glitch_counts, pe.glitch_counts);
+    for (j = 0; j < 2; j++)
+        for (k = 0; k < 3; k++) {
+            CHECK(swing_r_same(h->est.L[j][k], pe.L[j][k]));
+            CHECK(swing_r_same(h->est.L_hold[j][k], pe.L_hold[j][k]));
+        }
+    s.hold_s = HOLD_S;
+    s.hdr = h;
+    enc_run(c, &s, &oh);
+    enc_print(c, &s, &oh);
+    check_clean(&oh);
+    CHECK(oh.effort_rel <= TGT_EFFORT);
+    for (j = 0; j < 2; j++)
+        CHECK(fabs(oh.e_tf[j]) <= 2.0 * SIL_PI / 4096.0);
+    CHECK_INT(oh.sat_hold, 0);
+    CHECK(oh.hold_err_max <= 1.0);
+    s.hdr = NULL;
+    s.name = "designed";
+    enc_run(c, &s, &od);
+    CHECK(oh.effort_rel == od.effort_rel);
+    CHECK(oh.tau_rms_hold == od.tau_rms_hold);
+    CHECK(oh.e_end[0] == od.e_end[0] && oh.e_end[1] == od.e_end[1]);
+    /* the checksum covers the section; without SEC_EST the estimator refuses the set */
+    q = *h;
+    q.est.L[1][2] = q.est.L_hold[1][2];
+    CHECK_INT(swing_ctrl_init(&ctl, &q), SWING_STATUS_ECHECKSUM);
+    q = *h;
+    q.sections &= ~SWING_PARAMS_SEC_EST;
+    memset(&q.est, 0, sizeof(q.est));
+    q.checksum = swing_params_checksum(&q);
+    CHECK_INT(swing_ctrl_init(&ctl, &q), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&est, &q), SWING_STATUS_EFORMAT);
+    CHECK_INT(swing_est_init(&est, h), SWING_STATUS_OK);
+    failed(c, &s, before);
+}
+
 int main(int argc, char **argv)
 {
     if (case_from_header(&cases[0], "tasks/shoulder.task", &swing_gen_shoulder) ||
@@ -628,6 +701,7 @@ int main(int argc, char **argv)
             }
         return 0;
     }
+    RUN(enc_header_section_should_drive_the_estimator);
     RUN(enc_should_meet_targets);
     RUN(enc_mismatch_should_stay_within_target);
     RUN(enc_faults_should_latch);

@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "swing_ctrl.h"
+#include "swing_est.h"
+#include "swing_estdesign.h"
 #include "swing_header.h"
 #include "swing_pset.h"
 #include "swing_status.h"
@@ -78,6 +80,17 @@ static void sample_input_stop(swing_header_input *in)
               SWING_STATUS_OK);
 }
 
+/* The estimator section (format v2 SWING_PARAMS_SEC_EST) as swingopt writes it for a task
+ * with encoder_counts = 4096, encoder_bits = 16 (swing_estdesign_header). */
+static void sample_add_est(swing_header_input *in)
+{
+    static swing_task t;
+    swing_task_defaults(&t);
+    t.encoder_counts = 4096;
+    t.encoder_bits = 16;
+    CHECK_INT(swing_estdesign_header(&t, in, 0, 0), SWING_STATUS_OK);
+}
+
 /* Values in swing_params field order, as the header must hold them. */
 static int sample_values(const swing_header_input *in, double *v)
 {
@@ -104,8 +117,12 @@ static int sample_values(const swing_header_input *in, double *v)
     v[n++] = in->meas_qd_max_rad_s;
     for (i = 0; i < 7; i++) /* format v2: stop.model (zero when absent), est.L, est.L_hold */
         v[n++] = (in->sections & SWING_PARAMS_SEC_STOP) ? in->stop.model[i] : 0.0;
-    for (i = 0; i < 12; i++)
-        v[n++] = 0.0;
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < 3; i++)
+            v[n++] = (in->sections & SWING_PARAMS_SEC_EST) ? in->est.L[j][i] : 0.0;
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < 3; i++)
+            v[n++] = (in->sections & SWING_PARAMS_SEC_EST) ? in->est.L_hold[j][i] : 0.0;
     return n;
 }
 
@@ -459,10 +476,61 @@ static int emit(const char *path)
     swing_header_input in;
     char msg[256];
     int rc;
-    sample_input_stop(&in); /* format v2 with a stop section: header_check compiles it */
+    sample_input_stop(&in); /* format v2 with a stop and an estimator section: */
+    sample_add_est(&in);    /* header_check compiles it */
     rc = swing_header_write(path, &in, msg, sizeof msg);
     printf("%s\n", msg);
     return rc == SWING_STATUS_OK ? 0 : 1;
+}
+
+/* Format v2 with the estimator section: rendered after the stop section, every literal reads
+ * back, the checksum covers it (the runtime accepts the set, and refuses it with one gain
+ * changed), and swing_est_init takes it from the set. A task without an encoder gets none. */
+static void est_section_should_render_and_init(void)
+{
+    static swing_header_input in;
+    static swing_pval traj[SWING_PARAMS_MAX_TRAJ];
+    static swing_params p;
+    static swing_ctrl ctl;
+    static swing_est est;
+    static swing_task t;
+    double want[N_VALS(SWING_PARAMS_MAX_CTRL)];
+    const char *tx = render_buf;
+    char msg[256];
+    size_t len;
+    int n, k = 0, bad = 0;
+    sample_input(&in);
+    swing_task_defaults(&t);
+    CHECK_INT(swing_estdesign_header(&t, &in, msg, sizeof msg), SWING_STATUS_OK);
+    CHECK_INT(in.sections, 0u); /* encoder_counts = 0: no section */
+    sample_add_est(&in);
+    CHECK_INT(in.sections, SWING_PARAMS_SEC_EST);
+    CHECK_INT(in.est.counts_per_turn, 4096u);
+    CHECK_INT(in.est.counter_bits, 16u);
+    CHECK_INT(in.est.glitch_counts, 68u); /* ceil(100 rad/s / (2 pi / 4096 * 1000 Hz)) + 2 */
+    CHECK_INT(swing_header_render(&in, render_buf, sizeof render_buf, &len, msg, sizeof msg),
+              SWING_STATUS_OK);
+    CHECK(strstr(tx, "2u, /* sections: SWING_PARAMS_SEC_EST */") != NULL);
+    CHECK(strstr(tx, "{4096u, 16u, 68u,") != NULL);
+    n = sample_values(&in, want);
+    while ((tx = strstr(tx, "SWING_PVAL(")) != NULL) {
+        char *end;
+        double x;
+        tx += 11;
+        if (*tx == ')')
+            continue;
+        x = strtod(tx, &end);
+        if (*end != ')' || k >= n || memcmp(&x, &want[k], sizeof x) != 0)
+            bad++;
+        k++;
+    }
+    CHECK_INT(k, n);
+    CHECK_INT(bad, 0);
+    CHECK_INT(swing_pset_build(&in, traj, &p), SWING_STATUS_OK);
+    CHECK_INT(swing_ctrl_init(&ctl, &p), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&est, &p), SWING_STATUS_OK);
+    p.est.L_hold[0][1] = p.est.L[0][1];
+    CHECK_INT(swing_ctrl_init(&ctl, &p), SWING_STATUS_ECHECKSUM);
 }
 
 int main(int argc, char **argv)
@@ -480,6 +548,7 @@ int main(int argc, char **argv)
     RUN(header_should_be_self_describing);
     RUN(every_real_should_round_trip_exactly);
     RUN(stop_section_should_render_and_init);
+    RUN(est_section_should_render_and_init);
     RUN(unstorable_values_should_be_refused_with_their_name);
     RUN(input_from_task_should_take_runtime_fields);
     RUN(write_should_match_render_and_replace_atomically);

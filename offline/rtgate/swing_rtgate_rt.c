@@ -11,6 +11,7 @@
 
 #include "swing_arith.h" /* the runtime's own helpers: the same arithmetic as its init */
 #include "swing_ctrl.h"
+#include "swing_est.h"
 #include "swing_pset.h" /* the format v2 sections, as every parameter-set builder fills them */
 #include "swing_rtgate.h"
 
@@ -114,6 +115,7 @@ static void build(const swing_header_input *in, const double *v, pset *s)
 }
 
 static swing_ctrl g_ctl; /* a few hundred bytes: off the stack */
+static swing_est g_est;
 
 static int init_of(pset *s)
 {
@@ -176,6 +178,20 @@ int SWING_RTGATE_ENTRY(const swing_header_input *in, swing_rtgate_why *why)
         }
     build(in, v, &s);
     st = swing_ctrl_init(&g_ctl, &s.p);
+    if (st == SWING_STATUS_OK && (s.p.sections & SWING_PARAMS_SEC_EST)) {
+        /* the estimator section: swing_est_init on the same set (ranges, q16 range proof) */
+        st = swing_est_init(&g_est, &s.p);
+        if (st == SWING_STATUS_ERANGE)
+            return say(why, st, SWING_RTGATE_F_EST, -1,
+                       "swing_est_init: a field beyond its range (glitch_counts %.0f must be "
+                       "< 2^(counter_bits - 2) = %.0f) or a tick value beyond the estimator's "
+                       "range proof (docs/runtime.md, Estimator)", (double)in->est.glitch_counts,
+                       in->est.counter_bits >= 2u && in->est.counter_bits <= 32u
+                           ? (double)(1ull << (in->est.counter_bits - 2u)) : 0.0);
+        if (st != SWING_STATUS_OK)
+            return say(why, st, SWING_RTGATE_F_EST, -1,
+                       "swing_est_init refused the section (status %.0f)", (double)st, 0);
+    }
     if (st == SWING_STATUS_OK)
         return say(why, st, SWING_RTGATE_F_NONE, -1, "accepted", 0, 0);
     if (st != SWING_STATUS_ERANGE)
