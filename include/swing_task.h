@@ -67,6 +67,8 @@ typedef struct swing_task {
     int stop_q_box;           /* 1: stop_q_min..stop_q_max bound the stop's end posture */
     double stop_q_min[2], stop_q_max[2];
     int stop_optional;        /* 1: no stop within the limits is a warning, not exit 4 */
+    double stop_tau_share;    /* the stop is planned to this share of min(tau_max, tau_sat),
+                                 leaving the rest to the tracking corrections (0: default) */
     /* throw to a target: the payload lands at (target x, target y) on the line y = target y in
      * free flight from the tip at t_f; the release state is then free (qf only starts it),
      * within qf_min..qf_max when given (qf_box) */
@@ -99,6 +101,7 @@ typedef struct swing_task_error {
 #define SWING_TASK_STOP_N_CTRL 8
 #define SWING_TASK_STOP_TF_MIN 0.1
 #define SWING_TASK_STOP_TF_MAX 5.0
+#define SWING_TASK_STOP_TAU_SHARE 0.7
 
 /* The model after t_f: the arm without the payload when it is released, else the model. */
 void swing_task_model_after(const swing_task *task, swing_model *out);

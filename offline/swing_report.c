@@ -137,6 +137,9 @@ int swing_report_sil(const swing_header_input *hin, const swing_task *task, int 
         s.final_status = pt->status;
     }
     s.ticks = n;
+    if (hin->sections & SWING_PARAMS_SEC_STOP)
+        s.stop_ticks = (int)(hin->stop.ticks_per_seg * (uint32_t)(hin->stop.n_ctrl - 3));
+    s.rest_after_s = (double)(n - 1 - (int)swing_ctrl_motion_ticks(&ctl)) * dt;
     s.sat_ticks = (int)ctl.d.sat_ticks;
     s.faults = ctl.d.faults;
     /* the hold posture: the reference is constant from the end of the motion on */

@@ -10,7 +10,8 @@
 #include "swing_opt.h"
 #include "swing_task.h"
 
-#define SWING_REPORT_SIL_HOLD_S 0.3   /* closed loop keeps running this long after the tail */
+#define SWING_REPORT_SIL_HOLD_S 1.0   /* closed loop keeps running this long after the planned
+                                         stop (or the tail): the arm at rest */
 #define SWING_REPORT_RK4_SUBSTEPS 4   /* plant RK4 steps per control tick */
 
 /* One sample of the optimised trajectory. tau is the inverse-dynamics torque along it (eq. A.6):
@@ -52,7 +53,14 @@ typedef struct swing_report_sil_sum {
     double land_x_m, land_err_m; /* a target throw: the payload's landing x from the plant's
                                    tip state at release (ballistic integration) and its error */
     double final_qd_rad_s[2];   /* plant joint rates at the last tick */
+    int stop_ticks;             /* ticks of the header's planned stop after t_f (0: none) */
+    double rest_after_s;        /* the last tick is this long after the end of the planned
+                                   motion (t_f, plus the stop) */
 } swing_report_sil_sum;
+
+/* "at rest" in the reports: |qd| below this on both joints at the last tick [rad/s] (the
+ * figure issue 12 asks of the SIL 1 s after the stop ends) */
+#define SWING_REPORT_REST_QD 0.01
 
 /* A throw to a target (issue 12): the release state and the free flight after it. */
 typedef struct swing_report_release {
@@ -98,7 +106,7 @@ int swing_report_traj(const swing_task *task, const swing_opt_result *res, int n
                       swing_report_traj_pt *pts);
 
 /* Number of ticks the closed-loop run of hin takes: t_f, the braking tail, then
- * SWING_REPORT_SIL_HOLD_S of hold. Returns OK, or the swing_ctrl_init status (the parameter
+ * SWING_REPORT_SIL_HOLD_S of hold (with a planned stop: t_f, the stop, then the hold). Returns OK, or the swing_ctrl_init status (the parameter
  * set is not accepted by the runtime). */
 int swing_report_sil_len(const swing_header_input *hin, int *n_out);
 

@@ -255,6 +255,12 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
         jw_nums(&w, "tau_peak_Nm", s->tau_peak_Nm, 2);
         jw_nums(&w, "final_err_rad", s->final_err_rad, 2);
         jw_nums(&w, "final_qd_rad_s", s->final_qd_rad_s, 2);
+        jw_str(&w, "after_tf", s->stop_ticks > 0 ? "planned stop, then hold"
+                                                  : "braking tail, then hold");
+        jw_int(&w, "stop_ticks", s->stop_ticks);
+        jw_num(&w, "rest_after_s", s->rest_after_s);
+        jw_bool(&w, "at_rest", fabs(s->final_qd_rad_s[0]) < SWING_REPORT_REST_QD
+                                   && fabs(s->final_qd_rad_s[1]) < SWING_REPORT_REST_QD);
         jw_nums(&w, "release_state", s->release_x, 4);
         if (t->target_set) {
             jw_num(&w, "landing_x_m", s->land_x_m);

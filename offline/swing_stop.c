@@ -1,6 +1,8 @@
 /* swing_stop.c - the planned stop after t_f (swing_stop.h, issue 12). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+#include "swing_model.h"
 #include "swing_spline.h"
 #include "swing_status.h"
 #include "swing_stop.h"
@@ -50,10 +52,23 @@ void swing_stop_task(const swing_task *task, const double rel[6], swing_task *st
         }
         st->qf[j] = qe;
         st->qf[2 + j] = 0.0;
-        /* the same torque bound, never above the actuator clip */
-        st->tau_max_Nm[j] = task->tau_mode != SWING_TAU_NONE
-                                ? fmin(task->tau_max_Nm[j], task->tau_sat_Nm[j])
-                                : task->tau_sat_Nm[j];
+    }
+    {
+        /* the same torque bound, never above the actuator clip, planned to the share
+         * stop_tau_share of it: the rest is headroom for the tracking corrections (a stop
+         * planned to the clip itself saturates in closed loop as soon as the plant differs
+         * from the model). Never below the torque the release state itself needs under the
+         * model after t_f (eq. A.6 at t_f), which the stop cannot change. */
+        const double share = task->stop_tau_share > 0.0 && task->stop_tau_share <= 1.0
+                                 ? task->stop_tau_share : SWING_TASK_STOP_TAU_SHARE;
+        double tau0[2];
+        swing_model_inverse(&st->model, rel, rel + 2, rel + 4, tau0);
+        for (j = 0; j < 2; j++) {
+            const double lim = task->tau_mode != SWING_TAU_NONE
+                                   ? fmin(task->tau_max_Nm[j], task->tau_sat_Nm[j])
+                                   : task->tau_sat_Nm[j];
+            st->tau_max_Nm[j] = fmin(lim, fmax(share * lim, fabs(tau0[j])));
+        }
     }
     st->tau_mode = SWING_TAU_HARD;
     st->objective = SWING_OBJ_EFFORT;   /* the stop is minimum effort whatever the motion's */
@@ -88,6 +103,47 @@ int swing_stop_solve(const swing_task *task, const swing_opt_result *main_res,
     swing_stop_release_state(main_res, rel);
     swing_stop_task(task, rel, st);
     return swing_opt_solve(st, opts, work, res);
+}
+
+int swing_stop_plan(const swing_task *task, const swing_opt_result *main_res,
+                    const swing_opt_opts *opts, swing_task *st, swing_opt_result *res,
+                    int *ok_out, int *tried_out)
+{
+    /* stop_n_ctrl = 0 (auto): 8 points, then more while no stop is within the limits (a speed
+     * bound can need them: throw with qd_max 8 8 is 6e-3 rad/s over at 8, within at 11) */
+    static const int sizes[] = {SWING_TASK_STOP_N_CTRL, 11, 14, 20};
+    const int nsz = task->stop_n_ctrl ? 1 : (int)(sizeof(sizes) / sizeof(sizes[0]));
+    swing_opt_opts so = *opts;
+    int rc = SWING_STATUS_OK, k, tried = 0, ok = 0;
+    so.continuation = 0;     /* a stop has few free points: no smaller splines to seed from */
+    so.progress = 0;
+    so.warm = 0;
+    for (k = 0; k < nsz && !ok; k++) {
+        swing_task tk = *task;
+        void *work;
+        if (!task->stop_n_ctrl) {
+            const double tmin = task->stop_tf_min_s > 0 ? task->stop_tf_min_s
+                                                        : SWING_TASK_STOP_TF_MIN;
+            if (k > 0 && tmin * task->tick_hz / (sizes[k] - 3) < 1.0)
+                break;   /* its segments would be shorter than a tick */
+            tk.stop_n_ctrl = sizes[k];
+        }
+        work = malloc(swing_stop_memsize(&tk, main_res, &so));
+        if (!work) {
+            rc = SWING_STATUS_ENOMEM;
+            break;
+        }
+        rc = swing_stop_solve(&tk, main_res, &so, work, st, res);
+        free(work);
+        if (rc != SWING_STATUS_OK)
+            break;
+        tried++;
+        ok = swing_stop_ok(st, res);
+    }
+    *ok_out = ok;
+    if (tried_out)
+        *tried_out = tried;
+    return tried ? SWING_STATUS_OK : rc;
 }
 
 double swing_throw_check(const swing_model *mdl, const double z[4], double y_floor, double dt_s,

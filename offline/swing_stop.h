@@ -1,8 +1,9 @@
 /* swing_stop.h - the planned stop after t_f (issue 12): for a task whose final state is not at
  * rest, the motion from the release state (q, qd, qdd of the main spline at t_f, continuous) to
  * rest, minimum effort (eq. 2.1), duration free within [stop_tf_min, stop_tf_max], end posture
- * free or within stop_q_min..stop_q_max, under the task's torque bound (tau_max, never above
- * tau_sat; tau_sat alone without tau_max) and speed bound, verified at every tick, with the model
+ * free or within stop_q_min..stop_q_max, under stop_tau_share (default 0.8) of the task's
+ * torque bound (tau_max, never above tau_sat; tau_sat alone without tau_max; never below the
+ * release state's own torque) and the speed bound, verified at every tick, with the model
  * after release. It is one more spline problem of the same machinery: its start has q, qd, qdd
  * fixed, its end qd = qdd = 0 fixed and q free (swing_spline_bc), so its last three control
  * points are equal - the rest the runtime holds. */
@@ -30,6 +31,16 @@ size_t swing_stop_memsize(const swing_task *task, const swing_opt_result *main_r
 int swing_stop_solve(const swing_task *task, const swing_opt_result *main_res,
                      const swing_opt_opts *opts, void *work, swing_task *stop_task,
                      swing_opt_result *res);
+
+/* Plan the stop as swingopt does: stop_n_ctrl points, or with stop_n_ctrl = 0 (auto) 8, then
+ * 11, 14, 20 while none is within the limits (and its segments stay >= 1 tick). opts as the
+ * main solve (continuation, progress and warm start are turned off). *ok_out = 1 when the last
+ * stop tried is within the limits (swing_stop_ok); *tried_out (may be NULL) = stops solved.
+ * Returns OK when at least one was solved (st, res: the last), else the failing status
+ * (EINVAL: no whole tick per stop segment within the duration bounds; ENOMEM). */
+int swing_stop_plan(const swing_task *task, const swing_opt_result *main_res,
+                    const swing_opt_opts *opts, swing_task *st, swing_opt_result *res,
+                    int *ok_out, int *tried_out);
 
 /* The stop as the format-v2 stop section wants it (FORMAT-v2.md, swing_params_stop): n_ctrl,
  * ticks_per_seg, the model after t_f (alpha, beta, delta, g1, g2, b1, b2 of stop_task->model),

@@ -462,36 +462,11 @@ static int plan_stop(const char *task_path, const swing_task *task, const swing_
                      const swing_opt_result *res, swing_task *st, swing_opt_result *sres,
                      int *ok_out, int quiet)
 {
-    /* stop_n_ctrl = 0 (auto): 8 points, then more while no stop is within the limits (a speed
-     * bound can need them: throw with qd_max 8 8 is 6e-3 rad/s over at 8, within at 11) */
-    static const int sizes[] = {SWING_TASK_STOP_N_CTRL, 11, 14, 20};
-    const int nsz = task->stop_n_ctrl ? 1 : (int)(sizeof(sizes) / sizeof(sizes[0]));
-    swing_opt_opts so = *opts;
-    int rc = SWING_STATUS_OK, k, tried = 0;
-    so.continuation = 0;     /* a stop has few free points: no smaller splines to seed from */
-    so.progress = 0;
-    *ok_out = 0;
-    for (k = 0; k < nsz && !*ok_out; k++) {
-        swing_task tk = *task;
-        void *work;
-        if (!task->stop_n_ctrl) {
-            const double tmin = task->stop_tf_min_s > 0 ? task->stop_tf_min_s
-                                                        : SWING_TASK_STOP_TF_MIN;
-            if (k > 0 && tmin * task->tick_hz / (sizes[k] - 3) < 1.0)
-                break;   /* its segments would be shorter than a tick */
-            tk.stop_n_ctrl = sizes[k];
-        }
-        work = malloc(swing_stop_memsize(&tk, res, &so));
-        if (!work) {
-            fprintf(stderr, "swingopt: out of memory\n");
-            return EXIT_INTERNAL;
-        }
-        rc = swing_stop_solve(&tk, res, &so, work, st, sres);
-        free(work);
-        if (rc != SWING_STATUS_OK)
-            break;
-        tried++;
-        *ok_out = swing_stop_ok(st, sres);
+    int rc, tried = 0;
+    rc = swing_stop_plan(task, res, opts, st, sres, ok_out, &tried);
+    if (rc == SWING_STATUS_ENOMEM) {
+        fprintf(stderr, "swingopt: out of memory\n");
+        return EXIT_INTERNAL;
     }
     if (rc != SWING_STATUS_OK && !tried) {
         fprintf(stderr, "%s: stop_tf_min/stop_tf_max: no whole tick per stop segment within the "
@@ -503,7 +478,8 @@ static int plan_stop(const char *task_path, const swing_task *task, const swing_
                 "  planned stop (%s, n_ctrl %d, model %s): J = %.6g N^2 m^2 s over %.6g s "
                 "(%u ticks/segment), at rest at (%.4f, %.4f) rad\n"
                 "    stop limits (every tick + %d points/segment): torque margin %.3g N m "
-                "(peaks %.3f, %.3f of %.3g, %.3g), velocity margin %.3g rad/s\n",
+                "(peaks %.3f, %.3f of %.3g, %.3g: stop_tau_share of the bound), velocity margin "
+                "%.3g rad/s\n",
                 swing_sqp_status_str(sres->status), sres->n_ctrl,
                 task->release && task->payload_kg > 0 ? "without the payload" : "as the motion",
                 sres->J, sres->tf_s, sres->ticks_per_seg, sres->P[0][sres->n_ctrl - 1],
@@ -544,6 +520,41 @@ static void fill_header(swing_header_input *hin, const swing_opt_result *res,
              bound_str(res->tf_at_bound), res->baseline_J, res->baseline_tf_s,
              res->verify.tau_margin_Nm, res->verify.qd_margin_rad_s, SWING_OPT_VERIFY_PER_SEG,
              swing_gate_storage_list(storages, list, sizeof list));
+}
+
+/* The planned stop into the header (swing_stop_section -> swing_header_set_stop). 0 or -1
+ * with the message printed. */
+static int set_stop(swing_header_input *hin, const swing_task *stop_task,
+                    const swing_opt_result *stop_res)
+{
+    static double pts[2 * SWING_PARAMS_MAX_CTRL + 1];
+    double ctrl[2][SWING_PARAMS_MAX_CTRL], model[7];
+    uint32_t n = 0, tps = 0;
+    char msg[400];
+    int j, i;
+    if (swing_stop_section(stop_task, stop_res, &n, &tps, model, pts) != SWING_STATUS_OK) {
+        fprintf(stderr, "swingopt: internal: the planned stop is not at rest at its end or not "
+                "on the tick grid\n");
+        return -1;
+    }
+    memset(ctrl, 0, sizeof ctrl);
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < (int)n; i++)
+            ctrl[j][i] = pts[(uint32_t)j * n + (uint32_t)i];
+    if (swing_header_set_stop(hin, (int)n, (const double(*)[SWING_PARAMS_MAX_CTRL])ctrl, tps,
+                              model, msg, sizeof msg) != SWING_STATUS_OK) {
+        fprintf(stderr, "swingopt: the planned stop cannot go into the header: %s\n", msg);
+        return -1;
+    }
+    {
+        size_t len = strlen(hin->summary);
+        snprintf(hin->summary + len, sizeof hin->summary - len,
+                 "\nplanned stop after t_f: J = %.10g N^2 m^2 s over %.10g s, n_ctrl %u, torque "
+                 "peaks %.4g %.4g N m (planned to %.4g %.4g)", stop_res->J, stop_res->tf_s,
+                 (unsigned)n, stop_res->verify.tau_peak_Nm[0], stop_res->verify.tau_peak_Nm[1],
+                 stop_task->tau_max_Nm[0], stop_task->tau_max_Nm[1]);
+    }
+    return 0;
 }
 
 /* One written report file: note it, or report the failure. Returns 0 or EXIT_IO. */
@@ -588,28 +599,35 @@ static int run_loop(const swing_header_input *hin, const swing_task *task, loop_
     return 0;
 }
 
-/* Does the header carry a planned stop after t_f (format v2, SWING_PARAMS_SEC_STOP)? Until the
- * v2 writer lands no header does, so faults after t_f are reported but not judged (README,
- * "Failures"): the motion 0..t_f always is. */
+/* Does the header carry a planned stop after t_f (format v2, SWING_PARAMS_SEC_STOP)? Then the
+ * closed loop after t_f is judged like the motion; without one (a rest-to-rest task: the
+ * runtime holds the final posture, or stop_optional without a stop) faults after t_f are
+ * reported but not judged (README, "Failures"). */
 static int header_has_stop(const swing_header_input *hin)
 {
-    (void)hin;
-    return 0;
+    return (hin->sections & SWING_PARAMS_SEC_STOP) != 0;
 }
 
 /* The tool's own closed-loop run as a check: no fault during the motion (or after it, when the
- * header plans the stop), saturation on at most max_share of the motion's ticks. Returns 0 if
- * it passes, else -1 with why filled; note gets what is reported but not judged. */
+ * header plans the stop), saturation on at most max_share of the motion's ticks (and, with a
+ * stop, of the stop's ticks). Returns 0 if it passes, else -1 with why filled; note gets what
+ * is reported but not judged. */
 static int judge_loop(const loop_run *lr, const swing_header_input *hin, double max_share,
                       char *why, size_t cap, char *note, size_t ncap)
 {
     const swing_report_sil_sum *s = &lr->sum;
     const double dt = 1.0 / hin->tick_hz;
-    int k, sat = 0, motion = s->tf_ticks > 0 ? s->tf_ticks : 1, stop = header_has_stop(hin);
+    int k, sat = 0, sat_stop = 0, motion = s->tf_ticks > 0 ? s->tf_ticks : 1;
+    const int stop = header_has_stop(hin);
+    const int stop_ticks = stop ? (int)(hin->stop.ticks_per_seg
+                                        * (uint32_t)(hin->stop.n_ctrl - 3)) : 0;
     note[0] = '\0';
     for (k = 0; k < s->tf_ticks && k < lr->n; k++)
         if (lr->pts[k].status == SWING_STATUS_SATURATED)
             sat++;
+    for (k = s->tf_ticks; stop && k < s->tf_ticks + stop_ticks && k < lr->n; k++)
+        if (lr->pts[k].status == SWING_STATUS_SATURATED)
+            sat_stop++;
     if (s->fault_tick >= 0 && s->fault_tick <= s->tf_ticks) {
         snprintf(why, cap, "the tool's closed-loop run (double runtime + plant) latched '%s' at "
                  "t = %.4g s, during the motion (t_f = %.4g s): peak tracking error %.3g rad, "
@@ -626,9 +644,10 @@ static int judge_loop(const loop_run *lr, const swing_header_input *hin, double 
     }
     if (s->fault_tick > s->tf_ticks) {
         if (stop) {
-            snprintf(why, cap, "the tool's closed-loop run latched '%s' at t = %.4g s, in the "
-                     "planned stop after t_f = %.4g s", swing_status_str(
-                         lr->pts[s->fault_tick].status), s->fault_tick * dt, s->tf_ticks * dt);
+            snprintf(why, cap, "the tool's closed-loop run latched '%s' at t = %.4g s, after "
+                     "t_f = %.4g s (the planned stop lasts %.4g s)", swing_status_str(
+                         lr->pts[s->fault_tick].status), s->fault_tick * dt, s->tf_ticks * dt,
+                     stop_ticks * dt);
             return -1;
         }
         snprintf(note, ncap, "note: the closed-loop run latched '%s' at t = %.4g s, after t_f = "
@@ -636,6 +655,14 @@ static int judge_loop(const loop_run *lr, const swing_header_input *hin, double 
                  "what happens after t_f (not judged: README, \"Failures\")",
                  swing_status_str(lr->pts[s->fault_tick].status), s->fault_tick * dt,
                  s->tf_ticks * dt);
+    }
+    if (stop && (double)sat_stop > max_share * (stop_ticks > 0 ? stop_ticks : 1)) {
+        snprintf(why, cap, "the tool's closed-loop run clipped the torque (tau_sat) on %d of %d "
+                 "ticks of the planned stop (%.1f %%; --max-saturation %g allows %.1f %%; a "
+                 "lower stop_tau_share leaves more headroom)", sat_stop, stop_ticks,
+                 100.0 * sat_stop / (stop_ticks > 0 ? stop_ticks : 1), max_share,
+                 100.0 * max_share);
+        return -1;
     }
     return 0;
 }
@@ -1366,6 +1393,10 @@ int main(int argc, char **argv)
                     "allows it)\n");
             fail = 1;
         }
+        /* a stop within the limits goes into the header (format v2, SWING_PARAMS_SEC_STOP);
+         * with stop_optional and none, the header has none: the runtime's braking tail */
+        if (stop_ok && set_stop(&hin, &stop_task, &stop_res) != 0)
+            fail = 1;
     }
     if (res.stats.n_cut > 0)
         fprintf(stderr, "swingopt: the solve was cut at the time limit (%g s): the best point of "

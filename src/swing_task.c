@@ -28,7 +28,7 @@ enum key_id {
     KEY_LQR_Q, KEY_LQR_R, KEY_TICK_HZ, KEY_TAU_SAT, KEY_WATCHDOG, KEY_STARTS, KEY_SEED,
     KEY_TAUD_MAX, KEY_OBJECTIVE, KEY_TIME_WEIGHT, KEY_TF, KEY_SMOOTH_ENDS,
     KEY_PAYLOAD_KG, KEY_RELEASE, KEY_STOP_N_CTRL, KEY_STOP_TF_MIN, KEY_STOP_TF_MAX,
-    KEY_STOP_Q_MIN, KEY_STOP_Q_MAX, KEY_STOP_OPTIONAL,
+    KEY_STOP_Q_MIN, KEY_STOP_Q_MAX, KEY_STOP_OPTIONAL, KEY_STOP_TAU_SHARE,
     KEY_ENC_COUNTS, KEY_ENC_NOISE, KEY_ENC_BITS, KEY_TARGET, KEY_QF_MIN, KEY_QF_MAX,
     KEY_TIME_LIMIT,
     KEY_COUNT
@@ -96,6 +96,8 @@ static const key_def key_defs[KEY_COUNT] = {
     {"stop_q_min", KIND_REAL, 2, -BIG, BIG, 0, "theta1 theta2 lower bound of the stop's end [rad]"},
     {"stop_q_max", KIND_REAL, 2, -BIG, BIG, 0, "theta1 theta2 upper bound of the stop's end [rad]"},
     {"stop_optional", KIND_YESNO, 1, 0.0, 0.0, 0, "yes or no"},
+    {"stop_tau_share", KIND_REAL, 1, 0.0, 1.0, 1,
+     "share of the torque bound the planned stop is planned to (0 < share <= 1)"},
     {"encoder_counts", KIND_INT, 1, 0.0, 1048576.0, 0,
      "encoder counts per turn (0: no estimator; else 32..1048576)"},
     {"encoder_noise", KIND_REAL, 1, 0.0, 1000.0, 0, "rms count noise beyond quantisation [counts]"},
@@ -481,6 +483,7 @@ static void apply_numbers(swing_task *t, int id, const double *v)
     case KEY_STOP_TF_MAX: t->stop_tf_max_s = v[0]; break;
     case KEY_STOP_Q_MIN: memcpy(t->stop_q_min, v, sizeof t->stop_q_min); break;
     case KEY_STOP_Q_MAX: memcpy(t->stop_q_max, v, sizeof t->stop_q_max); break;
+    case KEY_STOP_TAU_SHARE: t->stop_tau_share = v[0]; break;
     case KEY_ENC_COUNTS: t->encoder_counts = (int)v[0]; break;
     case KEY_ENC_NOISE: t->encoder_noise = v[0]; break;
     case KEY_ENC_BITS: t->encoder_bits = (int)v[0]; break;
@@ -950,6 +953,7 @@ void swing_task_defaults(swing_task *task)
     task->stop_n_ctrl = 0;   /* auto: SWING_TASK_STOP_N_CTRL, more points if needed */
     task->stop_tf_min_s = SWING_TASK_STOP_TF_MIN;
     task->stop_tf_max_s = SWING_TASK_STOP_TF_MAX;
+    task->stop_tau_share = SWING_TASK_STOP_TAU_SHARE;
     task->encoder_counts = 0;
     task->encoder_noise = 0.0;
     task->encoder_bits = 32;

@@ -20,6 +20,7 @@
 #include "swing_plant.h"
 #include "swing_pset.h"
 #include "swing_spline.h"
+#include "swing_stop.h"
 #include "swing_task.h"
 
 #define SIL_PI 3.14159265358979323846
@@ -37,6 +38,11 @@ typedef struct sil_case {
     double K[2][4];        /* LQR gain of the task's weights, nu x nx, row-major */
     uint32_t n_ticks;      /* ticks to t_f: ticks_per_seg * (n_ctrl - 3) */
     double dt_s;           /* 1 / tick_hz */
+    /* the planned stop after t_f (issue 12), as swingopt plans it and writes it into the
+     * header, when the task's final state is not at rest and a stop within the limits exists */
+    int have_stop;
+    swing_task stop_task;
+    swing_opt_result stop_res;
 } sil_case;
 
 /* Load the task file at path, set its tick rate, solve it as `make offline` does
@@ -71,6 +77,16 @@ static inline int sil_case_solve(sil_case *c, const char *path, int tick_hz, int
         printf("%s at %d Hz: solve failed (%s, solver status %d)\n", path, tick_hz,
                swing_status_str(st), c->res.status);
         return -1;
+    }
+    if (swing_task_needs_stop(&c->task)) {
+        int ok = 0;
+        st = swing_stop_plan(&c->task, &c->res, &opts, &c->stop_task, &c->stop_res, &ok, 0);
+        c->have_stop = st == SWING_STATUS_OK && ok;
+        printf("planned stop of %-8s at %5d Hz: %s, J = %.6f over %.4f s, n_ctrl %d, torque "
+               "peaks %.3f %.3f N m (planned to %.3g)\n", c->task.name, tick_hz,
+               c->have_stop ? "within the limits" : "NONE within the limits", c->stop_res.J,
+               c->stop_res.tf_s, c->stop_res.n_ctrl, c->stop_res.verify.tau_peak_Nm[0],
+               c->stop_res.verify.tau_peak_Nm[1], c->stop_task.tau_max_Nm[0]);
     }
     c->n_ticks = c->res.ticks_per_seg * (uint32_t)(c->res.n_ctrl - 3);
     c->dt_s = 1.0 / tick_hz;
@@ -114,6 +130,22 @@ static inline int sil_params_make(sil_params *sp, const sil_case *c, const doubl
     memcpy(in.K, K, sizeof(in.K));
     if (err_max_rad > 0)
         in.err_max_rad = err_max_rad;
+    if (c->have_stop) {
+        /* the stop section as swingopt writes it (swing_stop_section -> set_stop) */
+        double pts[2 * SWING_PARAMS_MAX_CTRL + 1], ctrl[2][SWING_PARAMS_MAX_CTRL], model[7];
+        uint32_t n = 0, tps = 0;
+        int st = swing_stop_section(&c->stop_task, &c->stop_res, &n, &tps, model, pts);
+        if (st != SWING_STATUS_OK)
+            return st;
+        memset(ctrl, 0, sizeof ctrl);
+        for (j = 0; j < 2; j++)
+            for (i = 0; i < (int)n; i++)
+                ctrl[j][i] = pts[(uint32_t)j * n + (uint32_t)i];
+        st = swing_header_set_stop(&in, (int)n, (const double(*)[SWING_PARAMS_MAX_CTRL])ctrl,
+                                   tps, model, 0, 0);
+        if (st != SWING_STATUS_OK)
+            return st;
+    }
     return swing_pset_build(&in, sp->traj, &sp->p);
 }
 
@@ -203,6 +235,7 @@ typedef struct sil_out {
     double x_end[4];        /* state at the end of the run (after extra_s) */
     uint32_t sat_ticks, faults, fault_tick, fixov;
     int32_t first_error_status; /* first negative status returned, 0 if none */
+    int32_t last_status;        /* swing_ctrl_step's status on the last controller tick */
     uint32_t first_error_tick;  /* controller tick it was returned on */
     uint32_t n_nonfinite, n_over_limit, n_over_track, n_plant_fail, n_not_safe;
     uint32_t fault_at_tick;     /* controller tick at which the fault was injected */
@@ -445,6 +478,7 @@ static inline void sil_run(const sil_case *c, const sil_scn *s, sil_out *o)
                     have_last = 1;
                 }
                 st = swing_ctrl_step(&ctl, &m, &cmd);
+                o->last_status = st;
                 tau[0] = sil_d(cmd.tau_Nm[0]);
                 tau[1] = sil_d(cmd.tau_Nm[1]);
                 if (st < 0 && !latched) {

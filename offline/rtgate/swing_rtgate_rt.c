@@ -176,6 +176,41 @@ int SWING_RTGATE_ENTRY(const swing_header_input *in, swing_rtgate_why *why)
             }
             return SWING_STATUS_ERANGE;
         }
+    /* the format v2 sections (the planned stop, the estimator) are values of the set too */
+    {
+        double sv[2 * SWING_PARAMS_MAX_CTRL + 1 + 7 + 12];
+        int ns = 0, j;
+        if (in->sections & SWING_PARAMS_SEC_STOP) {
+            const int n = in->stop.n_ctrl >= 0 && in->stop.n_ctrl <= SWING_PARAMS_MAX_CTRL
+                              ? in->stop.n_ctrl : 0;
+            for (j = 0; j < 2; j++)
+                for (i = 0; i < n; i++)
+                    sv[ns++] = in->stop.ctrl[j][i];
+            sv[ns++] = in->stop.tf_s;
+            for (i = 0; i < 7; i++)
+                sv[ns++] = in->stop.model[i];
+        }
+        if (in->sections & SWING_PARAMS_SEC_EST)
+            for (j = 0; j < 2; j++)
+                for (i = 0; i < 3; i++) {
+                    sv[ns++] = in->est.L[j][i];
+                    sv[ns++] = in->est.L_hold[j][i];
+                }
+        for (i = 0; i < ns; i++)
+            if (!storable(sv[i])) {
+                if (why) {
+                    why->status = SWING_STATUS_ERANGE;
+                    why->field = SWING_RTGATE_F_STORE;
+                    why->idx = -1;
+                    snprintf(why->what, sizeof why->what, "a value of the format v2 sections "
+                             "(%s) = %g cannot be stored as %s",
+                             (in->sections & SWING_PARAMS_SEC_STOP) && i < 2 * in->stop.n_ctrl + 8
+                                 ? "the planned stop: its points, duration, model after t_f"
+                                 : "the estimator's gains", sv[i], SWING_SCALAR_NAME);
+                }
+                return SWING_STATUS_ERANGE;
+            }
+    }
     build(in, v, &s);
     st = swing_ctrl_init(&g_ctl, &s.p);
     if (st == SWING_STATUS_OK && (s.p.sections & SWING_PARAMS_SEC_EST)) {
