@@ -6,6 +6,7 @@
 #include <string.h>
 #include "swing_test.h"
 #include "swing_stop.h"
+#include "swing_model.h"
 #include "swing_spline.h"
 #include "swing_status.h"
 
@@ -65,6 +66,7 @@ static void stop_should_start_at_release_and_end_at_rest_within_limits(void)
     int j, k, pass;
     for (pass = 0; pass < 2; pass++) {
         throw_task(&t);
+        t.stop_tau_share = 1.0;   /* the full bound (stop_tau_share: its own test below) */
         if (pass) {   /* a payload released at t_f, a box on the end posture */
             t.payload_kg = 0.1;
             t.release = 1;
@@ -131,6 +133,45 @@ static void stop_should_fail_when_no_stop_meets_the_limits(void)
     CHECK(!swing_stop_ok(&st, &sr));
 }
 
+/* stop_tau_share: the stop is planned to that share of min(tau_max, tau_sat), never below the
+ * release state's own torque under the model after t_f; swing_stop_plan (auto sizes) finds one
+ * within 0.7 of 3.5 N m for the throw (8 points do not: 11 do, as swingopt reports). */
+static void stop_should_plan_to_the_share_of_the_torque_bound(void)
+{
+    swing_task t, st;
+    swing_opt_result mr, sr;
+    swing_opt_opts o;
+    double rel[6], tau0[2];
+    int ok = 0, tried = 0, j;
+    throw_task(&t);
+    CHECK_NEAR(t.stop_tau_share, SWING_TASK_STOP_TAU_SHARE, 0.0);
+    fake_main(&t, &mr);
+    swing_stop_release_state(&mr, rel);
+    swing_opt_defaults(&t, &o);
+    o.starts = 8;
+    o.threads = 1;
+    CHECK_INT(swing_stop_plan(&t, &mr, &o, &st, &sr, &ok, &tried), SWING_STATUS_OK);
+    swing_model_inverse(&st.model, rel, rel + 2, rel + 4, tau0);
+    printf("  share %.2f: bound %.4g %.4g N m (release torque %.4g %.4g), n_ctrl %d after %d "
+           "tries, peaks %.4g %.4g, within: %d\n", t.stop_tau_share, st.tau_max_Nm[0],
+           st.tau_max_Nm[1], tau0[0], tau0[1], sr.n_ctrl, tried, sr.verify.tau_peak_Nm[0],
+           sr.verify.tau_peak_Nm[1], ok);
+    CHECK(ok);
+    for (j = 0; j < 2; j++) {
+        CHECK_NEAR(st.tau_max_Nm[j], fmin(3.5, fmax(0.7 * 3.5, fabs(tau0[j]))), 1e-15);
+        CHECK(sr.verify.tau_peak_Nm[j] <= st.tau_max_Nm[j] + 1e-9);
+    }
+    /* a share below the release torque: the bound is the release torque (the stop cannot
+     * change it), capped at the full bound */
+    t.stop_tau_share = 0.05;
+    t.stop_n_ctrl = 8;
+    CHECK_INT(swing_stop_plan(&t, &mr, &o, &st, &sr, &ok, &tried), SWING_STATUS_OK);
+    CHECK_INT(tried, 1);
+    for (j = 0; j < 2; j++)
+        CHECK_NEAR(st.tau_max_Nm[j], fmin(3.5, fmax(0.05 * 3.5, fabs(tau0[j]))), 1e-15);
+    CHECK(fabs(tau0[0]) > 0.05 * 3.5 || fabs(tau0[1]) > 0.05 * 3.5);
+}
+
 /* tasks/throw_target.task with few starts: the release lands within 1 mm of the target by the
  * independent ballistic integration, inside the release box, and its stop is within limits. */
 static void target_throw_should_land_within_1_mm(void)
@@ -186,5 +227,6 @@ int main(void)
     RUN(target_throw_should_land_within_1_mm);
     RUN(stop_should_start_at_release_and_end_at_rest_within_limits);
     RUN(stop_should_fail_when_no_stop_meets_the_limits);
+    RUN(stop_should_plan_to_the_share_of_the_torque_bound);
     return TEST_SUMMARY();
 }
