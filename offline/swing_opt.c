@@ -193,7 +193,7 @@ static void topo_start(const swing_problem *pb, const swing_task *task, unsigned
 {
     static const double amp[NTOPO][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
                                          {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
-    double P[2][SWING_SPLINE_MAX_CTRL], tf = task->tf_guess_s;
+    double P[2][SWING_SPLINE_MAX_CTRL], tf;
     uint64_t s = (uint64_t)seed * 0x94D049BB133111EBull + 0x70707070ull + (uint64_t)(unsigned)k;
     int j, f;
     if (!pb->tf_free)
@@ -703,7 +703,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
                    double seeds[][SWING_PROBLEM_MAX_NX], int ns, swing_opt_result *res)
 {
     swing_problem *pb = m->pb;
-    int nrec = o->starts + ns;
+    int nrec;
     int k, best, nh = 0;
     double x[SWING_PROBLEM_MAX_NX], hx[HOMO_TOP][SWING_PROBLEM_MAX_NX], hf[HOMO_TOP];
     swing_sqp_result last;
