@@ -228,10 +228,24 @@ typedef struct start_rec {
                                  3: a relaxed minimum walked to the bounds (homotopy) */
 } start_rec;
 
+/* Delivery fallback: the best distinct converged minima of all rounds. Should the best not
+ * survive snapping and the per-tick verification (random cells: its torque peaks between the
+ * grid points were 2-9 % over the bound and the refined solves failed: "infeasible" beside a
+ * feasible optimum), the next one is finished instead. */
+#define FALLBACK_N 4
+typedef struct cand_pool cand_pool;
+struct cand_pool {
+    int n;
+    double x[FALLBACK_N][SWING_PROBLEM_MAX_NX];
+    swing_sqp_result r[FALLBACK_N];
+};
+
 typedef struct opt_mem {
     swing_problem *pb;
     swing_problem *soft[MAX_THREADS]; /* per-thread copy for the soft-penalty phase */
-    swing_problem *pre;       /* the torque-regularised pre-phase problem (read-only, shared) */
+    swing_problem *pre;       /* the torque-regularised pre-phase problem (read-only, shared);
+                                 while a result is finished: the problem before it */
+    struct cand_pool *pool;   /* delivery fallback candidates (solve_n) */
     start_rec *rec;           /* starts + extra seeds */
     char *sqpw[MAX_THREADS];
     size_t sqpw_bytes;
@@ -267,7 +281,8 @@ size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts)
 {
     const size_t pbb = (sizeof(swing_problem) + 63) / 64 * 64;
     const size_t recb = (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS + NEXTRA) + 63) / 64 * 64;
-    return 2 * pbb + recb + (size_t)nthreads(opts) * (pbb + sqp_bytes_max(task));
+    const size_t poolb = (sizeof(struct cand_pool) + 63) / 64 * 64;
+    return 2 * pbb + poolb + recb + (size_t)nthreads(opts) * (pbb + sqp_bytes_max(task));
 }
 
 static void carve(const swing_task *task, const swing_opt_opts *opts, void *work, opt_mem *m)
@@ -278,6 +293,8 @@ static void carve(const swing_task *task, const swing_opt_opts *opts, void *work
     p += (sizeof(swing_problem) + 63) / 64 * 64;
     m->pre = (swing_problem *)p;
     p += (sizeof(swing_problem) + 63) / 64 * 64;
+    m->pool = (struct cand_pool *)p;
+    p += (sizeof(struct cand_pool) + 63) / 64 * 64;
     m->rec = (start_rec *)p;
     p += (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS + NEXTRA) + 63) / 64 * 64;
     m->sqpw_bytes = sqp_bytes_max(task);
@@ -698,15 +715,46 @@ static void refine_limits(swing_problem *pb, double *x, const swing_task *task,
     *lastp = last;
 }
 
+
+/* Merge the converged records [0, nrec) into the pool (best first, distinct by f). */
+static void pool_add(cand_pool *cp, const opt_mem *m, int nrec)
+{
+    int k, i;
+    for (k = 0; k < nrec; k++) {
+        const start_rec *r = &m->rec[k];
+        int pos, dup = 0;
+        if (!rec_ok(r))
+            continue;
+        for (i = 0; i < cp->n; i++)
+            if (fabs(r->r.f - cp->r[i].f) <= 1e-6 * (1.0 + fabs(cp->r[i].f)))
+                dup = 1;
+        if (dup)
+            continue;
+        for (pos = cp->n < FALLBACK_N ? cp->n : FALLBACK_N; pos > 0 && r->r.f < cp->r[pos - 1].f;
+             pos--)
+            if (pos < FALLBACK_N) {
+                cp->r[pos] = cp->r[pos - 1];
+                memcpy(cp->x[pos], cp->x[pos - 1], sizeof(cp->x[0]));
+            }
+        if (pos < FALLBACK_N) {
+            cp->r[pos] = r->r;
+            memcpy(cp->x[pos], r->x, sizeof(cp->x[0]));
+            if (cp->n < FALLBACK_N)
+                cp->n++;
+        }
+    }
+}
+
 /* Solve one n_ctrl (problem already set up in m->pb, free t_f); extra seeds in seeds[0..ns). */
 static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
                    double seeds[][SWING_PROBLEM_MAX_NX], int ns, swing_opt_result *res)
 {
     swing_problem *pb = m->pb;
     int nrec;
-    int k, best, nh = 0;
+    int k, best, nh = 0, cnext = 0;
     double x[SWING_PROBLEM_MAX_NX], hx[HOMO_TOP][SWING_PROBLEM_MAX_NX], hf[HOMO_TOP];
     swing_sqp_result last;
+    cand_pool *cp = m->pool;
     const int limited = pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_HULL;
     if (limited && o->starts >= 16 && !past_deadline(o)) {
         /* the relaxed problem (no torque or speed bound) from a quarter of the starts: its best
@@ -797,6 +845,8 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     }
     memcpy(x, m->rec[best].x, sizeof(x));
     last = m->rec[best].r;
+    cp->n = 0;
+    pool_add(cp, m, nrec);
     res->stats.J_before_kicks = res->stats.J_best;
     if (rec_ok(&m->rec[best]) && o->starts >= KICK_TOP * KICK_EACH && !past_deadline(o)) {
         /* basin hopping around the best distinct minima: cheap, from good points, and it finds
@@ -810,6 +860,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             m->rec[k].seeded = 1;
         }
         b2 = multistart(pb, task, o, m, nt * KICK_EACH, &st2);
+        pool_add(cp, m, nt * KICK_EACH);
         res->stats.n_kicks = nt * KICK_EACH;
         if (rec_ok(&m->rec[b2]) && m->rec[b2].r.f < last.f) {
             memcpy(x, m->rec[b2].x, sizeof(x));
@@ -842,6 +893,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             m->rec[k].seeded = 2;
         }
         b3 = multistart(pb, task, o, m, nreg, &st3);
+        pool_add(cp, m, nreg);
         res->stats.n_regularised = nreg;
         if (rec_ok(&m->rec[b3]) && m->rec[b3].r.f < last.f) {
             memcpy(x, m->rec[b3].x, sizeof(x));
@@ -849,69 +901,81 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             res->stats.J_best = last.effort;
         }
     }
-    res->status = last.status;
-    res->iters = last.iters;
-    res->tf_free_s = pb->tf_free ? x[pb->nx - 1] : pb->tf_fixed_s; /* tf = value: fixed */
-    res->J_free = last.effort;
-    res->nx_free = pb->nx;
-    memcpy(res->x_free, x, sizeof(double) * (size_t)pb->nx);
-    res->tf_at_bound = 0;
-    if (res->tf_free_s <= task->tf_min_s * (1.0 + 1e-6))
-        res->tf_at_bound = -1;
-    if (res->tf_free_s >= task->tf_max_s * (1.0 - 1e-6))
-        res->tf_at_bound = 1;
-    res->ticks_per_seg = 0;
-    if (swing_problem_objective_kind(pb) == SWING_OBJ_TIME && res->status == SWING_SQP_CONVERGED) {
-        /* minimum time drives the bounds active at every grid point: hold them between the
-         * points (refined grid) before t_f is rounded up to the tick grid */
-        refine_limits(pb, x, task, o, m, &last, res);
-        res->tf_free_s = x[pb->nx - 1];
-    }
-    if (o->snap_tf) {
-        /* a segment is a whole number of ticks: the runtime's spline clock is then exact */
-        const double per = (double)pb->nseg / task->tick_hz;
-        double N = floor(res->tf_free_s / per + 0.5), P[2][SWING_SPLINE_MAX_CTRL];
-        if (swing_problem_objective_kind(pb) == SWING_OBJ_TIME)
-            N = ceil(res->tf_free_s / per - 1e-9); /* minimum time: never below the optimum */
-        if (N * per > task->tf_max_s)
-            N = floor(task->tf_max_s / per);
-        if (N * per < task->tf_min_s)
-            N = ceil(task->tf_min_s / per);
-        if (!pb->tf_free) /* tf = value: the nearest whole tick per segment */
-            N = floor(res->tf_free_s / per + 0.5);
-        if (N < 1.0 || (pb->tf_free && N * per > task->tf_max_s) || N > 4294967295.0)
-            return SWING_STATUS_EINVAL;
-        {
-            /* the snapped solve from the free optimum; should it stop short (a hull bound can
-             * turn a hair infeasible at the rounded t_f), once more from where it stopped, then
-             * the neighbouring tick counts */
-            static const int dN[5] = {0, 1, -1, 2, -2};
-            double x0[SWING_PROBLEM_MAX_NX];
-            int a;
-            const int tf_was_free = pb->tf_free; /* fix_tf below clears it */
-            memcpy(x0, x, sizeof(x0));
-            swing_problem_expand(pb, x0, P);
-            for (a = 0; a < 5; a++) {
-                const double Na = N + dN[a];
-                if (!tf_was_free && a > 0)
-                    break; /* tf = value: that t_f and no other */
-                if (Na < 1.0 || (tf_was_free && (Na * per > task->tf_max_s
-                                                 || Na * per < task->tf_min_s)))
-                    continue;
-                swing_problem_fix_tf(pb, Na * per);
-                swing_problem_pack(pb, P, Na * per, x);
-                run_solver(pb, x, o, &last, m->sqpw[0]);
-                if (last.status != SWING_SQP_CONVERGED && last.viol <= RESCUE_VIOL)
-                    run_solver(pb, x, o, &last, m->sqpw[0]);
-                res->ticks_per_seg = (uint32_t)Na;
-                if (last.status == SWING_SQP_CONVERGED)
-                    break;
-            }
-        }
+    /* finish the best; should it fail snapping or verification, the next distinct minimum
+     * from the pool (problem state restored: snapping fixes t_f, refinement grows the grid) */
+    *m->pre = *pb;
+    for (;;) {
         res->status = last.status;
+        res->iters = last.iters;
+        res->tf_free_s = pb->tf_free ? x[pb->nx - 1] : pb->tf_fixed_s; /* tf = value: fixed */
+        res->J_free = last.effort;
+        res->nx_free = pb->nx;
+        memcpy(res->x_free, x, sizeof(double) * (size_t)pb->nx);
+        res->tf_at_bound = 0;
+        if (res->tf_free_s <= task->tf_min_s * (1.0 + 1e-6))
+            res->tf_at_bound = -1;
+        if (res->tf_free_s >= task->tf_max_s * (1.0 - 1e-6))
+            res->tf_at_bound = 1;
+        res->ticks_per_seg = 0;
+        if (swing_problem_objective_kind(pb) == SWING_OBJ_TIME && res->status == SWING_SQP_CONVERGED) {
+            /* minimum time drives the bounds active at every grid point: hold them between the
+             * points (refined grid) before t_f is rounded up to the tick grid */
+            refine_limits(pb, x, task, o, m, &last, res);
+            res->tf_free_s = x[pb->nx - 1];
+        }
+        if (o->snap_tf) {
+            /* a segment is a whole number of ticks: the runtime's spline clock is then exact */
+            const double per = (double)pb->nseg / task->tick_hz;
+            double N = floor(res->tf_free_s / per + 0.5), P[2][SWING_SPLINE_MAX_CTRL];
+            if (swing_problem_objective_kind(pb) == SWING_OBJ_TIME)
+                N = ceil(res->tf_free_s / per - 1e-9); /* minimum time: never below the optimum */
+            if (N * per > task->tf_max_s)
+                N = floor(task->tf_max_s / per);
+            if (N * per < task->tf_min_s)
+                N = ceil(task->tf_min_s / per);
+            if (!pb->tf_free) /* tf = value: the nearest whole tick per segment */
+                N = floor(res->tf_free_s / per + 0.5);
+            if (N < 1.0 || (pb->tf_free && N * per > task->tf_max_s) || N > 4294967295.0)
+                return SWING_STATUS_EINVAL;
+            {
+                /* the snapped solve from the free optimum; should it stop short (a hull bound can
+                 * turn a hair infeasible at the rounded t_f), once more from where it stopped, then
+                 * the neighbouring tick counts */
+                static const int dN[5] = {0, 1, -1, 2, -2};
+                double x0[SWING_PROBLEM_MAX_NX];
+                int a;
+                const int tf_was_free = pb->tf_free; /* fix_tf below clears it */
+                memcpy(x0, x, sizeof(x0));
+                swing_problem_expand(pb, x0, P);
+                for (a = 0; a < 5; a++) {
+                    const double Na = N + dN[a];
+                    if (!tf_was_free && a > 0)
+                        break; /* tf = value: that t_f and no other */
+                    if (Na < 1.0 || (tf_was_free && (Na * per > task->tf_max_s
+                                                     || Na * per < task->tf_min_s)))
+                        continue;
+                    swing_problem_fix_tf(pb, Na * per);
+                    swing_problem_pack(pb, P, Na * per, x);
+                    run_solver(pb, x, o, &last, m->sqpw[0]);
+                    if (last.status != SWING_SQP_CONVERGED && last.viol <= RESCUE_VIOL)
+                        run_solver(pb, x, o, &last, m->sqpw[0]);
+                    res->ticks_per_seg = (uint32_t)Na;
+                    if (last.status == SWING_SQP_CONVERGED)
+                        break;
+                }
+            }
+            res->status = last.status;
+        }
+        /* gridded limits: verify at every tick and densely; refine the grid where violated */
+        refine_limits(pb, x, task, o, m, &last, res);
+        if (res->status == SWING_SQP_CONVERGED || !limited || ++cnext >= cp->n
+            || past_deadline(o))
+            break;
+        *pb = *m->pre;
+        memcpy(x, cp->x[cnext], sizeof(double) * (size_t)pb->nx);
+        last = cp->r[cnext];
+        res->stats.n_fallback = cnext;
     }
-    /* gridded limits: verify at every tick and densely; refine the grid where violated */
-    refine_limits(pb, x, task, o, m, &last, res);
     res->f = swing_problem_objective(pb, x, 0, 0, &res->J);
     res->kkt = last.kkt;
     res->viol = last.viol;

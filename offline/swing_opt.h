@@ -52,6 +52,7 @@ typedef struct swing_opt_stats {
     int random_starts;           /* random starts run (adaptive: stops once the best minimum
                                     was found ADAPT_K times, at most opts.starts) */
     int n_rescued;               /* near-feasible unconverged ends re-solved (rescue) */
+    int n_fallback;              /* 0, or which next-best minimum was delivered instead */
     int refound;                 /* how many starts of the round ended in the best minimum */
 } swing_opt_stats;
 
