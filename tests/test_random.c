@@ -65,9 +65,39 @@ static void default_should_reach_the_reference_on_small_cells(void)
     }
 }
 
+/* Cell 25 (r08-n6-tau, n = 6): the best grid minimum violates the torque bound between the grid
+ * points by 9 % and its refined solves fail; the default must still deliver a verified motion
+ * (the next distinct minimum, finished instead), not "infeasible". */
+#define FALLBACK_CELL 25
+static void default_should_deliver_when_the_best_minimum_fails_verification(void)
+{
+    const rc_cell *c;
+    swing_task t;
+    swing_opt_opts o;
+    static swing_opt_result r;
+    void *w;
+    if (set.ncells <= FALLBACK_CELL)
+        return;
+    c = &set.c[FALLBACK_CELL];
+    rc_task(set.seed, c, &t);
+    swing_opt_defaults(&t, &o);
+    w = malloc(swing_opt_memsize(&t, &o));
+    CHECK(w != 0);
+    if (!w)
+        return;
+    CHECK_INT(swing_opt_solve(&t, &o, w, &r), SWING_STATUS_OK);
+    free(w);
+    CHECK_INT(r.status, SWING_SQP_CONVERGED);
+    CHECK(r.verify.tau_margin_Nm >= 0.0);
+    CHECK(r.stats.n_fallback >= 1);
+    printf("  %-18s delivered J %.6g (free %.6g, minimum %d of the pool), margin %.4f N m\n",
+           c->name, r.J, r.J_free, r.stats.n_fallback + 1, r.verify.tau_margin_Nm);
+}
+
 int main(void)
 {
     RUN(reference_points_should_be_real);
     RUN(default_should_reach_the_reference_on_small_cells);
+    RUN(default_should_deliver_when_the_best_minimum_fails_verification);
     return TEST_SUMMARY();
 }
