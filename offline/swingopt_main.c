@@ -610,7 +610,8 @@ static int header_has_stop(const swing_header_input *hin)
 
 /* The tool's own closed-loop run as a check: no fault during the motion (or after it, when the
  * header plans the stop), saturation on at most max_share of the motion's ticks (and, with a
- * stop, of the stop's ticks). Returns 0 if it passes, else -1 with why filled; note gets what
+ * stop, of the ticks after t_f: the stop and the hold; then also DONE and at rest at the end,
+ * 1 s after the stop). Returns 0 if it passes, else -1 with why filled; note gets what
  * is reported but not judged. */
 static int judge_loop(const loop_run *lr, const swing_header_input *hin, double max_share,
                       char *why, size_t cap, char *note, size_t ncap)
@@ -625,7 +626,7 @@ static int judge_loop(const loop_run *lr, const swing_header_input *hin, double 
     for (k = 0; k < s->tf_ticks && k < lr->n; k++)
         if (lr->pts[k].status == SWING_STATUS_SATURATED)
             sat++;
-    for (k = s->tf_ticks; stop && k < s->tf_ticks + stop_ticks && k < lr->n; k++)
+    for (k = s->tf_ticks; stop && k < lr->n; k++)   /* the stop and the hold at its end */
         if (lr->pts[k].status == SWING_STATUS_SATURATED)
             sat_stop++;
     if (s->fault_tick >= 0 && s->fault_tick <= s->tf_ticks) {
@@ -656,13 +657,26 @@ static int judge_loop(const loop_run *lr, const swing_header_input *hin, double 
                  swing_status_str(lr->pts[s->fault_tick].status), s->fault_tick * dt,
                  s->tf_ticks * dt);
     }
-    if (stop && (double)sat_stop > max_share * (stop_ticks > 0 ? stop_ticks : 1)) {
-        snprintf(why, cap, "the tool's closed-loop run clipped the torque (tau_sat) on %d of %d "
-                 "ticks of the planned stop (%.1f %%; --max-saturation %g allows %.1f %%; a "
-                 "lower stop_tau_share leaves more headroom)", sat_stop, stop_ticks,
-                 100.0 * sat_stop / (stop_ticks > 0 ? stop_ticks : 1), max_share,
-                 100.0 * max_share);
-        return -1;
+    if (stop) {
+        const int after = lr->n - s->tf_ticks > 0 ? lr->n - s->tf_ticks : 1;
+        if ((double)sat_stop > max_share * after) {
+            snprintf(why, cap, "the tool's closed-loop run clipped the torque (tau_sat) on %d of "
+                     "%d ticks after t_f (the planned stop, %d ticks, and the hold at its end; "
+                     "%.1f %%; --max-saturation %g allows %.1f %%; a lower stop_tau_share leaves "
+                     "more headroom)", sat_stop, after, stop_ticks, 100.0 * sat_stop / after,
+                     max_share, 100.0 * max_share);
+            return -1;
+        }
+        if (s->final_status != SWING_STATUS_DONE
+            || !(fabs(s->final_qd_rad_s[0]) < SWING_REPORT_REST_QD
+                 && fabs(s->final_qd_rad_s[1]) < SWING_REPORT_REST_QD)) {
+            snprintf(why, cap, "the tool's closed-loop run is not at rest %.3g s after the "
+                     "planned stop: status %s, |qd| = %.3g, %.3g rad/s (at rest: below %g)",
+                     s->rest_after_s, swing_status_str(s->final_status),
+                     fabs(s->final_qd_rad_s[0]), fabs(s->final_qd_rad_s[1]),
+                     SWING_REPORT_REST_QD);
+            return -1;
+        }
     }
     return 0;
 }

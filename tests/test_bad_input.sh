@@ -241,6 +241,11 @@ if [ $STANDIN -eq 0 ]; then
     cp "$stp" "$tmp/stop_optional.task"
     printf 'stop_optional = yes\n' >>"$tmp/stop_optional.task"
     check stop_optional "$tmp/stop_optional.task" 0 "stop_optional = yes: going on without it"
+    # the throw's stop planned to the full 3.5 N m ends in a hold at the clip: the tool's closed
+    # loop after t_f (judged with a planned stop in the header) clips there, exit 4
+    grep -v '^tau_mode' tasks/throw.task >"$tmp/stop_full_share.task"
+    printf 'tau_mode = hard\nstop_tau_share = 1\n' >>"$tmp/stop_full_share.task"
+    check stop_clips_after_tf "$tmp/stop_full_share.task" 4 "ticks after t_f (the planned stop"
     # --sweep KEY=A..B:N (issue 13): usage errors exit 1, a swept value the task file would
     # refuse exits 2 with the task-file message and the value
     check_sweep() {
