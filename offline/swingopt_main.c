@@ -44,6 +44,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: swingopt TASK_FILE -o HEADER [options]\n"
+            "       swingopt TASK_FILE --json FILE|--csv DIR|--svg DIR [options] (no header)\n"
             "       swingopt TASK_FILE --sweep N1..N2 [options]\n"
             "       swingopt TASK_FILE --sweep KEY=A..B:N [options]\n"
             "  TASK_FILE          a task file, a FIFO, or - for standard input (read once)\n"
@@ -1283,7 +1284,9 @@ int main(int argc, char **argv)
                 c.header_path ? "-o" : "--n-ctrl");
         return EXIT_USAGE;
     }
-    if (!c.task_path || (!c.header_path && !sweep)) {
+    /* without -o, a run that writes a report (--json, --csv, --svg) checks everything and writes
+     * no header */
+    if (!c.task_path || (!c.header_path && !sweep && !c.json_path && !c.csv_dir && !c.svg_dir)) {
         usage(stderr);
         return EXIT_USAGE;
     }
@@ -1465,12 +1468,15 @@ int main(int argc, char **argv)
                                have_stop ? &stop_task : 0, have_stop ? &stop_res : 0,
                                stop_ok_all);
         if (rr) {
-            fprintf(stderr, "swingopt: %s: not written (a report failed)\n", c.header_path);
+            if (c.header_path)
+                fprintf(stderr, "swingopt: %s: not written (a report failed)\n", c.header_path);
             free(lr.pts);
             return rr;
         }
     }
     free(lr.pts);
+    if (!c.header_path)
+        return rc;   /* no -o: the checks and the reports only */
     if (fail && !c.force) {
         fprintf(stderr, "swingopt: %s: no header written; --force writes the best point anyway\n",
                 c.header_stdout ? "standard output" : c.header_path);

@@ -246,6 +246,17 @@ if [ $STANDIN -eq 0 ]; then
     grep -v '^tau_mode' tasks/throw.task >"$tmp/stop_full_share.task"
     printf 'tau_mode = hard\nstop_tau_share = 1\n' >>"$tmp/stop_full_share.task"
     check stop_clips_after_tf "$tmp/stop_full_share.task" 4 "ticks after t_f (the planned stop"
+    # no -o with a report: every check runs, the report is written, no header (exit 0)
+    rm -f "$tmp/only.json"
+    $TIMEOUT "$TOOL" "$quick" --json "$tmp/only.json" -q >"$tmp/log" 2>&1
+    got=$?
+    if [ "$got" -eq 0 ] && [ -s "$tmp/only.json" ] && grep -q '"closed_loop"' "$tmp/only.json"; then
+        pass=$((pass + 1))
+        echo "ok   json_without_header              exit 0: the JSON written, no -o needed"
+    else
+        fail=$((fail + 1))
+        echo "FAIL json_without_header: exit $got, output: $(head -n 2 "$tmp/log")"
+    fi
     # --sweep KEY=A..B:N (issue 13): usage errors exit 1, a swept value the task file would
     # refuse exits 2 with the task-file message and the value
     check_sweep() {
