@@ -148,6 +148,21 @@ static void ipopt_polish(unsigned long seed, rc_cell *c, const double *x0)
 }
 #endif
 
+/* The reference's worst torque margin at every runtime tick and SWING_OPT_VERIFY_PER_SEG points
+ * per segment [N m]: the reference is feasible on the 10-point torque grid, the delivered motion
+ * must be at every tick (negative: over the bound between grid points). */
+static swing_problem pb_tick;
+static double ref_tick_margin(unsigned long seed, const rc_cell *c)
+{
+    swing_task t;
+    swing_verify v;
+    rc_task(seed, c, &t);
+    if (swing_problem_init(&pb_tick, &t, c->n) != SWING_STATUS_OK || pb_tick.nx != c->nx)
+        return 0.0;
+    swing_problem_verify(&pb_tick, c->x_ref, t.tick_hz, SWING_OPT_VERIFY_PER_SEG, &v);
+    return v.tau_margin_Nm;
+}
+
 static swing_problem pb_pk;
 
 static int make_ref(const char *path, unsigned long seed, int ncells, int deep, int threads,
@@ -426,6 +441,16 @@ int main(int argc, char **argv)
     out("| within %.2fx | %d (%.1f %%) | 100 %% |\n", Q_LOOSE, n_l, 100.0 * n_l / n_run);
     out("| called infeasible, reference solved | %d | 0 |\n", n_false_inf);
     out("| infeasible in both (no feasible point known) | %d | - |\n", n_both_inf);
+    {
+        int nlim = 0, nover = 0;
+        for (i = 0; i < set.ncells; i++)
+            if ((!any_only || only[i]) && set.c[i].have_ref && set.c[i].lim != RC_FREE) {
+                nlim++;
+                nover += ref_tick_margin(set.seed, &set.c[i]) < 0.0;
+            }
+        out("| references over the torque bound between the grid points (checked at every tick) "
+            "| %d of %d | - |\n", nover, nlim);
+    }
     out("| solve time median / worst [s] | %.3f / %.3f | <= 1 / <= 3 |\n",
         times[n_run / 2], times[n_run - 1]);
     out("| CPU time median / worst [s] (both threads; wall time on an idle 2-core machine ~ "
