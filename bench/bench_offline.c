@@ -87,7 +87,7 @@ static int cmp_double(const void *a, const void *b)
 static double median(double *v, int n)
 {
     if (n <= 0)
-        return NAN;
+        return (double)NAN;
     qsort(v, (size_t)n, sizeof(double), cmp_double);
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }

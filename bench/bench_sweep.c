@@ -77,7 +77,7 @@ int main(int argc, char **argv)
             o.threads = threads;
             o.snap_tf = 0;
             w = malloc(swing_opt_memsize(&t, &o));
-            J[i] = NAN;
+            J[i] = (double)NAN;
             tf[i] = ts[i] = 0.0;
             if (w && swing_opt_solve(&t, &o, w, &r) == SWING_STATUS_OK && r.stats.n_converged > 0) {
                 J[i] = r.J_free;

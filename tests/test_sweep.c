@@ -69,7 +69,7 @@ static void outputs_should_hold_every_row(void)
     rows[0].J = 1.25;
     rows[0].ok = 1;
     rows[1].value = 1.0;
-    rows[1].J = NAN; /* a failed value: null in JSON, nan in CSV */
+    rows[1].J = (double)NAN; /* a failed value: null in JSON, nan in CSV */
     CHECK(swing_sweep_parse("qf[1]=0.5..1:2", &sp, msg, sizeof msg) == 0);
     snprintf(path, sizeof path, "/tmp/test_sweep_%d.json", (int)getpid());
     CHECK(swing_sweep_write_json(path, "t", "x", &sp, rows, 2, msg, sizeof msg) == 0);
