@@ -114,19 +114,29 @@ int swing_stop_plan(const swing_task *task, const swing_opt_result *main_res,
     static const int sizes[] = {SWING_TASK_STOP_N_CTRL, 11, 14, 20};
     const int nsz = task->stop_n_ctrl ? 1 : (int)(sizeof(sizes) / sizeof(sizes[0]));
     swing_opt_opts so = *opts;
+    const double share = task->stop_tau_share > 0.0 && task->stop_tau_share <= 1.0
+                             ? task->stop_tau_share : SWING_TASK_STOP_TAU_SHARE;
     int rc = SWING_STATUS_OK, k, tried = 0, ok = 0;
     so.continuation = 0;     /* a stop has few free points: no smaller splines to seed from */
     so.progress = 0;
     so.warm = 0;
-    for (k = 0; k < nsz && !ok; k++) {
+    /* first at stop_tau_share of the bound; when no size gives a stop within that, once more
+     * at the full bound (no headroom left: the closed-loop check then decides) */
+    for (k = 0; k < 2 * nsz && !ok; k++) {
         swing_task tk = *task;
         void *work;
+        if (k == nsz && share >= 1.0)
+            break;   /* already planned to the full bound */
+        if (k >= nsz)
+            tk.stop_tau_share = 1.0;
         if (!task->stop_n_ctrl) {
             const double tmin = task->stop_tf_min_s > 0 ? task->stop_tf_min_s
                                                         : SWING_TASK_STOP_TF_MIN;
-            if (k > 0 && tmin * task->tick_hz / (sizes[k] - 3) < 1.0)
-                break;   /* its segments would be shorter than a tick */
-            tk.stop_n_ctrl = sizes[k];
+            if (k % nsz > 0 && tmin * task->tick_hz / (sizes[k % nsz] - 3) < 1.0) {
+                k = k < nsz ? nsz - 1 : 2 * nsz;   /* segments shorter than a tick: next pass */
+                continue;
+            }
+            tk.stop_n_ctrl = sizes[k % nsz];
         }
         work = malloc(swing_stop_memsize(&tk, main_res, &so));
         if (!work) {

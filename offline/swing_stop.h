@@ -33,7 +33,9 @@ int swing_stop_solve(const swing_task *task, const swing_opt_result *main_res,
                      swing_opt_result *res);
 
 /* Plan the stop as swingopt does: stop_n_ctrl points, or with stop_n_ctrl = 0 (auto) 8, then
- * 11, 14, 20 while none is within the limits (and its segments stay >= 1 tick). opts as the
+ * 11, 14, 20 while none is within the limits (and its segments stay >= 1 tick); when none is
+ * within stop_tau_share of the torque bound, the same once more at the full bound (st's
+ * tau_max_Nm says which bound the result was planned to). opts as the
  * main solve (continuation, progress and warm start are turned off). *ok_out = 1 when the last
  * stop tried is within the limits (swing_stop_ok); *tried_out (may be NULL) = stops solved.
  * Returns OK when at least one was solved (st, res: the last), else the failing status

@@ -489,6 +489,12 @@ static int plan_stop(const char *task_path, const swing_task *task, const swing_
                 sres->verify.tau_margin_Nm, sres->verify.tau_peak_Nm[0],
                 sres->verify.tau_peak_Nm[1], st->tau_max_Nm[0], st->tau_max_Nm[1],
                 sres->verify.qd_margin_rad_s);
+    if (*ok_out && !quiet && task->stop_tau_share > 0.0 && task->stop_tau_share < 1.0
+        && st->tau_max_Nm[0] >= fmin(task->tau_max_Nm[0], task->tau_sat_Nm[0])
+        && st->tau_max_Nm[1] >= fmin(task->tau_max_Nm[1], task->tau_sat_Nm[1]))
+        fprintf(info, "    note: no stop within stop_tau_share = %g of the torque bound: planned "
+                "to the full bound (no headroom for the tracking corrections; the closed-loop "
+                "check decides)\n", task->stop_tau_share);
     if (!*ok_out)
         fprintf(stderr, "swingopt: task %s: no planned stop within the limits (|tau| <= %g, %g "
                         "N m, duration %g..%g s%s)%s\n", task->name, st->tau_max_Nm[0],

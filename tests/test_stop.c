@@ -165,11 +165,18 @@ static void stop_should_plan_to_the_share_of_the_torque_bound(void)
      * change it), capped at the full bound */
     t.stop_tau_share = 0.05;
     t.stop_n_ctrl = 8;
-    CHECK_INT(swing_stop_plan(&t, &mr, &o, &st, &sr, &ok, &tried), SWING_STATUS_OK);
-    CHECK_INT(tried, 1);
+    swing_stop_task(&t, rel, &st);
     for (j = 0; j < 2; j++)
         CHECK_NEAR(st.tau_max_Nm[j], fmin(3.5, fmax(0.05 * 3.5, fabs(tau0[j]))), 1e-15);
     CHECK(fabs(tau0[0]) > 0.05 * 3.5 || fabs(tau0[1]) > 0.05 * 3.5);
+    /* none within that: swing_stop_plan plans once more to the full bound */
+    CHECK_INT(swing_stop_plan(&t, &mr, &o, &st, &sr, &ok, &tried), SWING_STATUS_OK);
+    printf("  share 0.05: %d tries, bound %.4g %.4g N m, within: %d\n", tried, st.tau_max_Nm[0],
+           st.tau_max_Nm[1], ok);
+    CHECK_INT(tried, 2);
+    CHECK(ok);
+    CHECK_NEAR(st.tau_max_Nm[0], 3.5, 0.0);
+    CHECK_NEAR(st.tau_max_Nm[1], 3.5, 0.0);
 }
 
 /* tasks/throw_target.task with few starts: the release lands within 1 mm of the target by the
