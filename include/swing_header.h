@@ -50,7 +50,7 @@ typedef struct swing_header_input {
     unsigned storages;          /* SWING_HEADER_STORAGE_* the header supports; 0 = all three.
                                    Fewer: the header #errors in the other builds, and values
                                    need fit only the storages given (issue 10) */
-    /* format v2 sections (swing_params.h, FORMAT-v2.md). 0 (as swing_header_input_from_task
+    /* format v2 sections (swing_params.h, docs/runtime.md). 0 (as swing_header_input_from_task
        leaves it): no stop, no estimator - the runtime behaves as with format v1 */
     unsigned sections;          /* SWING_PARAMS_SEC_*, set by the setters below */
     swing_header_stop stop;     /* valid with SWING_PARAMS_SEC_STOP */

@@ -2,7 +2,8 @@
  * generated header defines. Conventions: theta1 from the horizontal x axis, theta2 relative to
  * link 1, gravity along -y; SI units (rad, rad/s, N m, kg m^2, s).
  *
- * Format v2 (FORMAT-v2.md): the report's 2(m+1)+1 numbers stay first in traj[], unchanged;
+ * Format v2 (docs/runtime.md, "Parameter format v2"): the report's 2(m+1)+1 numbers stay first
+ * in traj[], unchanged;
  * everything new comes in sections after the v1 fields (sections, stop, est). An absent
  * section is all zero.
  *

@@ -44,7 +44,8 @@ int swing_stop_plan(const swing_task *task, const swing_opt_result *main_res,
                     const swing_opt_opts *opts, swing_task *st, swing_opt_result *res,
                     int *ok_out, int *tried_out);
 
-/* The stop as the format-v2 stop section wants it (FORMAT-v2.md, swing_params_stop): n_ctrl,
+/* The stop as the format-v2 stop section wants it (swing_params_stop; docs/runtime.md,
+ * "Parameter format v2"): n_ctrl,
  * ticks_per_seg, the model after t_f (alpha, beta, delta, g1, g2, b1, b2 of stop_task->model),
  * and traj_out[2 n_ctrl + 1]: joint-1 points, joint-2 points, duration [s] - what follows the
  * main 2(m+1)+1 numbers in traj[]. The last three points of each joint are equal (at rest).

@@ -75,7 +75,7 @@ void swing_header_input_from_task(const swing_task *task, swing_header_input *in
     in->meas_qd_max_rad_s = 100.0;
 }
 
-/* ---- format v2 sections (FORMAT-v2.md) ------------------------------------------------------- */
+/* ---- format v2 sections (docs/runtime.md, "Parameter format v2") ----------------------------- */
 
 int swing_header_set_stop(swing_header_input *in, int n_ctrl,
                           const double ctrl[2][SWING_PARAMS_MAX_CTRL], uint32_t ticks_per_seg,
