@@ -18,28 +18,8 @@ static sil_case cases[2]; /* shoulder, throw at 1 kHz, from their generated head
  * is solved here (as rt_sil_gen.c). */
 static int case_from_header(sil_case *c, const char *path, const swing_params *p)
 {
-    swing_task_error err;
-    uint32_t n = p->n_ctrl, i;
-    int j, k;
-    memset(c, 0, sizeof(*c));
-    if (swing_task_load(path, &c->task, &err) != SWING_STATUS_OK) {
-        printf("%s:%d: %s\n", err.file, err.line, err.msg);
+    if (sil_case_from_header(c, path, p) != 0)
         return -1;
-    }
-    c->task.tick_hz = (int)p->tick_hz;
-    c->res.n_ctrl = (int)n;
-    for (j = 0; j < 2; j++)
-        for (i = 0; i < n; i++)
-            c->res.P[j][i] = SWING_R_TO_DOUBLE(p->traj[(uint32_t)j * n + i]);
-    c->res.tf_s = (double)p->ticks_per_seg * (double)(n - 3u) / (double)p->tick_hz;
-    c->res.ticks_per_seg = p->ticks_per_seg;
-    for (j = 0; j < 2; j++)
-        for (k = 0; k < 4; k++)
-            c->K[j][k] = SWING_R_TO_DOUBLE(p->K[j][k]);
-    c->res.J = sil_spline_effort(&c->task.model, c->res.n_ctrl, c->res.P[0], c->res.P[1],
-                                 c->res.tf_s);
-    c->n_ticks = p->ticks_per_seg * (n - 3u);
-    c->dt_s = 1.0 / (double)p->tick_hz;
     printf("case %-8s from its generated header: J (recomputed) %.6f, t_f %.4f s, %u ticks\n",
            c->task.name, c->res.J, c->res.tf_s, (unsigned)c->n_ticks);
     return 0;

@@ -15,40 +15,13 @@
 
 #define REST_QD 0.01   /* rad/s, 1 s after the stop ends (issue 12) */
 
-static int case_from_header(sil_case *c, const char *path, const swing_params *p)
-{
-    swing_task_error err;
-    uint32_t n = p->n_ctrl, i;
-    int j, k;
-    memset(c, 0, sizeof(*c));
-    if (swing_task_load(path, &c->task, &err) != SWING_STATUS_OK) {
-        printf("%s:%d: %s\n", err.file, err.line, err.msg);
-        return -1;
-    }
-    c->task.tick_hz = (int)p->tick_hz;
-    c->res.n_ctrl = (int)n;
-    for (j = 0; j < 2; j++)
-        for (i = 0; i < n; i++)
-            c->res.P[j][i] = SWING_R_TO_DOUBLE(p->traj[(uint32_t)j * n + i]);
-    c->res.tf_s = (double)p->ticks_per_seg * (double)(n - 3u) / (double)p->tick_hz;
-    c->res.ticks_per_seg = p->ticks_per_seg;
-    for (j = 0; j < 2; j++)
-        for (k = 0; k < 4; k++)
-            c->K[j][k] = SWING_R_TO_DOUBLE(p->K[j][k]);
-    c->res.J = sil_spline_effort(&c->task.model, c->res.n_ctrl, c->res.P[0], c->res.P[1],
-                                 c->res.tf_s);
-    c->n_ticks = p->ticks_per_seg * (n - 3u);
-    c->dt_s = 1.0 / (double)p->tick_hz;
-    return 0;
-}
-
 static void throw_header_should_stop_at_rest(const char *path, const swing_params *p)
 {
     static sil_case c;
     swing_model arm;
     double stop_s;
     int d;
-    CHECK_INT(case_from_header(&c, path, p), 0);
+    CHECK_INT(sil_case_from_header(&c, path, p), 0);
     /* the header carries the planned stop (swingopt writes it for a final state not at rest) */
     CHECK(p->sections & SWING_PARAMS_SEC_STOP);
     CHECK(p->stop.n_ctrl >= SWING_PARAMS_MIN_CTRL);

@@ -674,4 +674,34 @@ static inline double sil_spline_effort(const swing_model *mdl, int n_ctrl, const
     return J;
 }
 
+/* A case from a generated header: the task file for the model and limits, the header's control
+ * points, t_f, ticks and K (in this build's storage, read back as double). Returns 0, or -1
+ * (printed) when the task file does not load. */
+static inline int sil_case_from_header(sil_case *c, const char *path, const swing_params *p)
+{
+    swing_task_error err;
+    uint32_t n = p->n_ctrl, i;
+    int j, k;
+    memset(c, 0, sizeof(*c));
+    if (swing_task_load(path, &c->task, &err) != SWING_STATUS_OK) {
+        printf("%s:%d: %s\n", err.file, err.line, err.msg);
+        return -1;
+    }
+    c->task.tick_hz = (int)p->tick_hz;
+    c->res.n_ctrl = (int)n;
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < n; i++)
+            c->res.P[j][i] = SWING_R_TO_DOUBLE(p->traj[(uint32_t)j * n + i]);
+    c->res.tf_s = (double)p->ticks_per_seg * (double)(n - 3u) / (double)p->tick_hz;
+    c->res.ticks_per_seg = p->ticks_per_seg;
+    for (j = 0; j < 2; j++)
+        for (k = 0; k < 4; k++)
+            c->K[j][k] = SWING_R_TO_DOUBLE(p->K[j][k]);
+    c->res.J = sil_spline_effort(&c->task.model, c->res.n_ctrl, c->res.P[0], c->res.P[1],
+                                 c->res.tf_s);
+    c->n_ticks = p->ticks_per_seg * (n - 3u);
+    c->dt_s = 1.0 / (double)p->tick_hz;
+    return 0;
+}
+
 #endif
