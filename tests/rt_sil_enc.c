@@ -1,9 +1,9 @@
 /* rt_sil_enc.c - SIL with encoder counts through the runtime estimator (issue 14): the RK4
  * plant (double), an incremental encoder (counts per turn, a narrow hardware counter that
  * wraps, optional one tick of delay), swing_est and swing_ctrl of this build's scalar type.
- * Shoulder and throw at 1 kHz; effort against J, final error, saturated ticks in the motion and
- * in a 3 s hold, torque RMS in the hold; the 34 mismatch draws of rt_sil with a 12-bit encoder;
- * a glitch and a frozen encoder latch EFAULT. */
+ * Shoulder and throw at 1 kHz; effort against J, final error, saturated ticks in the motion, the
+ * planned stop (the throw's header) and a 3 s hold, torque RMS in the hold; the 34 mismatch
+ * draws of rt_sil with a 12-bit encoder; a glitch and a frozen encoder latch EFAULT. */
 #include "sil_harness.h"
 #include "swing_est.h"
 #include "swing_estdesign.h"
@@ -45,8 +45,9 @@ typedef struct enc_scn {
     double diff_fc_hz;   /* > 0: no estimator, the user's first attempt instead: the count's
                             angle and its difference through a first-order low-pass (docs/sil.md) */
     const swing_params *hdr; /* non-NULL: controller and estimator straight from this generated
-                            header (its est section: cpt and bits must be the header's); NULL:
-                            the case's set with the section make_est designs */
+                            header (its est section: cpt and bits must be the header's; a header
+                            without one gets the section make_est designs, checksum redone);
+                            NULL: the case's set with the section make_est designs */
 } enc_scn;
 
 typedef struct enc_out {
@@ -55,12 +56,14 @@ typedef struct enc_out {
     double e_tf[2];      /* q(t_f) - q_f [rad] */
     double e_end[2];     /* q - q_d at the end of the hold [rad] (q_d: the runtime's hold) */
     double ed_end[2];    /* qd at the end of the hold */
-    uint32_t sat_motion, sat_hold, n_over_limit, n_nonfinite;
+    uint32_t sat_motion, sat_stop, sat_hold, n_over_limit, n_nonfinite;
+    uint32_t stop_ticks; /* ticks from t_f to the final hold (the planned stop; 0: none) */
     double tau_rms_hold; /* sqrt(mean |tau|^2 / 2) over the hold ticks, per joint averaged */
     double tau_pp_hold[2]; /* peak-to-peak torque over the last second of the hold */
     double est_q_rms, est_qd_rms; /* estimate error vs the true (delayed) state, motion */
     uint32_t ctrl_faults, est_faults, fault_tick;
     int32_t first_err;
+    int last_st;         /* swing_ctrl_step's status on the last tick */
     uint32_t hold_moves; /* count changes on either joint during the last second of the hold */
     double hold_err_max; /* largest |q - q_hold| over the last second of the hold [counts] */
     uint32_t n_after_fault_torque; /* ticks after the first fault with a non-zero torque */
@@ -125,12 +128,14 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
     static sil_params sp;
     static swing_ctrl ctl;
     static swing_est est;
+    static swing_params hq;
     const swing_params *pp = &sp.p;
     swing_params_est pe;
     swing_estdesign_out dout;
     swing_plant_opts po;
     swing_plant pl;
     const uint32_t N = c->n_ticks, hold = (uint32_t)floor(s->hold_s * c->task.tick_hz + 0.5);
+    uint32_t M = N; /* the first tick of the final hold (after the planned stop, if any) */
     const uint32_t last_s = (uint32_t)c->task.tick_hz;
     double x_prev[4], tau[2] = {0, 0}, m1[2], I1[2], r1[2], sq_hold = 0, eq2 = 0, ed2 = 0;
     double tmin[2] = {1e9, 1e9}, tmax[2] = {-1e9, -1e9};
@@ -152,9 +157,18 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
     swing_plant_init(&pl, &po, c->task.q0);
     memcpy(x_prev, c->task.q0, sizeof(x_prev));
     o->init_st = sil_params_make(&sp, c, c->K, 0.0);
-    if (s->hdr) {
+    if (s->hdr && (s->hdr->sections & SWING_PARAMS_SEC_EST)) {
         pp = s->hdr;
         pe = s->hdr->est;
+    } else if (s->hdr) {
+        /* a header without an est section (its task has no encoder keys): the header's set
+         * (points, K, the planned stop) with the section swingopt would design for it */
+        hq = *s->hdr;
+        o->est_init_st = make_est(c, s, &pe, &dout);
+        hq.est = pe;
+        hq.sections |= SWING_PARAMS_SEC_EST;
+        hq.checksum = swing_params_checksum(&hq);
+        pp = &hq;
     } else {
         /* the case's set with the designed section (what swingopt writes for the task) */
         o->est_init_st = make_est(c, s, &pe, &dout);
@@ -166,6 +180,12 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
         o->init_st = swing_ctrl_init(&ctl, pp);
     if (o->init_st != SWING_STATUS_OK)
         return;
+    /* a set with the planned stop runs through it (swing_ctrl_motion_ticks: the whole planned
+     * motion) and holds after it; one without (the case's sets: the runtime's braking tail,
+     * which a throw cannot follow within tau_max) holds from t_f */
+    if ((pp->sections & SWING_PARAMS_SEC_STOP) && swing_ctrl_motion_ticks(&ctl) > N)
+        M = swing_ctrl_motion_ticks(&ctl);
+    o->stop_ticks = M - N;
     if (o->est_init_st == SWING_STATUS_OK)
         o->est_init_st = swing_est_init(&est, pp);
     if (o->est_init_st != SWING_STATUS_OK)
@@ -180,7 +200,7 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
         swing_est_start(&est, c0, q0);
     }
     o->fault_tick = UINT32_MAX;
-    for (k = 0; k < N + hold; k++) {
+    for (k = 0; k < M + hold; k++) {
         const double *xs = s->delay ? x_prev : pl.x;
         uint32_t cnt[2];
         swing_meas m;
@@ -194,7 +214,7 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
             cnt[1] = frozen2;
         else
             frozen2 = cnt[1];
-        if (k + last_s >= N + hold && k > N)
+        if (k + last_s >= M + hold && k > M)
             for (j = 0; j < 2; j++)
                 if (cnt[j] != cnt_prev[j])
                     o->hold_moves++;
@@ -237,6 +257,7 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
                 ed2 += dqd * dqd;
             }
         st = swing_ctrl_step(&ctl, &m, &cmd);
+        o->last_st = st;
         if (st < 0 && !latched) {
             latched = 1;
             o->first_err = st;
@@ -278,14 +299,16 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
         if (cmd.flags & SWING_CTRL_FLAG_SATURATED) {
             if (k < N)
                 o->sat_motion++;
+            else if (k < M)
+                o->sat_stop++;
             else
                 o->sat_hold++;
         }
         if (k < N)
             o->effort_rel += 0.5 * (tau[0] * tau[0] + tau[1] * tau[1]) * c->dt_s;
-        else
+        else if (k >= M)
             sq_hold += 0.5 * (tau[0] * tau[0] + tau[1] * tau[1]);
-        if (k + last_s >= N + hold && k >= N) {
+        if (k + last_s >= M + hold && k >= M) {
             swing_real qh[2];
             swing_ctrl_reference(&ctl, k, qh, NULL, NULL);
             for (j = 0; j < 2; j++) {
@@ -305,7 +328,7 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
     o->effort_rel = o->effort_rel / c->res.J - 1.0;
     if (hold > 0) {
         swing_real qr[2];
-        swing_ctrl_reference(&ctl, N + hold, qr, NULL, NULL);
+        swing_ctrl_reference(&ctl, M + hold, qr, NULL, NULL);
         o->tau_rms_hold = sqrt(sq_hold / hold);
         for (j = 0; j < 2; j++) {
             o->e_end[j] = pl.x[j] - sil_d(qr[j]);
@@ -323,11 +346,12 @@ static void enc_print(const sil_case *c, const enc_scn *s, const enc_out *o)
 {
     double rpc = 2.0 * SIL_PI / (double)s->cpt;
     printf("  %-16s %-8s %-6s %6u cpt d%d  effort %+7.2f %%  e(t_f) %+.1e %+.1e  "
-           "e_end %+.2f %+.2f counts  sat %u/%u  hold rms %.4f N m pp %.3f %.3f  "
+           "e_end %+.2f %+.2f counts  sat %u/%u/%u (stop %u)  hold rms %.4f N m pp %.3f %.3f  "
            "est rms %.1e rad %.1e rad/s  moves %u  max|e| %.2f  dqdd %.1e  faults %#x/%#x\n",
            s->name, c->task.name, SWING_SCALAR_NAME, (unsigned)s->cpt, s->delay,
            100 * o->effort_rel, o->e_tf[0], o->e_tf[1], o->e_end[0] / rpc, o->e_end[1] / rpc,
-           (unsigned)o->sat_motion, (unsigned)o->sat_hold, o->tau_rms_hold, o->tau_pp_hold[0],
+           (unsigned)o->sat_motion, (unsigned)o->sat_stop, (unsigned)o->sat_hold,
+           (unsigned)o->stop_ticks, o->tau_rms_hold, o->tau_pp_hold[0],
            o->tau_pp_hold[1], o->est_q_rms, o->est_qd_rms, (unsigned)o->hold_moves, o->hold_err_max, o->dqdd_max,
            (unsigned)o->est_faults, (unsigned)o->ctrl_faults);
 }
@@ -369,8 +393,8 @@ static void failed(const sil_case *c, const enc_scn *s, int before)
 /* Issue 14 targets, 1 kHz: 12-bit (4096) and 16-bit (65536) encoders, with and without one tick
  * of delay. Effort <= J + 10 % (both tasks, all four); the shoulder's final posture within one
  * count at t_f and over the last second of a 3 s hold (no delay), no saturated tick in the
- * hold. The throw's hold is not judged: after t_f its braking tail needs more than 3.5 N m and
- * the watchdog latches (issue 12, docs/runtime.md): its motion only. */
+ * hold. The throw here is its motion only (the case's set has no planned stop, and the braking
+ * tail after t_f needs more than 3.5 N m); its stop and hold: enc_throw_hold_should_be_quiet. */
 static void enc_should_meet_targets(void)
 {
     static const uint32_t cpts[2] = {4096, 65536};
@@ -399,6 +423,39 @@ static void enc_should_meet_targets(void)
                 }
                 failed(c, &s, before);
             }
+}
+
+/* The throw's hold (issue 14 targets, 1 kHz, 4096 counts on a 16-bit counter): the generated
+ * header of tasks/throw.task (the planned stop after t_f, format v2 SWING_PARAMS_SEC_STOP) with
+ * the estimator section swingopt designs for 4096 counts (the task has no encoder keys), run
+ * through the stop and a 3 s hold after it: no fault, DONE, effort <= J + 10 %, no saturated
+ * tick in the hold, within one count over its last second. With one tick of delay: reported. */
+static void enc_throw_hold_should_be_quiet(void)
+{
+    const sil_case *c = &cases[1];
+    int d;
+    for (d = 0; d < 2; d++) {
+        int before = swing_test_failures;
+        enc_scn s;
+        enc_out o;
+        scn0(&s, d ? "throw hold d1" : "throw hold", 4096);
+        s.delay = d;
+        s.hdr = &swing_gen_throw;
+        s.hold_s = HOLD_S;
+        enc_run(c, &s, &o);
+        enc_print(c, &s, &o);
+        CHECK(swing_gen_throw.sections & SWING_PARAMS_SEC_STOP);
+        CHECK(o.stop_ticks > 0);
+        if (d == 0) {
+            check_clean(&o);
+            CHECK_INT(o.first_err, 0);
+            CHECK_INT(o.last_st, SWING_STATUS_DONE);
+            CHECK(o.effort_rel <= TGT_EFFORT);
+            CHECK_INT(o.sat_hold, 0);
+            CHECK(o.hold_err_max <= 1.0);
+        }
+        failed(c, &s, before);
+    }
 }
 
 /* The 34 mismatch draws of rt_sil (seed 20240605: +-20 % masses and inertias, +-10 % centre
@@ -683,6 +740,7 @@ int main(int argc, char **argv)
     }
     RUN(enc_header_section_should_drive_the_estimator);
     RUN(enc_should_meet_targets);
+    RUN(enc_throw_hold_should_be_quiet);
     RUN(enc_mismatch_should_stay_within_target);
     RUN(enc_faults_should_latch);
     return TEST_SUMMARY();
