@@ -382,6 +382,34 @@ static void est_tick_should_add_the_clip_acceleration(void)
     CHECK_NEAR(SWING_R_TO_DOUBLE(m1.qd_rad_s[0]), 0.0, 0.0);
 }
 
+/* Only the low counter_bits bits count, for every width 8..32: across the wrap 2^bits - 1 -> 0,
+ * with the unused high bits of the reading changing, each tick is one count forward or back. */
+static void est_wrap_should_count_one_per_step_for_every_counter_width(void)
+{
+    static swing_est est;
+    static const uint32_t widths[] = {8u, 12u, 24u, 31u, 32u};
+    swing_real a[2] = {SWING_R_ZERO, SWING_R_ZERO}, q0[2] = {SWING_R_ZERO, SWING_R_ZERO};
+    swing_meas m;
+    uint32_t w, k;
+    for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+        uint32_t bits = widths[w];
+        uint32_t mask = bits >= 32u ? 0xFFFFFFFFu : (1u << bits) - 1u, c[2];
+        setup(bits < 12u ? 512u : 4096u, bits, 1000); /* 8 bits: 68 glitch counts do not fit */
+        CHECK_INT(swing_est_init(&est, &P), SWING_STATUS_OK);
+        c[0] = mask - 2u;           /* forward across the wrap */
+        c[1] = 1u;                  /* backward across it */
+        CHECK_INT(swing_est_start(&est, c, q0), SWING_STATUS_OK);
+        for (k = 1; k <= 6; k++) {
+            uint32_t junk = bits >= 32u ? 0u : (k * 0x9E3779B9u) & ~mask;
+            c[0] = ((mask - 2u + k) & mask) | junk;
+            c[1] = ((1u - k) & mask) | junk;
+            CHECK_INT(swing_est_step(&est, c, a, 0, &m), SWING_STATUS_OK);
+            CHECK_INT(est.s.j[0].pos, (int32_t)k);
+            CHECK_INT(est.s.j[1].pos, -(int32_t)k);
+        }
+    }
+}
+
 int main(void)
 {
     printf("swing_est, %s build\n", SWING_SCALAR_NAME);
@@ -389,6 +417,7 @@ int main(void)
     RUN(est_init_should_refuse_bad_sections);
     RUN(est_should_track_through_the_wrap_without_lag);
     RUN(est_glitch_should_latch_until_start);
+    RUN(est_wrap_should_count_one_per_step_for_every_counter_width);
     RUN(est_frozen_count_should_trip_the_stale_rule);
     RUN(est_tick_should_add_the_clip_acceleration);
     return TEST_SUMMARY();
