@@ -506,9 +506,13 @@ int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *c
         if (!swing_r_same(last->tau_Nm[0], ctl->s.tau_law[0]) ||
             !swing_r_same(last->tau_Nm[1], ctl->s.tau_law[1])) {
             uint32_t ov = 0;
-            /* the controller's model of the tick (the one after t_f past it, format v2);
-             * its own parameter set's if ctl was never initialised */
-            est_clip_fix(est, ctl->s.cur.model ? ctl->s.cur.model : est->c.p->model,
+            /* the controller's model of the tick that made last (the one after t_f past it,
+             * format v2); its own parameter set's if ctl was never initialised. The clock has
+             * moved on since: at the first piece after t_f with r = 0, last was the motion's. */
+            const swing_pval *m = ctl->s.cur.model ? ctl->s.cur.model : est->c.p->model;
+            if (ctl->s.cur.model && ctl->c.p && ctl->s.seg == ctl->c.n_seg && ctl->s.r == 0u)
+                m = ctl->c.p->model;
+            est_clip_fix(est, m,
                          swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov),
                          swing_r_sub(last->tau_Nm[1], ctl->s.tau_law[1], &ov), a);
         }

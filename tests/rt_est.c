@@ -382,6 +382,63 @@ static void est_tick_should_add_the_clip_acceleration(void)
     CHECK_NEAR(SWING_R_TO_DOUBLE(m1.qd_rad_s[0]), 0.0, 0.0);
 }
 
+/* The clip correction uses the model of the tick that made the last command: on the first tick
+ * after t_f (the clock already in the stop's first piece, r = 0) that was the motion's model,
+ * not the one after t_f; one tick later, the one after t_f. */
+static void est_tick_should_use_the_last_commands_model_at_t_f(void)
+{
+    static swing_est e1, e2;
+    static swing_params pm;
+    static swing_ctrl ctl;
+    static swing_pval after[7];
+    const double al = 0.20375, be = 0.0625, de = 0.04125, dt0 = 0.6, dt1 = -0.3;
+    const double al2 = 0.10375, be2 = 0.03125, de2 = 0.02125; /* the payload released */
+    uint32_t c[2] = {1000, 2000};
+    swing_real q0[2], a[2];
+    swing_cmd last;
+    swing_meas m1, m2;
+    double tol = SWING_R_FIXED ? 1e-3 : (sizeof(swing_real) == 4 ? 1e-5 : 1e-9);
+    int j, r;
+    setup(4096, 16, 1000);
+    pm = P;
+    pm.model[0] = SWING_R_FROM_DOUBLE(al);
+    pm.model[1] = SWING_R_FROM_DOUBLE(be);
+    pm.model[2] = SWING_R_FROM_DOUBLE(de);
+    after[0] = SWING_R_FROM_DOUBLE(al2);
+    after[1] = SWING_R_FROM_DOUBLE(be2);
+    after[2] = SWING_R_FROM_DOUBLE(de2);
+    q0[0] = q0[1] = SWING_R_ZERO;
+    for (r = 0; r < 2; r++) {
+        /* r = 0: the last command was the motion's last tick; r = 1: the stop's first */
+        double A = r ? al2 : al, B = r ? be2 : be, D_ = r ? de2 : de;
+        double m11 = A + 2 * B, m12 = D_ + B, det = m11 * D_ - m12 * m12;
+        memset(&ctl, 0, sizeof(ctl));
+        ctl.c.p = &pm;
+        ctl.c.n_seg = 4;
+        ctl.s.seg = 4;
+        ctl.s.r = (uint32_t)r;
+        ctl.s.cur.model = after;
+        ctl.s.qdd_cmd[0] = SWING_R_FROM_DOUBLE(3.0);
+        ctl.s.qdd_cmd[1] = SWING_R_FROM_DOUBLE(-5.0);
+        ctl.s.tau_law[0] = SWING_R_FROM_DOUBLE(2.5);
+        ctl.s.tau_law[1] = SWING_R_FROM_DOUBLE(1.0);
+        last.tau_Nm[0] = SWING_R_FROM_DOUBLE(2.5 + dt0);
+        last.tau_Nm[1] = SWING_R_FROM_DOUBLE(1.0 + dt1);
+        last.flags = SWING_CTRL_FLAG_SATURATED | (r ? SWING_CTRL_FLAG_DONE : 0u);
+        last.status = SWING_STATUS_SATURATED;
+        a[0] = SWING_R_FROM_DOUBLE(3.0 + (D_ * dt0 - m12 * dt1) / det);
+        a[1] = SWING_R_FROM_DOUBLE(-5.0 + (m11 * dt1 - m12 * dt0) / det);
+        CHECK_INT(swing_est_init(&e1, &pm), SWING_STATUS_OK);
+        CHECK_INT(swing_est_init(&e2, &pm), SWING_STATUS_OK);
+        CHECK_INT(swing_est_start(&e1, c, q0), SWING_STATUS_OK);
+        CHECK_INT(swing_est_start(&e2, c, q0), SWING_STATUS_OK);
+        CHECK_INT(swing_est_tick(&e1, c, &ctl, &last, &m1), SWING_STATUS_OK);
+        CHECK_INT(swing_est_step(&e2, c, a, last.flags, &m2), SWING_STATUS_OK);
+        for (j = 0; j < 2; j++)
+            CHECK_NEAR(SWING_R_TO_DOUBLE(m1.qd_rad_s[j]), SWING_R_TO_DOUBLE(m2.qd_rad_s[j]), tol);
+    }
+}
+
 /* Only the low counter_bits bits count, for every width 8..32: across the wrap 2^bits - 1 -> 0,
  * with the unused high bits of the reading changing, each tick is one count forward or back. */
 static void est_wrap_should_count_one_per_step_for_every_counter_width(void)
@@ -420,5 +477,6 @@ int main(void)
     RUN(est_wrap_should_count_one_per_step_for_every_counter_width);
     RUN(est_frozen_count_should_trip_the_stale_rule);
     RUN(est_tick_should_add_the_clip_acceleration);
+    RUN(est_tick_should_use_the_last_commands_model_at_t_f);
     return TEST_SUMMARY();
 }
