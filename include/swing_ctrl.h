@@ -26,7 +26,7 @@ typedef struct swing_meas {
 
 /* cmd.flags bits (several may be set) */
 #define SWING_CTRL_FLAG_SATURATED 0x1u /* a torque was clipped to +-tau_max_Nm this tick */
-#define SWING_CTRL_FLAG_DONE 0x2u      /* t >= t_f: braking tail or final hold */
+#define SWING_CTRL_FLAG_DONE 0x2u      /* t >= t_f: planned stop or braking tail, then hold */
 #define SWING_CTRL_FLAG_SAFE 0x4u      /* a latched fault: the safe command was issued */
 #define SWING_CTRL_FLAG_FIXOV 0x8u     /* q16: a fixed-point value saturated this tick (never,
                                           by init's range proof; see diag.fixov_count) */
