@@ -70,10 +70,15 @@ fuzz-rt-build:
 	done; \
 	$(FUZZ_CC) $(FUZZ_RT_FLAGS) -fsanitize=fuzzer -o $(FUZZ_RT_BIN) fuzz/fuzz_rt.c \
 	    $(FUZZ_RT)/double.o $(FUZZ_RT)/float.o $(FUZZ_RT)/q16.o -lm
+# libFuzzer missing is a skip; with it present, a runtime fuzz target that does not build fails.
 fuzz-rt:
-	@if ! $(MAKE) --no-print-directory fuzz-rt-build >$(B)/fuzz/rt-build.log 2>&1; then \
-	    echo "skipped: the runtime fuzz target did not build ($(FUZZ_CC) -fsanitize=fuzzer;" \
-	         "apt-get install clang libclang-rt-14-dev; see $(B)/fuzz/rt-build.log)"; \
+	@mkdir -p $(B)/fuzz
+	@if ! printf 'int LLVMFuzzerTestOneInput(const unsigned char *d, unsigned long n);\nint LLVMFuzzerTestOneInput(const unsigned char *d, unsigned long n) { (void)d; (void)n; return 0; }\n' \
+	        | $(FUZZ_CC) -x c -fsanitize=fuzzer -o $(B)/fuzz/probe - >/dev/null 2>&1; then \
+	    echo "skipped: clang with libFuzzer not available ($(FUZZ_CC) -fsanitize=fuzzer failed;" \
+	         "apt-get install clang libclang-rt-14-dev)"; \
+	elif ! $(MAKE) --no-print-directory fuzz-rt-build >$(B)/fuzz/rt-build.log 2>&1; then \
+	    cat $(B)/fuzz/rt-build.log; echo "FAILED: the runtime fuzz target did not build"; exit 1; \
 	else \
 	    echo "fuzzing swing_ctrl_init + swing_ctrl_step (double, float, q16) for $(FUZZ_RT_SECONDS) s" \
 	         "(corpus fuzz/corpus_rt, new inputs in $(FUZZ_RT)/corpus)"; \
