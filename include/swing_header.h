@@ -87,6 +87,18 @@ int swing_header_set_stop(swing_header_input *in, int n_ctrl,
                           const double ctrl[2][SWING_PARAMS_MAX_CTRL], uint32_t ticks_per_seg,
                           const double model_after[7], char *msg, size_t msg_cap);
 
+/* Writer check (issue 12): the planned stop's first points continue the motion's end state.
+ * The main spline's q, qd, qdd at t_f (its last three points, h = tf_s / (n_ctrl - 3)) against
+ * the stop's at its start (its first three points, h = stop.tf_s / (stop.n_ctrl - 3)), in
+ * double. dev_out[3] (may be NULL): |dq|, |dqd|, |dqdd| worst over the joints. Tolerance
+ * SWING_HEADER_STOP_CONT_TOL relative to the points (1 + max |p| of the six), carried through
+ * 1/h and 1/h^2: the solver eliminates the stop's first points exactly, so only rounding
+ * (~1e-16) is left. Returns OK (also with no stop section), or EINVAL with msg naming the
+ * quantity, the joint and both values. swingopt calls it before writing (exit 4 otherwise). */
+#define SWING_HEADER_STOP_CONT_TOL 1e-9
+int swing_header_stop_continuity(const swing_header_input *in, double dev_out[3], char *msg,
+                                 size_t msg_cap);
+
 /* Give the header the estimator section (SWING_PARAMS_SEC_EST): a copy of *est. */
 void swing_header_set_est(swing_header_input *in, const swing_header_est *est);
 

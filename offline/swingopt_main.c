@@ -554,6 +554,10 @@ static int set_stop(swing_header_input *hin, const swing_task *stop_task,
         fprintf(stderr, "swingopt: the planned stop cannot go into the header: %s\n", msg);
         return -1;
     }
+    if (swing_header_stop_continuity(hin, 0, msg, sizeof msg) != SWING_STATUS_OK) {
+        fprintf(stderr, "swingopt: %s\n", msg);
+        return -1;
+    }
     {
         size_t len = strlen(hin->summary);
         snprintf(hin->summary + len, sizeof hin->summary - len,
@@ -1487,6 +1491,13 @@ int main(int argc, char **argv)
     if (fail && !c.force) {
         fprintf(stderr, "swingopt: %s: no header written; --force writes the best point anyway\n",
                 c.header_stdout ? "standard output" : c.header_path);
+        return EXIT_SOLVER;
+    }
+    /* the writer's last check (issue 12): a stop that does not continue the motion at t_f is
+     * sure to fault, so not even --force writes it */
+    if (swing_header_stop_continuity(&hin, 0, note, sizeof note) != SWING_STATUS_OK) {
+        fprintf(stderr, "swingopt: %s: no header written: %s\n",
+                c.header_stdout ? "standard output" : c.header_path, note);
         return EXIT_SOLVER;
     }
     st = write_header(&c, &hin);

@@ -119,6 +119,76 @@ int swing_header_set_stop(swing_header_input *in, int n_ctrl,
     return SWING_STATUS_OK;
 }
 
+/* q, qd, qdd of a uniform cubic B-spline where three consecutive points p[0..2] meet: u = 1
+ * of the segment ending with them (t_f), u = 0 of the one starting with them (report eq.
+ * 1.20-1.22): (p0 + 4 p1 + p2) / 6, (p2 - p0) / (2 h), (p0 - 2 p1 + p2) / h^2 */
+static void spline_end_state(const double *p, double h, double z[3])
+{
+    z[0] = (p[0] + 4.0 * p[1] + p[2]) / 6.0;
+    z[1] = (p[2] - p[0]) / (2.0 * h);
+    z[2] = (p[0] - 2.0 * p[1] + p[2]) / (h * h);
+}
+
+int swing_header_stop_continuity(const swing_header_input *in, double dev_out[3], char *msg,
+                                 size_t msg_cap)
+{
+    static const char *const what[3] = {"q", "qd", "qdd"};
+    static const char *const unit[3] = {"rad", "rad/s", "rad/s^2"};
+    double dev[3] = {0.0, 0.0, 0.0}, hm, hs;
+    int j, k, i, bad_j = -1, bad_k = -1;
+    double bad_a = 0.0, bad_b = 0.0;
+    if (dev_out)
+        dev_out[0] = dev_out[1] = dev_out[2] = 0.0;
+    set_msg(msg, msg_cap, "ok");
+    if (!in)
+        return SWING_STATUS_EINVAL;
+    if (!(in->sections & SWING_PARAMS_SEC_STOP))
+        return SWING_STATUS_OK;
+    if (in->n_ctrl < SWING_PARAMS_MIN_CTRL || in->n_ctrl > SWING_PARAMS_MAX_CTRL
+        || in->stop.n_ctrl < SWING_PARAMS_MIN_CTRL || in->stop.n_ctrl > SWING_PARAMS_MAX_CTRL
+        || !(in->tf_s > 0.0) || !(in->stop.tf_s > 0.0)) {
+        set_msg(msg, msg_cap, "stop continuity: n_ctrl %d / %d, t_f %g / %g s: expected %d..%d "
+                "points and durations > 0", in->n_ctrl, in->stop.n_ctrl, in->tf_s, in->stop.tf_s,
+                SWING_PARAMS_MIN_CTRL, SWING_PARAMS_MAX_CTRL);
+        return SWING_STATUS_EINVAL;
+    }
+    hm = in->tf_s / (in->n_ctrl - 3);
+    hs = in->stop.tf_s / (in->stop.n_ctrl - 3);
+    for (j = 0; j < 2; j++) {
+        const double *pm = &in->ctrl[j][in->n_ctrl - 3], *ps = in->stop.ctrl[j];
+        double zm[3], zs[3], pmax = 0.0, tol[3];
+        for (i = 0; i < 3; i++)
+            pmax = fmax(pmax, fmax(fabs(pm[i]), fabs(ps[i])));
+        spline_end_state(pm, hm, zm);
+        spline_end_state(ps, hs, zs);
+        tol[0] = SWING_HEADER_STOP_CONT_TOL * (1.0 + pmax);
+        tol[1] = tol[0] * (1.0 / hm + 1.0 / hs);
+        tol[2] = 4.0 * tol[0] * (1.0 / (hm * hm) + 1.0 / (hs * hs));
+        for (k = 0; k < 3; k++) {
+            const double d = fabs(zm[k] - zs[k]);
+            if (!(d <= dev[k]))
+                dev[k] = d;   /* NaN-safe: a NaN deviation is kept and fails below */
+            if (!(d <= tol[k]) && bad_j < 0) {
+                bad_j = j;
+                bad_k = k;
+                bad_a = zm[k];
+                bad_b = zs[k];
+            }
+        }
+    }
+    if (dev_out)
+        for (k = 0; k < 3; k++)
+            dev_out[k] = dev[k];
+    if (bad_j >= 0) {
+        set_msg(msg, msg_cap, "the planned stop does not continue the motion: joint %d %s at "
+                "t_f is %.17g %s, the stop starts at %.17g (|difference| %.3g beyond the "
+                "tolerance of %g relative to the points)", bad_j + 1, what[bad_k], bad_a,
+                unit[bad_k], bad_b, fabs(bad_a - bad_b), SWING_HEADER_STOP_CONT_TOL);
+        return SWING_STATUS_EINVAL;
+    }
+    return SWING_STATUS_OK;
+}
+
 void swing_header_set_est(swing_header_input *in, const swing_header_est *est)
 {
     in->est = *est;

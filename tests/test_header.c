@@ -471,6 +471,61 @@ static void stop_section_should_render_and_init(void)
               SWING_STATUS_ERANGE);
 }
 
+/* The writer's continuity check (issue 12): a stop built from the motion's end state (q, qd,
+ * qdd at t_f, eq. 1.20-1.22 inverted: p1 = q - h^2 qdd / 6, p0,2 = p1 -+ h qd + h^2 qdd / 2)
+ * passes; one point moved by 1e-6 rad, or the sample's unrelated stop, is refused by name. */
+static void stop_continuity_should_be_checked(void)
+{
+    static swing_header_input in;
+    double ctrl[2][SWING_PARAMS_MAX_CTRL] = {{0}}, dev[3], hm, hs;
+    char msg[400];
+    int j, i;
+    sample_input(&in);
+    /* a motion that ends moving: 8 smooth points per joint over 5 segments */
+    for (j = 0; j < 2; j++)
+        for (i = 0; i < 8; i++)
+            in.ctrl[j][i] = (j ? -0.3 : 0.2) * i + 0.01 * i * i;
+    CHECK_INT(swing_header_stop_continuity(&in, dev, msg, sizeof msg), SWING_STATUS_OK);
+    CHECK(dev[0] == 0.0);   /* no stop section: nothing to check */
+    hm = in.tf_s / 5.0;
+    hs = 150.0 * 4.0 / 1000.0 / 4.0;   /* 7 points, 150 ticks per segment at 1 kHz */
+    for (j = 0; j < 2; j++) {
+        const double *p = &in.ctrl[j][5];
+        const double q = (p[0] + 4.0 * p[1] + p[2]) / 6.0, qd = (p[2] - p[0]) / (2.0 * hm);
+        const double qdd = (p[0] - 2.0 * p[1] + p[2]) / (hm * hm);
+        ctrl[j][1] = q - hs * hs * qdd / 6.0;
+        ctrl[j][0] = ctrl[j][1] - hs * qd + hs * hs * qdd / 2.0;
+        ctrl[j][2] = ctrl[j][1] + hs * qd + hs * hs * qdd / 2.0;
+        ctrl[j][3] = ctrl[j][2] + 0.05;
+        ctrl[j][4] = ctrl[j][5] = ctrl[j][6] = ctrl[j][3] + 0.02;
+    }
+    CHECK_INT(swing_header_set_stop(&in, 7, (const double(*)[SWING_PARAMS_MAX_CTRL])ctrl, 150u,
+                                    in.model, msg, sizeof msg),
+              SWING_STATUS_OK);
+    CHECK_INT(swing_header_stop_continuity(&in, dev, msg, sizeof msg), SWING_STATUS_OK);
+    CHECK(dev[0] < 1e-14 && dev[1] < 1e-13 && dev[2] < 1e-11);
+    /* p0 of joint 2 moved by 1e-6 rad: q by 1.7e-7, qd by 1e-6 / (2 h), qdd by 1e-6 / h^2 */
+    in.stop.ctrl[1][0] += 1e-6;
+    CHECK_INT(swing_header_stop_continuity(&in, dev, msg, sizeof msg), SWING_STATUS_EINVAL);
+    CHECK(strstr(msg, "joint 2 q at t_f") != NULL && strstr(msg, "does not continue") != NULL);
+    CHECK_NEAR(dev[0], 1e-6 / 6.0, 1e-12);
+    CHECK_NEAR(dev[1], 1e-6 / (2.0 * hs), 1e-10);
+    CHECK_NEAR(dev[2], 1e-6 / (hs * hs), 1e-8);
+    /* moved by less than the tolerance: accepted (1e-9 relative to the points) */
+    in.stop.ctrl[1][0] -= 1e-6 - 1e-11;
+    CHECK_INT(swing_header_stop_continuity(&in, 0, msg, sizeof msg), SWING_STATUS_OK);
+    /* the same q and qd, a different qdd: named qdd */
+    in.stop.ctrl[1][0] -= 1e-11;
+    in.stop.ctrl[0][0] += 1e-5;
+    in.stop.ctrl[0][2] += 1e-5;
+    in.stop.ctrl[0][1] -= 1e-5 / 2.0;
+    CHECK_INT(swing_header_stop_continuity(&in, dev, msg, sizeof msg), SWING_STATUS_EINVAL);
+    CHECK(strstr(msg, "joint 1 qdd at t_f") != NULL);
+    /* the sample's stop starts nowhere near the sample motion's end */
+    sample_input_stop(&in);
+    CHECK_INT(swing_header_stop_continuity(&in, 0, msg, sizeof msg), SWING_STATUS_EINVAL);
+}
+
 static int emit(const char *path)
 {
     swing_header_input in;
@@ -549,6 +604,7 @@ int main(int argc, char **argv)
     RUN(every_real_should_round_trip_exactly);
     RUN(stop_section_should_render_and_init);
     RUN(est_section_should_render_and_init);
+    RUN(stop_continuity_should_be_checked);
     RUN(unstorable_values_should_be_refused_with_their_name);
     RUN(input_from_task_should_take_runtime_fields);
     RUN(write_should_match_render_and_replace_atomically);
