@@ -1,15 +1,25 @@
 /* bench_random.c - the randomised task benchmark of issue 11 (make bench-random): seeded random
  * models, boundary states and binding limits (bench/random_cells.h), the default multi-start on
- * every cell against a deep reference stored in bench/random_ref.txt.
+ * every cell against a reference stored in bench/random_ref.txt. Both sides are delivered
+ * points: t_f snapped to whole ticks per segment, the bounds held at every runtime tick and
+ * densely (rc_deliverable, the default's own delivery checks); a reference failing them is
+ * dropped, not compared against.
  *
  *   bench_random [--ref FILE] [--update] [-o MD] [--starts N] [--threads T] [--only I,J,..]
- *       runs the default on every cell of FILE, prints the distribution of J_default / J_ref;
- *       any lower feasible J found replaces the reference in build/random_ref.txt (--update:
- *       in FILE itself).
- *   bench_random --make-ref FILE [--seed S] [--cells N] [--deep K] [--threads T]
- *       computes the cells' bounds and deep references: K x the default starts (16), all the
- *       default's seeding strategies, then Ipopt (when built in) re-solving from the best point;
- *       the lower of the two backends is kept. */
+ *       runs the default on every cell of FILE, prints the distribution of J_default / J_ref
+ *       (delivered efforts); any lower J passing the delivery checks replaces the reference in
+ *       build/random_ref.txt (--update: in FILE itself).
+ *   bench_random --make-ref OUT --from IN [--deep K] [--threads T] [--range A-B]
+ *       the cells (bounds) of IN kept; per cell the lowest J passing the delivery checks among:
+ *       IN's point as stored, IN's point through the default's delivery path
+ *       (swing_opt_deliver_from: solved, snapped, verified per tick, the grid refined where
+ *       violated), and with K > 0 a deep run (K x the default starts, all the default's seeding
+ *       strategies, delivered) and, when Ipopt is built in, Ipopt (exact Hessian) polishing the
+ *       stored and the deep free-t_f points, each delivered by the built-in path, and the deep
+ *       point delivered with Ipopt as the backend.
+ *   bench_random --make-ref OUT [--seed S] [--cells N] [--deep K] [--threads T]
+ *       draws new cells: the bounds from the looser cell's reference (random_cells.h), then as
+ *       above without an IN point. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -26,8 +36,8 @@
 
 #define Q_TIGHT 1.001   /* issue 11 targets: >= 95 % of cells within this ... */
 #define Q_LOOSE 1.01    /* ... and all within this */
-#define IMPROVE_REL 1e-9
-#define RAISE_TRIES 3   /* make-ref: raises of a bound nothing met */ /* a run's J replaces the reference when lower by more than this */
+#define IMPROVE_REL 1e-9 /* a run's J replaces the reference when lower by more than this */
+#define RAISE_TRIES 3   /* make-ref: raises of a bound nothing met */
 
 static FILE *md;
 static void out(const char *fmt, ...)
@@ -64,14 +74,42 @@ static int cmp_double(const void *a, const void *b)
 }
 
 typedef struct run_out {
-    int ok;          /* some start converged: x, J hold the best free-t_f point */
-    int delivered;   /* the final (snapped, verified) solve converged */
-    int status;
-    double J, time_s, cpu_s, x[SWING_PROBLEM_MAX_NX];
+    int ok;          /* the delivered (snapped, verified) solve converged: J, x hold it */
+    int any;         /* some start converged: J_free, x_free hold the best free-t_f point */
+    int status, fallback;
+    double J, J_free, time_s, cpu_s, x[SWING_PROBLEM_MAX_NX], x_free[SWING_PROBLEM_MAX_NX];
     int nx, starts;
 } run_out;
 
-static int run_default(const swing_task *t, int starts, int threads, int snap, run_out *ro)
+/* The delivered motion of r (control points, snapped t_f) as a free-t_f decision vector of the
+ * cell's problem, so rc_deliverable and the reference file see it like any other point. */
+static swing_problem pb_pack;
+static int pack_delivered(const swing_task *t, swing_opt_result *r, double *x)
+{
+    if (swing_problem_init(&pb_pack, t, t->n_ctrl) != SWING_STATUS_OK)
+        return 0;
+    swing_problem_pack(&pb_pack, r->P, r->tf_s, x);
+    return pb_pack.nx;
+}
+
+static void fill_out(const swing_task *t, swing_opt_result *r, double c0, run_out *ro)
+{
+    memset(ro, 0, sizeof(*ro));
+    ro->status = r->status;
+    ro->any = r->stats.n_converged > 0 && r->nx_free > 0;
+    ro->ok = r->status == SWING_SQP_CONVERGED;
+    ro->fallback = r->stats.n_fallback;
+    ro->J = r->J;
+    ro->J_free = r->J_free;
+    ro->time_s = r->time_s;
+    ro->starts = r->stats.starts + r->stats.n_kicks + r->stats.n_regularised;
+    memcpy(ro->x_free, r->x_free, sizeof(ro->x_free));
+    ro->nx = ro->ok ? pack_delivered(t, r, ro->x) : 0;
+    ro->ok = ro->ok && ro->nx > 0;
+    ro->cpu_s = cpu_s() - c0;
+}
+
+static int run_default(const swing_task *t, int starts, int threads, run_out *ro)
 {
     swing_opt_opts o;
     static swing_opt_result r;
@@ -81,42 +119,48 @@ static int run_default(const swing_task *t, int starts, int threads, int snap, r
     if (starts > 0)
         o.starts = starts;
     o.threads = threads;
-    o.snap_tf = snap;
-    memset(ro, 0, sizeof(*ro));
     work = malloc(swing_opt_memsize(t, &o));
     if (!work || swing_opt_solve(t, &o, work, &r) != SWING_STATUS_OK) {
         free(work);
         return -1;
     }
     free(work);
-    ro->cpu_s = cpu_s() - c0;
     if (getenv("BENCH_RANDOM_VERBOSE"))
-        fprintf(stderr, "  status %s, %d of %d converged, J_free %.9g, refound %d, random starts "
-                "%d, kicks %d, regularised %d, refine rounds %d, %.3f s\n",
-                swing_sqp_status_str(r.status), r.stats.n_converged, r.stats.starts, r.J_free,
-                r.stats.refound, r.stats.random_starts, r.stats.n_kicks, r.stats.n_regularised,
-                r.refine_rounds, r.time_s);
-    ro->status = r.status;
-    /* x_free is the best converged start (offer() re-checks its feasibility); the delivered
-     * result (status) must have converged too, or the user was told "infeasible" */
-    ro->ok = r.stats.n_converged > 0;
-    ro->delivered = r.status == SWING_SQP_CONVERGED;
-    ro->J = r.J_free;
-    ro->time_s = r.time_s;
-    ro->cpu_s = cpu_s() - c0;
-    ro->nx = r.nx_free;
-    ro->starts = r.stats.starts + r.stats.n_kicks + r.stats.n_regularised;
-    memcpy(ro->x, r.x_free, sizeof(ro->x));
+        fprintf(stderr, "  status %s, %d of %d converged, J_free %.9g, J %.9g, refound %d, "
+                "random starts %d, kicks %d, regularised %d, refine rounds %d, fallback %d, "
+                "%.3f s\n", swing_sqp_status_str(r.status), r.stats.n_converged, r.stats.starts,
+                r.J_free, r.J, r.stats.refound, r.stats.random_starts, r.stats.n_kicks,
+                r.stats.n_regularised, r.refine_rounds, r.stats.n_fallback, r.time_s);
+    fill_out(t, &r, c0, ro);
     return 0;
 }
 
-/* Take x as the cell's reference if it is feasible and lower. */
+/* The default's delivery path from x0 (swing_opt_deliver_from), built-in or Ipopt backend. */
+static int deliver(const swing_task *t, const double *x0, int solver, run_out *ro)
+{
+    swing_opt_opts o;
+    static swing_opt_result r;
+    void *work;
+    double c0 = cpu_s();
+    swing_opt_defaults(t, &o);
+    o.threads = 1;
+    o.solver = solver;
+    memset(ro, 0, sizeof(*ro));
+    work = malloc(swing_opt_memsize(t, &o));
+    if (!work || swing_opt_deliver_from(t, &o, x0, work, &r) != SWING_STATUS_OK) {
+        free(work);
+        return -1;
+    }
+    free(work);
+    fill_out(t, &r, c0, ro);
+    return 0;
+}
+
+/* Take x as the cell's reference if it passes the delivery checks and is lower. */
 static int offer(unsigned long seed, rc_cell *c, const double *x, int nx, const char *how)
 {
-    double J, v;
-    rc_cell tmp = *c;
-    tmp.nx = nx;
-    if (!rc_eval(seed, &tmp, x, &J, &v) || !(v <= 1e-7) || !isfinite(J))
+    double J, mg;
+    if (nx <= 0 || !rc_deliverable(seed, c, x, nx, &J, &mg, 0))
         return 0;
     if (c->have_ref && !(J < c->J_ref * (1.0 - IMPROVE_REL)))
         return 0;
@@ -128,10 +172,22 @@ static int offer(unsigned long seed, rc_cell *c, const double *x, int nx, const 
     return 1;
 }
 
+/* Deliver x0 through the built-in path and offer the result. */
+static void deliver_offer(unsigned long seed, rc_cell *c, const double *x0, int solver,
+                          const char *how)
+{
+    swing_task t;
+    run_out ro;
+    rc_task(seed, c, &t);
+    if (deliver(&t, x0, solver, &ro) == 0 && ro.ok)
+        offer(seed, c, ro.x, ro.nx, how);
+}
+
 #ifdef SWING_HAVE_IPOPT
 static swing_problem pb_ip;
-/* Ipopt from x on the cell's problem; offers the result. */
-static void ipopt_polish(unsigned long seed, rc_cell *c, const double *x0)
+/* Ipopt (exact Hessian) from x0 on the cell's free-t_f problem (10-point grid), then that point
+ * delivered by the built-in path. */
+static void ipopt_polish_deliver(unsigned long seed, rc_cell *c, const double *x0, const char *how)
 {
     swing_task t;
     swing_sqp_opts so;
@@ -144,46 +200,61 @@ static void ipopt_polish(unsigned long seed, rc_cell *c, const double *x0)
     memcpy(x, x0, sizeof(x));
     swing_ipopt_solve(&pb_ip, x, &so, &r);
     if (r.status == SWING_SQP_CONVERGED)
-        offer(seed, c, x, pb_ip.nx, "ipopt-polish");
+        deliver_offer(seed, c, x, SWING_OPT_BUILTIN, how);
 }
 #endif
 
-/* The reference's worst torque margin at every runtime tick and SWING_OPT_VERIFY_PER_SEG points
- * per segment [N m]: the reference is feasible on the 10-point torque grid, the delivered motion
- * must be at every tick (negative: over the bound between grid points). */
-static swing_problem pb_tick;
-static double ref_tick_margin(unsigned long seed, const rc_cell *c)
-{
-    swing_task t;
-    swing_verify v;
-    rc_task(seed, c, &t);
-    if (swing_problem_init(&pb_tick, &t, c->n) != SWING_STATUS_OK || pb_tick.nx != c->nx)
-        return 0.0;
-    swing_problem_verify(&pb_tick, c->x_ref, t.tick_hz, SWING_OPT_VERIFY_PER_SEG, &v);
-    return v.tau_margin_Nm;
-}
-
 static swing_problem pb_pk;
 
-static int make_ref(const char *path, unsigned long seed, int ncells, int deep, int threads,
-                    int from, int to, int argc, char **argv)
+/* "git describe" of the tree that runs (for the reference file's header). */
+static void commit_of_tree(char *buf, size_t cap)
+{
+    FILE *p = popen("git describe --always --dirty --abbrev=12 2>/dev/null", "r");
+    snprintf(buf, cap, "unknown");
+    if (p) {
+        if (fgets(buf, (int)cap, p))
+            buf[strcspn(buf, "\n")] = 0;
+        pclose(p);
+    }
+}
+
+static int make_ref(const char *path, const char *from, unsigned long seed, int ncells, int deep,
+                    int threads, int rfrom, int rto, int argc, char **argv)
 {
     static rc_set set;
     int i, a;
     size_t len = 0;
+    char commit[64];
     double t0 = now_s();
-    rc_init_cells(&set, seed, ncells);
+    if (from) {
+        int rc = rc_read(&set, from);
+        if (rc != 0) {
+            fprintf(stderr, "bench_random: %s:%d: %s\n", from, rc < 0 ? 0 : rc,
+                    rc < 0 ? "cannot open" : "not a reference line");
+            return 2;
+        }
+        seed = set.seed;
+    } else
+        rc_init_cells(&set, seed, ncells);
+    commit_of_tree(commit, sizeof(commit));
     len += (size_t)snprintf(set.command, sizeof(set.command), "./build/bench/bench_random");
     for (a = 1; a < argc && len < sizeof(set.command); a++)
         len += (size_t)snprintf(set.command + len, sizeof(set.command) - len, " %s", argv[a]);
-    for (i = from; i < set.ncells && i < to; i++) {
+    if (len < sizeof(set.command))
+        snprintf(set.command + len, sizeof(set.command) - len, " (commit %s)", commit);
+    for (i = rfrom; i < set.ncells && i < rto; i++) {
         rc_cell *c = &set.c[i];
         swing_task t;
         run_out ro;
-        double tpk[2], hpk[2];
+        double tpk[2], hpk[2], x_in[SWING_PROBLEM_MAX_NX];
+        const int nx_in = c->nx;
+        double tc = now_s();
         int j;
-        snprintf(c->how, sizeof(c->how), "no-feasible"); /* computed; replaced when found */
-        if (c->lim == RC_TAU) {
+        memcpy(x_in, c->x_ref, sizeof(x_in));
+        c->have_ref = 0;
+        c->nx = 0;
+        snprintf(c->how, sizeof(c->how), "none-deliverable"); /* replaced when found */
+        if (!from && c->lim == RC_TAU) {
             const rc_cell *u = &set.c[i - 1];
             if (!u->have_ref) {
                 fprintf(stderr, "%s: no unconstrained reference, cell skipped\n", c->name);
@@ -194,7 +265,7 @@ static int make_ref(const char *path, unsigned long seed, int ncells, int deep, 
             rc_peaks(&pb_pk, u->x_ref, tpk, hpk);
             for (j = 0; j < 2; j++)
                 c->tau_max[j] = c->frac * tpk[j];
-        } else if (c->lim == RC_TAU_HULL) {
+        } else if (!from && c->lim == RC_TAU_HULL) {
             const rc_cell *u = set.c[i - 1].have_ref ? &set.c[i - 1] : &set.c[i - 2];
             if (!u->have_ref) {
                 fprintf(stderr, "%s: no looser reference, cell skipped\n", c->name);
@@ -209,14 +280,14 @@ static int make_ref(const char *path, unsigned long seed, int ncells, int deep, 
                 c->qd_max[j] = fmax(c->frac * hpk[j], 1.05 * bcr);
             }
         }
-        /* a drawn bound the search cannot meet (the cell is then infeasible for everyone) is
-         * raised toward the looser optimum's peak: f -> f + (1 - f) / 2, at most RAISE_TRIES
-         * times, each try with 2x the default starts; the final bound gets the deep search */
-        for (j = 0; c->lim != RC_FREE && j < RAISE_TRIES; j++) {
+        /* new cells: a drawn bound the search cannot meet (the cell is then infeasible for
+         * everyone) is raised toward the looser optimum's peak: f -> f + (1 - f) / 2, at most
+         * RAISE_TRIES times, each try with 2x the default starts */
+        for (j = 0; !from && c->lim != RC_FREE && j < RAISE_TRIES; j++) {
             double f1;
             int q;
             rc_task(seed, c, &t);
-            if (run_default(&t, 2 * t.starts, threads, 0, &ro) == 0 && ro.ok)
+            if (run_default(&t, 2 * t.starts, threads, &ro) == 0 && ro.ok)
                 break;
             f1 = c->frac + (1.0 - c->frac) / 2.0;
             for (q = 0; q < 2; q++) {
@@ -227,20 +298,31 @@ static int make_ref(const char *path, unsigned long seed, int ncells, int deep, 
                     c->qd_max[q] = fmax(c->qd_max[q] * f1 / c->frac, 1.05 * bcr);
                 }
             }
-            fprintf(stderr, "make-ref: %s: nothing feasible at fraction %.3f, raised to %.3f\n",
+            fprintf(stderr, "make-ref: %s: nothing delivered at fraction %.3f, raised to %.3f\n",
                     c->name, c->frac, f1);
             c->frac = f1;
         }
         rc_task(seed, c, &t);
-        memset(&ro, 0, sizeof(ro));
-        if (run_default(&t, deep * t.starts, threads, 0, &ro) == 0 && ro.ok)
-            offer(seed, c, ro.x, ro.nx, "deep-builtin");
+        if (from && nx_in > 0) {
+            offer(seed, c, x_in, nx_in, "stored");
+            deliver_offer(seed, c, x_in, SWING_OPT_BUILTIN, "stored-delivered");
 #ifdef SWING_HAVE_IPOPT
-        if (ro.nx > 0)
-            ipopt_polish(seed, c, ro.x);
+            ipopt_polish_deliver(seed, c, x_in, "stored-ipopt");
 #endif
-        fprintf(stderr, "make-ref: %s  J %s%.6g (%s)  %.1f s\n", c->name, c->have_ref ? "" : "none ",
-                c->have_ref ? c->J_ref : 0.0, c->how, ro.time_s);
+        }
+        memset(&ro, 0, sizeof(ro));
+        if (deep > 0 && run_default(&t, deep * t.starts, threads, &ro) == 0) {
+            if (ro.ok)
+                offer(seed, c, ro.x, ro.nx, "deep-builtin");
+#ifdef SWING_HAVE_IPOPT
+            if (ro.any) {
+                ipopt_polish_deliver(seed, c, ro.x_free, "deep-ipopt-polish");
+                deliver_offer(seed, c, ro.x_free, SWING_OPT_IPOPT, "deep-ipopt-deliver");
+            }
+#endif
+        }
+        fprintf(stderr, "make-ref: %s  J %s%.9g (%s)  %.1f s\n", c->name, c->have_ref ? "" : "none ",
+                c->have_ref ? c->J_ref : 0.0, c->how, now_s() - tc);
         if (rc_write(&set, path) != 0) { /* after each cell: a long run can be stopped */
             fprintf(stderr, "bench_random: cannot write %s\n", path);
             return 3;
@@ -250,20 +332,31 @@ static int make_ref(const char *path, unsigned long seed, int ncells, int deep, 
     return 0;
 }
 
-/* Merge reference files of the same seed and cell count (e.g. made for disjoint --range
- * parts): per cell the computed entry with the lowest feasible J. */
+/* Merge reference files of the same seed and cells (e.g. made for disjoint --range parts, or
+ * any runs' build/random_ref.txt): per cell the lowest J among the entries that pass the
+ * delivery checks (re-checked here). */
 static int merge_refs(const char *outp, int nin, char **in)
 {
     static rc_set acc, one;
     int f, i;
+    double J, mg;
     for (f = 0; f < nin; f++) {
         int rc = rc_read(f ? &one : &acc, in[f]);
         if (rc != 0) {
             fprintf(stderr, "bench_random: %s:%d: cannot read\n", in[f], rc < 0 ? 0 : rc);
             return 2;
         }
-        if (!f)
+        if (!f) {
+            for (i = 0; i < acc.ncells; i++) {
+                rc_cell *a = &acc.c[i];
+                if (a->have_ref && !rc_deliverable(acc.seed, a, a->x_ref, a->nx, &J, &mg, 0)) {
+                    a->have_ref = 0;
+                    a->nx = 0;
+                    snprintf(a->how, sizeof(a->how), "none-deliverable");
+                }
+            }
             continue;
+        }
         if (one.seed != acc.seed || one.ncells != acc.ncells) {
             fprintf(stderr, "bench_random: %s: seed or cell count differs\n", in[f]);
             return 2;
@@ -271,8 +364,13 @@ static int merge_refs(const char *outp, int nin, char **in)
         for (i = 0; i < acc.ncells; i++) {
             rc_cell *a = &acc.c[i];
             const rc_cell *b = &one.c[i];
-            const int a_done = strcmp(a->how, "-") != 0, b_done = strcmp(b->how, "-") != 0;
-            if ((b_done && !a_done) || (b->have_ref && (!a->have_ref || b->J_ref < a->J_ref)))
+            if (memcmp(a->tau_max, b->tau_max, sizeof(a->tau_max))
+                || memcmp(a->qd_max, b->qd_max, sizeof(a->qd_max))) {
+                fprintf(stderr, "bench_random: %s: %s: bounds differ\n", in[f], b->name);
+                return 2;
+            }
+            if (b->have_ref && rc_deliverable(acc.seed, b, b->x_ref, b->nx, &J, &mg, 0)
+                && (!a->have_ref || J < a->J_ref))
                 *a = *b;
         }
         snprintf(acc.command + strlen(acc.command), sizeof(acc.command) - strlen(acc.command),
@@ -285,8 +383,8 @@ static int usage(void)
 {
     printf("usage: bench_random [--ref FILE] [--update] [-o MD] [--starts N] [--threads T]\n"
            "                    [--only I,J,...]\n"
-           "       bench_random --make-ref FILE [--seed S] [--cells N] [--deep K] [--threads T]\n"
-           "                    [--range A-B]   (cells A..B-1 only, A a multiple of 3)\n"
+           "       bench_random --make-ref OUT [--from IN] [--seed S] [--cells N] [--deep K]\n"
+           "                    [--threads T] [--range A-B]   (cells A..B-1 only, A a multiple of 3)\n"
            "       bench_random --merge OUT IN1 IN2 ...\n");
     return 1;
 }
@@ -296,12 +394,15 @@ int main(int argc, char **argv)
     static rc_set set;
     static run_out ro[RC_MAX_CELLS];
     static int only[RC_MAX_CELLS];
-    const char *ref = "bench/random_ref.txt", *mkref = 0, *mdpath = 0;
+    static char dropped[RC_MAX_CELLS][64];
+    const char *ref = "bench/random_ref.txt", *mkref = 0, *mdpath = 0, *from = 0;
     unsigned long seed = 1;
     int ncells = 60, deep = 16, threads = 2, starts = 0, update = 0, i, rc, any_only = 0;
-    int from = 0, to = RC_MAX_CELLS;
+    int rfrom = 0, rto = RC_MAX_CELLS;
     int n_run = 0, n_t = 0, n_l = 0, n_false_inf = 0, n_improved = 0, n_noref = 0, n_both_inf = 0;
+    int n_dropped = 0, n_fb = 0;
     double times[RC_MAX_CELLS], cpus[RC_MAX_CELLS], ratio[RC_MAX_CELLS], t_begin = now_s();
+    double c_begin = cpu_s();
     int order[RC_MAX_CELLS];
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : 0;
@@ -309,6 +410,8 @@ int main(int argc, char **argv)
             ref = argv[++i];
         else if (!strcmp(a, "--make-ref") && v)
             mkref = argv[++i];
+        else if (!strcmp(a, "--from") && v)
+            from = argv[++i];
         else if (!strcmp(a, "-o") && v)
             mdpath = argv[++i];
         else if (!strcmp(a, "--seed") && v)
@@ -322,7 +425,8 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--starts") && v)
             starts = atoi(argv[++i]);
         else if (!strcmp(a, "--range") && v) {
-            if (sscanf(argv[++i], "%d-%d", &from, &to) != 2 || from < 0 || from % 3 || to <= from)
+            if (sscanf(argv[++i], "%d-%d", &rfrom, &rto) != 2 || rfrom < 0 || rfrom % 3
+                || rto <= rfrom)
                 return usage();
         } else if (!strcmp(a, "--merge") && v)
             return merge_refs(v, argc - i - 2, argv + i + 2);
@@ -343,10 +447,10 @@ int main(int argc, char **argv)
         } else
             return usage();
     }
-    if (ncells < 3 || ncells > RC_MAX_CELLS || deep < 1 || threads < 1)
+    if (ncells < 3 || ncells > RC_MAX_CELLS || deep < 0 || threads < 1)
         return usage();
     if (mkref)
-        return make_ref(mkref, seed, ncells, deep, threads, from, to, argc, argv);
+        return make_ref(mkref, from, seed, ncells, deep, threads, rfrom, rto, argc, argv);
 
     rc = rc_read(&set, ref);
     if (rc != 0) {
@@ -361,31 +465,42 @@ int main(int argc, char **argv)
     for (i = 0; i < set.ncells; i++) {
         rc_cell *c = &set.c[i];
         swing_task t;
+        double J, mg;
+        const char *why;
         if (any_only && !only[i])
             continue;
+        /* only references that pass the delivery checks count */
+        if (c->have_ref && !rc_deliverable(set.seed, c, c->x_ref, c->nx, &J, &mg, &why)) {
+            snprintf(dropped[i], sizeof(dropped[i]), "%s", why);
+            c->have_ref = 0;
+            c->nx = 0;
+            snprintf(c->how, sizeof(c->how), "none-deliverable");
+            n_dropped++;
+        }
         rc_task(set.seed, c, &t);
         fprintf(stderr, "bench-random: %s ...\n", c->name);
-        if (run_default(&t, starts, threads, 1, &ro[i]) != 0) {
+        if (run_default(&t, starts, threads, &ro[i]) != 0) {
             fprintf(stderr, "bench_random: %s: solve refused the task\n", c->name);
             return 4;
         }
-        ro[i].nx = ro[i].ok ? ro[i].nx : 0;
         if (ro[i].ok && offer(set.seed, c, ro[i].x, ro[i].nx, "default"))
             n_improved++;
-        ro[i].ok = ro[i].ok && ro[i].delivered;
     }
 
     out("## Randomised task bench (`make bench-random`)\n\n");
     out("%d cells, seed %lu (bench/random_cells.h), reference file %s, made by `%s`. "
-        "Default multi-start (%s starts, %d threads, snap on). J_default = its best free-t_f "
-        "effort on the 10-points-per-segment grid (the formulation of the reference), "
-        "J_ref = the lowest feasible J known (deep reference or any run since).\n\n",
+        "Default multi-start (%s starts, %d threads). Both J are delivered efforts: t_f snapped "
+        "to whole ticks per segment, the bounds held at every runtime tick and 64 points per "
+        "segment (the default's delivery checks; a stored reference failing them is dropped). "
+        "J_ref = the lowest such J known (reference file or any run since); J_free = the "
+        "default's best free-t_f grid minimum before delivery.\n\n",
         set.ncells, set.seed, ref, set.command, starts > 0 ? "forced" : "task default", threads);
-    out("| cell | tau_max [N m] | qd_max [rad/s] | J_ref | J_default | ratio | time [s] | CPU [s] | starts | ref by |\n");
-    out("|---|---|---|---|---|---|---|---|---|---|\n");
+    out("| cell | tau_max [N m] | qd_max [rad/s] | J_ref | J_default | J_free | ratio | "
+        "time [s] | CPU [s] | starts | fallback | ref by |\n");
+    out("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (i = 0; i < set.ncells; i++) {
         const rc_cell *c = &set.c[i];
-        char tb[48] = "-", qb[48] = "-", jr[32] = "none", jd[32], ra[32] = "-";
+        char tb[48] = "-", qb[48] = "-", jr[32] = "none", jd[32], jf[32] = "-", ra[32] = "-";
         if (any_only && !only[i])
             continue;
         if (c->lim != RC_FREE)
@@ -398,9 +513,13 @@ int main(int argc, char **argv)
             snprintf(jd, sizeof(jd), "%.6g", ro[i].J);
         else
             snprintf(jd, sizeof(jd), "%s", swing_sqp_status_str(ro[i].status));
+        if (ro[i].any)
+            snprintf(jf, sizeof(jf), "%.6g", ro[i].J_free);
         times[n_run] = ro[i].time_s;
+        cpus[n_run] = ro[i].cpu_s;
         order[n_run] = i;
         ratio[i] = HUGE_VAL;
+        n_fb += ro[i].fallback > 0;
         if (c->have_ref && ro[i].ok) {
             ratio[i] = ro[i].J / c->J_ref;
             snprintf(ra, sizeof(ra), "%.5f%s", ratio[i], ratio[i] > Q_LOOSE ? " **!!**" :
@@ -417,10 +536,15 @@ int main(int argc, char **argv)
             n_t++;
         if (ratio[i] <= Q_LOOSE)
             n_l++;
-        out("| %s | %s | %s | %s | %s | %s | %.3f | %.3f | %d | %s |\n", c->name, tb, qb, jr, jd,
-            ra, ro[i].time_s, ro[i].cpu_s, ro[i].starts, c->how);
-        cpus[n_run] = ro[i].cpu_s;
+        out("| %s | %s | %s | %s | %s | %s | %s | %.3f | %.3f | %d | %d | %s%s%s |\n", c->name,
+            tb, qb, jr, jd, jf, ra, ro[i].time_s, ro[i].cpu_s, ro[i].starts, ro[i].fallback,
+            c->how, dropped[i][0] ? "; stored one dropped: " : "", dropped[i]);
         n_run++;
+    }
+    if (n_run == 0) {
+        if (md)
+            fclose(md);
+        return 0;
     }
     /* worst cells */
     for (i = 0; i < n_run; i++) {
@@ -434,41 +558,41 @@ int main(int argc, char **argv)
     }
     qsort(times, (size_t)n_run, sizeof(double), cmp_double);
     qsort(cpus, (size_t)n_run, sizeof(double), cmp_double);
-    out("\n### Distribution of J_default / J_ref\n\n");
+    out("\n### Distribution of J_default / J_ref (delivered, per-tick verified)\n\n");
     out("| figure | value | target |\n|---|---|---|\n");
     out("| cells | %d | >= 60 |\n", n_run);
     out("| within %.3fx | %d (%.1f %%) | >= 95 %% |\n", Q_TIGHT, n_t, 100.0 * n_t / n_run);
     out("| within %.2fx | %d (%.1f %%) | 100 %% |\n", Q_LOOSE, n_l, 100.0 * n_l / n_run);
-    out("| called infeasible, reference solved | %d | 0 |\n", n_false_inf);
-    out("| infeasible in both (no feasible point known) | %d | - |\n", n_both_inf);
-    {
-        int nlim = 0, nover = 0;
-        for (i = 0; i < set.ncells; i++)
-            if ((!any_only || only[i]) && set.c[i].have_ref && set.c[i].lim != RC_FREE) {
-                nlim++;
-                nover += ref_tick_margin(set.seed, &set.c[i]) < 0.0;
-            }
-        out("| references over the torque bound between the grid points (checked at every tick) "
-            "| %d of %d | - |\n", nover, nlim);
-    }
-    out("| solve time median / worst [s] | %.3f / %.3f | <= 1 / <= 3 |\n",
+    out("| called infeasible, a per-tick-verified reference exists | %d | 0 |\n", n_false_inf);
+    out("| infeasible in both (no deliverable point known) | %d | - |\n", n_both_inf);
+    out("| stored references failing the delivery checks (dropped) | %d | 0 |\n", n_dropped);
+    out("| default delivered a fallback minimum | %d | - |\n", n_fb);
+    out("| solve time median / worst, wall [s] | %.3f / %.3f | <= 1 / <= 3 |\n",
         times[n_run / 2], times[n_run - 1]);
-    out("| CPU time median / worst [s] (both threads; wall time on an idle 2-core machine ~ "
-        "half) | %.3f / %.3f | - |\n", cpus[n_run / 2], cpus[n_run - 1]);
+    out("| solve time median / worst, CPU of all threads [s] | %.3f / %.3f | - |\n",
+        cpus[n_run / 2], cpus[n_run - 1]);
     out("| reference improved by this run | %d | - |\n", n_improved);
     out("\nWorst cells: ");
-    for (i = 0; i < n_run && i < 6; i++)
-        out("%s%s %s", i ? ", " : "", set.c[order[i]].name,
-            isinf(ratio[order[i]]) ? "(not solved)" : "");
-    for (i = 0; i < n_run && i < 6; i++)
-        if (!isinf(ratio[order[i]]))
-            out("%s%s %.5f", i ? "; " : " - ratios: ", set.c[order[i]].name, ratio[order[i]]);
-    out("\n\nBench wall time %.1f s.\n", now_s() - t_begin);
-    if (n_improved > 0 || n_noref > 0) {
+    for (i = 0; i < n_run && i < 8; i++) {
+        const int k = order[i];
+        if (ratio[k] <= Q_TIGHT)
+            break;
+        if (isinf(ratio[k]))
+            out("%s%s (not solved)", i ? ", " : "", set.c[k].name);
+        else
+            out("%s%s %.5f", i ? ", " : "", set.c[k].name, ratio[k]);
+    }
+    if (n_run > 0 && ratio[order[0]] <= Q_TIGHT)
+        out("none above %.3fx", Q_TIGHT);
+    out("\n\nBench wall time %.1f s, CPU %.1f s.\n", now_s() - t_begin, cpu_s() - c_begin);
+    if (n_improved > 0 || n_noref > 0 || n_dropped > 0) {
         const char *dst = update ? ref : "build/random_ref.txt";
+        if (any_only && update)
+            fprintf(stderr, "bench-random: --only with --update: the cells not run keep their "
+                    "stored entries\n");
         if (rc_write(&set, dst) == 0)
-            fprintf(stderr, "bench-random: %d references improved, written to %s%s\n", n_improved,
-                    dst, update ? "" : " (--update writes the committed file)");
+            fprintf(stderr, "bench-random: %d references improved, %d dropped, written to %s%s\n",
+                    n_improved, n_dropped, dst, update ? "" : " (--update writes the committed file)");
     }
     if (md)
         fclose(md);

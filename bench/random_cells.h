@@ -43,7 +43,7 @@ typedef struct rc_cell {
 typedef struct rc_set {
     unsigned long seed;
     int ncells;
-    char command[256];              /* the command that made the file */
+    char command[1024];             /* the command (and commit) that made the file */
     rc_cell c[RC_MAX_CELLS];
 } rc_set;
 
@@ -187,6 +187,57 @@ static inline int rc_eval(unsigned long seed, const rc_cell *c, const double *x,
     return 1;
 }
 
+/* The delivery checks of the default's output (offline/swing_opt.c solve_n's finish), on x (a
+ * free-t_f decision vector of the cell's problem): the rows and boxes hold (rc_eval, 1e-7
+ * relative), t_f is a whole number of ticks per segment (snap_tf), and the torque bound holds at
+ * every runtime tick (task tick_hz) and SWING_RC_VERIFY_PER_SEG points per segment
+ * (swing_problem_verify, margin >= 0). Returns 1 when x passes; J, the torque margin [N m] (+inf
+ * without a bound) and why (a short reason, may be NULL) are filled either way when x can be
+ * evaluated. */
+#define SWING_RC_VERIFY_PER_SEG 64 /* = SWING_OPT_VERIFY_PER_SEG */
+static inline int rc_deliverable(unsigned long seed, const rc_cell *c, const double *x, int nx,
+                                 double *J, double *margin, const char **why)
+{
+    static swing_problem pbd;
+    swing_task t;
+    swing_verify v;
+    rc_cell tmp = *c;
+    double viol = HUGE_VAL, tf, N, per;
+    const char *w = "ok";
+    int ok = 1;
+    *J = HUGE_VAL;
+    *margin = -HUGE_VAL;
+    tmp.nx = nx;
+    rc_task(seed, &tmp, &t);
+    if (!rc_eval(seed, &tmp, x, J, &viol) || swing_problem_init(&pbd, &t, c->n) != 0
+        || pbd.nx != nx) {
+        if (why)
+            *why = "cannot evaluate";
+        return 0;
+    }
+    swing_problem_verify(&pbd, x, t.tick_hz, SWING_RC_VERIFY_PER_SEG, &v);
+    *margin = v.tau_margin_Nm;
+    tf = x[nx - 1];
+    per = (double)(c->n - 3) / t.tick_hz;
+    N = tf / per;
+    if (!isfinite(*J) || !(viol <= 1e-7)) {
+        ok = 0;
+        w = "rows or boxes violated";
+    } else if (!(fabs(N - floor(N + 0.5)) <= 1e-9 * (1.0 + N)) || N < 0.5) {
+        ok = 0;
+        w = "t_f not snapped to whole ticks per segment";
+    } else if (t.tau_mode != SWING_TAU_NONE && !(v.tau_margin_Nm >= 0.0)) {
+        ok = 0;
+        w = "torque bound exceeded at a tick or between grid points";
+    } else if (t.vel_mode == SWING_VEL_POINTWISE && !(v.qd_margin_rad_s >= 0.0)) {
+        ok = 0;
+        w = "speed bound exceeded between grid points";
+    }
+    if (why)
+        *why = w;
+    return ok;
+}
+
 /* ---- the reference file --------------------------------------------------------------------
  * # comment lines; "seed S", "cells N", "command ...", then one line per cell:
  * cell IDX NAME n N lim L frac F tau T1 T2 qd Q1 Q2 J (J|none) how WHO nx NX x X1 .. XNX */
@@ -201,9 +252,11 @@ static inline int rc_write(const rc_set *set, const char *path)
     if (!f)
         return -1;
     fprintf(f, "# random_ref.txt - deep references of make bench-random (bench/random_cells.h)\n"
-               "# J = effort [N^2 m^2 s] of the best free-t_f point known (10 torque points per\n"
-               "# segment), x = that point (free control points of joint 1, of joint 2, t_f).\n"
-               "# Any run finding a lower feasible J replaces it (bench_random --update).\n");
+               "# J = effort [N^2 m^2 s] of the best point known that passes the default's\n"
+               "# delivery checks (rc_deliverable: t_f snapped to whole ticks per segment, the\n"
+               "# bounds held at every runtime tick and 64 points per segment), x = that point\n"
+               "# (free control points of joint 1, of joint 2, t_f). Any run finding a lower J\n"
+               "# passing the same checks replaces it (bench_random --update).\n");
     fprintf(f, "seed %lu\ncells %d\ncommand %s\n", set->seed, set->ncells, set->command);
     for (i = 0; i < set->ncells; i++) {
         const rc_cell *c = &set->c[i];

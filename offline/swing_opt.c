@@ -1072,3 +1072,43 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
              opts->solver == SWING_OPT_IPOPT ? "ipopt" : "builtin");
     return SWING_STATUS_OK;
 }
+
+/* Deliver from a given point (issue 11: bench_random's references must pass the same delivery
+ * checks as the default's output). x0 (a decision vector of swing_problem_init(task), free t_f)
+ * is solved as a seeded start next to start 0 (the cubic fit; opts->starts is taken as 1: no
+ * relaxed round, topology starts, kicks or regularised round, no continuation), and the best goes
+ * through solve_n's own finish: t_f snapped, verified at every tick and densely, the grid refined
+ * where violated, the other converged minimum as the fallback. work: swing_opt_memsize(task,
+ * opts) bytes. Returns as swing_opt_solve. */
+int swing_opt_deliver_from(const swing_task *task, const swing_opt_opts *opts, const double *x0,
+                           void *work, swing_opt_result *res)
+{
+    opt_mem m;
+    swing_opt_opts o = *opts;
+    double seeds[1][SWING_PROBLEM_MAX_NX];
+    double t0 = now_s();
+    int st;
+    if (!work || !x0 || opts->starts < 1 || opts->starts > MAX_STARTS || task->tick_hz < 1)
+        return SWING_STATUS_EINVAL;
+#ifndef SWING_HAVE_IPOPT
+    if (opts->solver == SWING_OPT_IPOPT)
+        return SWING_STATUS_EINVAL;
+#endif
+    o.starts = 1; /* fewer records than opts asked memory for */
+    o.continuation = 0;
+    o.warm = 0;
+    carve(task, &o, work, &m);
+    memset(res, 0, sizeof(*res));
+    if (swing_problem_init(m.pb, task, task->n_ctrl) != SWING_STATUS_OK)
+        return SWING_STATUS_EINVAL;
+    memcpy(seeds[0], x0, sizeof(double) * (size_t)m.pb->nx);
+    st = solve_n(task, &o, &m, seeds, 1, res);
+    if (st != SWING_STATUS_OK)
+        return st;
+    res->n_ctrl = task->n_ctrl;
+    swing_opt_baseline(task, &res->baseline_J, &res->baseline_tf_s);
+    res->time_s = now_s() - t0;
+    snprintf(res->solver_name, sizeof(res->solver_name), "%s",
+             o.solver == SWING_OPT_IPOPT ? "ipopt" : "builtin");
+    return SWING_STATUS_OK;
+}

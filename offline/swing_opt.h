@@ -93,6 +93,12 @@ size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts);
 int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *work,
                     swing_opt_result *res);
 
+/* Deliver from x0 (free-t_f decision vector of swing_problem_init(task)): one round of x0 and
+ * start 0, then the same finish as swing_opt_solve (snap, per-tick + dense verification, grid
+ * refinement, fallback). For references that must pass the default's delivery checks. */
+int swing_opt_deliver_from(const swing_task *task, const swing_opt_opts *opts, const double *x0,
+                           void *work, swing_opt_result *res);
+
 /* The cubic-polynomial baseline: J of the cubic meeting the boundary states for a given t_f,
  * and its minimum over [tf_min, tf_max] (scan + golden section). */
 double swing_opt_cubic_effort(const swing_task *task, double tf_s);
