@@ -1,9 +1,12 @@
 # mk/bench_random.mk - "make bench-random": the randomised task bench of issue 11 (seeded random
-# models, boundary states and binding limits, the default against the deep reference stored in
-# bench/random_ref.txt). Markdown to stdout and build/bench_random.md.
+# models, boundary states and binding limits, the default's delivered J against the reference
+# stored in bench/random_ref.txt: both per-tick verified, t_f snapped). Markdown to stdout and
+# build/bench_random.md; any better deliverable point found goes to build/random_ref.txt.
 # Knobs: RANDOM_ARGS= passed to the bench program (--help lists them).
-# "make bench-random-ref" recomputes the reference (16x the default starts, both backends):
-# about an hour of one core here; the committed file says which command made it.
+# "make bench-random-ref" recomputes the references through the default's delivery path (the
+# stored points re-delivered, 16x the default starts, Ipopt polishes; cells and bounds kept) and
+# merges the result into the committed file, lowest deliverable J per cell: about an hour of the
+# two cores here; the committed file says which command and commit made it.
 
 .PHONY: bench-random bench-random-ref
 
@@ -18,7 +21,8 @@ bench-random: $(BENCH_RND)
 	./$(BENCH_RND) --ref bench/random_ref.txt -o $(B)/bench_random.md $(RANDOM_ARGS)
 
 bench-random-ref: $(BENCH_RND)
-	./$(BENCH_RND) --make-ref bench/random_ref.txt --seed 1 --cells 60 --deep 16
+	nice -n 10 ./$(BENCH_RND) --make-ref $(B)/random_ref_deep.txt --from bench/random_ref.txt --deep 16 --threads 2
+	./$(BENCH_RND) --merge bench/random_ref.txt bench/random_ref.txt $(B)/random_ref_deep.txt
 
 BENCH_EXTRA += bench-random
 

@@ -1,11 +1,14 @@
 /* test_random.c - the randomised task cells of make bench-random against their committed deep
- * reference (bench/random_ref.txt): every stored reference point is real (its J and feasibility
- * re-evaluated here), and the default multi-start reaches the reference on a handful of cells
- * (the first FAST_CELLS, n = 6 and 8: seconds, not the bench's minutes). */
+ * reference (bench/random_ref.txt): every stored reference point is real and deliverable (its J
+ * re-evaluated, and it passes the default's delivery checks: t_f snapped to whole ticks per
+ * segment, the bounds held at every tick and densely), the delivery path turns a grid-only
+ * free-t_f point into a deliverable one, and the default's delivered J reaches the reference
+ * on a handful of cells (the first FAST_CELLS, n = 6 and 8: seconds, not the bench's minutes). */
 #include <stdlib.h>
 #include <string.h>
 #include "../bench/random_cells.h"
 #include "swing_opt.h"
+#include "swing_sqp.h"
 #include "swing_status.h"
 #include "swing_test.h"
 
@@ -34,9 +37,18 @@ static void reference_points_should_be_real(void)
         CHECK(rc_eval(set.seed, c, c->x_ref, &J, &v));
         CHECK_NEAR(J, c->J_ref, REF_J_REL_TOL * c->J_ref);
         CHECK(v <= REF_VIOL_TOL);
+        {
+            double J2, mg;
+            const char *why = "";
+            const int ok = rc_deliverable(set.seed, c, c->x_ref, c->nx, &J2, &mg, &why);
+            if (!ok)
+                printf("  %s: %s (margin %.3g N m)\n", c->name, why, mg);
+            CHECK(ok);
+        }
     }
     CHECK(nref >= set.ncells * 9 / 10); /* the cells are meant to be feasible */
-    printf("  %d cells, %d with a reference point, all re-evaluated\n", set.ncells, nref);
+    printf("  %d cells, %d with a reference point, all re-evaluated and deliverable\n",
+           set.ncells, nref);
 }
 
 static void default_should_reach_the_reference_on_small_cells(void)
@@ -59,10 +71,56 @@ static void default_should_reach_the_reference_on_small_cells(void)
         if (!c->have_ref)
             continue;
         CHECK_INT(r.status, SWING_SQP_CONVERGED);
-        CHECK(r.J_free <= c->J_ref * (1.0 + DEFAULT_REL_TOL));
-        printf("  %-18s J_default %.6g  J_ref %.6g  ratio %.6f  %.2f s\n", c->name, r.J_free,
-               c->J_ref, r.J_free / c->J_ref, r.time_s);
+        CHECK(r.J <= c->J_ref * (1.0 + DEFAULT_REL_TOL)); /* delivered against delivered */
+        printf("  %-18s J_default %.6g  J_ref %.6g  ratio %.6f  %.2f s\n", c->name, r.J,
+               c->J_ref, r.J / c->J_ref, r.time_s);
     }
+}
+
+/* swing_opt_deliver_from: from a torque-bounded cell's free-t_f grid minimum (not deliverable as
+ * is: t_f between whole ticks per segment), the default's finish gives a point that passes the
+ * delivery checks, at an effort within DEFAULT_REL_TOL of the stored reference. */
+#define DELIVER_CELL 1
+static void delivery_path_should_make_a_grid_minimum_deliverable(void)
+{
+    static swing_problem pb;
+    const rc_cell *c;
+    swing_task t;
+    swing_opt_opts o;
+    swing_sqp_opts so;
+    swing_sqp_result sr;
+    static swing_opt_result r;
+    double x[SWING_PROBLEM_MAX_NX], xd[SWING_PROBLEM_MAX_NX], J, mg;
+    void *w;
+    if (set.ncells <= DELIVER_CELL || !set.c[DELIVER_CELL].have_ref)
+        return;
+    c = &set.c[DELIVER_CELL];
+    rc_task(set.seed, c, &t);
+    CHECK_INT(swing_problem_init(&pb, &t, c->n), SWING_STATUS_OK);
+    memcpy(x, c->x_ref, sizeof(x));
+    swing_sqp_defaults(&so);
+    w = malloc(swing_sqp_memsize(&pb));
+    CHECK(w != 0);
+    if (!w)
+        return;
+    CHECK_INT(swing_sqp_solve(&pb, x, &so, &sr, w), SWING_STATUS_OK);
+    free(w);
+    CHECK_INT(sr.status, SWING_SQP_CONVERGED);
+    CHECK(!rc_deliverable(set.seed, c, x, pb.nx, &J, &mg, 0)); /* free t_f: not snapped */
+    swing_opt_defaults(&t, &o);
+    w = malloc(swing_opt_memsize(&t, &o));
+    CHECK(w != 0);
+    if (!w)
+        return;
+    CHECK_INT(swing_opt_deliver_from(&t, &o, x, w, &r), SWING_STATUS_OK);
+    free(w);
+    CHECK_INT(r.status, SWING_SQP_CONVERGED);
+    swing_problem_pack(&pb, r.P, r.tf_s, xd);
+    CHECK(rc_deliverable(set.seed, c, xd, pb.nx, &J, &mg, 0));
+    CHECK_NEAR(J, r.J, 1e-9 * r.J);
+    CHECK(J <= c->J_ref * (1.0 + DEFAULT_REL_TOL));
+    printf("  %-18s grid minimum J %.6g at t_f %.6f s -> delivered J %.6g at %.6f s, margin "
+           "%.3g N m\n", c->name, sr.effort, x[pb.nx - 1], J, r.tf_s, mg);
 }
 
 /* Cell 25 (r08-n6-tau, n = 6): the best grid minimum violates the torque bound between the grid
@@ -97,6 +155,7 @@ static void default_should_deliver_when_the_best_minimum_fails_verification(void
 int main(void)
 {
     RUN(reference_points_should_be_real);
+    RUN(delivery_path_should_make_a_grid_minimum_deliverable);
     RUN(default_should_reach_the_reference_on_small_cells);
     RUN(default_should_deliver_when_the_best_minimum_fails_verification);
     return TEST_SUMMARY();
