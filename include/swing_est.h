@@ -34,7 +34,6 @@ typedef struct swing_est_const {
     swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
     swing_real rpc_hz;        /* rad per count * tick_hz: counts/tick -> rad/s */
     swing_real acc_k;         /* dt^2 / rad per count: rad/s^2 -> counts/tick^2 (q16: Q0.32) */
-    swing_real bias_k;        /* 2^-bias_shift as an est_mulk factor */
     swing_real acc_max;       /* commanded accelerations are clipped to +-this [rad/s^2] */
     swing_rmag acc_max_m;     /* its key */
     swing_rmag w_max_m;       /* key of the largest |velocity| [counts/tick]: meas_qd_max */
@@ -43,15 +42,23 @@ typedef struct swing_est_const {
     swing_rmag stale_v_m;     /* key of V = meas_qd_max / 64 in counts/tick */
     swing_rmag q_lim_m;       /* key of meas_q_max_rad (|q0| at start) */
     uint32_t pos_max;         /* |count position| bound: 2 meas_q_max_rad in counts */
+    uint32_t pos_max2;        /* 2 pos_max, 2 glitch (the tick's unsigned range compares) */
+    uint32_t glitch2;
     uint32_t glitch;          /* glitch_counts */
     uint32_t shift;           /* 32 - counter_bits */
+    uint32_t stale_trip;      /* SWING_EST_STILL_FAST + stale_ticks */
+    uint32_t vel_rnd;         /* q16 rounding terms of the scale shifts: 2^(vel_shift - 1), */
+    uint32_t half_rnd;        /* 2^vel_shift, 2^(bias_n - 1) (0 for a shift of 0) */
+    uint32_t bias_rnd;
     uint16_t stale_ticks;     /* W of the stale rule (as swing_ctrl's) */
-    uint16_t bias_shift;      /* the bias state is kept times 2^this (1..12) */
+    uint16_t bias_shift;      /* the bias state is kept times 2^this (q16: 1..12; else 0) */
     uint16_t vel_shift;       /* w and s are kept times 2^this (0..bias_shift) */
-    swing_real vel_k;         /* 2^-vel_shift, 2^-(vel_shift + 1), 2^-(bias - vel shift) */
-    swing_real vel_k1;
-    swing_real bias_v_k;
+    uint16_t bias_n;          /* bias_shift - vel_shift */
 } swing_est_const;
+
+/* swing_est_joint.still: the unchanged ticks (clipped at W) plus this bit once |w| reached V
+ * since the count last changed */
+#define SWING_EST_STILL_FAST 0x10000u
 
 /* One joint's part of the state. */
 typedef struct swing_est_joint {
@@ -61,14 +68,12 @@ typedef struct swing_est_joint {
     swing_real dq;            /* estimate - count position [counts] */
     swing_real w;             /* velocity estimate [counts/tick] times 2^vel_shift */
     swing_real d;             /* acceleration-bias estimate [counts/tick^2] times 2^bias_shift */
-    uint16_t still_n;         /* ticks the count has not changed */
-    swing_rmag still_v;       /* key of the largest |w| since the count last changed */
+    uint32_t still;           /* the stale rule's: unchanged ticks | SWING_EST_STILL_FAST */
 } swing_est_joint;
 
 typedef struct swing_est_state {
     uint32_t magic;           /* initialised / started */
     uint32_t faults;          /* SWING_EST_FAULT_* (latched) */
-    swing_real q2;            /* the last q2 estimate (swing_est_tick's M(q)) */
     swing_est_joint j[2];
 } swing_est_state;
 

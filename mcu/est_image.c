@@ -69,7 +69,8 @@ static uint32_t est_run(uint32_t n, int clip, uint32_t h, uint32_t calib, uint32
         ctl.s.tau_law[1] = est_ctl[k][3];
         last.tau_Nm[0] = clip ? est_ctl[k][2] + SWING_PVAL(0.25) : est_ctl[k][4];
         last.tau_Nm[1] = clip ? est_ctl[k][3] - SWING_PVAL(0.25) : est_ctl[k][5];
-        last.flags = est_flags[k];
+        /* a clipped command carries SATURATED (swing_ctrl_step sets it on every clip) */
+        last.flags = est_flags[k] | (clip ? SWING_CTRL_FLAG_SATURATED : 0u);
         last.status = 0;
         t0 = rt_plat_count();
         st = swing_est_tick(&est, est_counts[k], &ctl, &last, &m);
@@ -112,6 +113,7 @@ int rt_image_main(void)
     t1 = rt_plat_count();
     calib = (t0 - t1) & 0xFFFFFFu;
     h = est_run(EST_TICKS, 0, h, calib, t);
+    est_line('D', h, 0, 0, 0); /* the checksum of the recorded ticks alone */
     h = est_run(200u, 1, h, calib, tc);
     est_line('M', t[0], t[2], t[4], 0);        /* motion: sum, ticks, worst */
     est_line('H', t[1], t[3], t[5], 0);        /* hold */

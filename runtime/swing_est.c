@@ -19,9 +19,12 @@
  *                 (Q0.32 in the int32: rad per count and dt^2 / rad per count are far below
  *                 the Q16.16 step); |a| <= 16384
  * est_angle(n, k) the angle of count position n (|n k| <= 16384 rad), k = rad per count
- * est_half(x)     x / 2 (q16: rounded down)
- * est_shr(x, k, n) x 2^-n, k = 2^-n as an est_mulk factor (q16: a rounding shift, bit for bit
- *                 est_mulk(x, k)) */
+ * est_half(x)     x / 2 (q16: rounded down; init only)
+ * EST_SHR(x, rnd, n)  a state kept times 2^n back to its own scale: q16 (x + rnd) >> n with
+ *                 rnd = 2^(n-1) (0 for n = 0), rounded to nearest, ties up; float/double keep
+ *                 no scale (n = 0: powers of two are exact there), so x
+ * EST_HALF(x, rnd, n) x 2^-(n+1), rnd = 2^n (the prediction's s / 2)
+ * EST_SCALED      1 when the states are kept scaled (q16: finer than the Q16.16 step) */
 #if SWING_R_FIXED
 /* (a k + 2^31) >> 32 from 16-bit halves (a = ah 2^16 + al, k = kh 2^16 + kl, kh < 2^14, |ah| <=
  * 2^14): ah kh + ((ah kl + al kh + (al kl >> 16) + 2^15) >> 16), every term and the inner sum
@@ -72,17 +75,13 @@ static inline swing_real est_half(swing_real x)
 {
     return x >> 1;
 }
-/* x 2^-n rounded to nearest (ties up): x k with k = 2^-n as an est_mulk factor, bit for bit
- * est_mulk(x, k), as a shift (no product on a Cortex-M0+) */
-static inline swing_real est_shr(swing_real x, swing_real k, uint32_t n)
+#define EST_SCALED 1
+#define EST_SHR(x, rnd, n) ((int32_t)((uint32_t)(x) + (rnd)) >> (n))
+#define EST_HALF(x, rnd, n) ((int32_t)((uint32_t)(x) + (rnd)) >> ((n) + 1u))
+/* init: a bound x >= 0 kept times 2^n back to its own scale, rounded up */
+static swing_real est_unscale_up(swing_real x, uint32_t n)
 {
-    (void)k;
-    return n ? (int32_t)((uint32_t)x + (1u << (n - 1u))) >> n : x;
-}
-/* init: 2^-n as an est_mulk factor (0 <= n <= 31; only est_shr's k, which q16 ignores) */
-static swing_real est_pow2k(uint32_t n)
-{
-    return n ? (int32_t)(1u << (32u - n)) : INT32_MAX;
+    return (int32_t)(((uint32_t)x + (1u << n) - 1u) >> n);
 }
 /* init: a gain stored in units of 2^-16 (Q16.16 of 65536 L) is the Q0.32 of L: as it is */
 static swing_real est_k16(swing_pval v)
@@ -127,18 +126,13 @@ static inline swing_real est_half(swing_real x)
 {
     return x * SWING_R_LIT(0.5);
 }
-static inline swing_real est_shr(swing_real x, swing_real k, uint32_t n)
+#define EST_SCALED 0
+#define EST_SHR(x, rnd, n) (x)
+#define EST_HALF(x, rnd, n) ((x) * SWING_R_LIT(0.5))
+static swing_real est_unscale_up(swing_real x, uint32_t n)
 {
-    (void)n;
-    return x * k; /* k = 2^-n: exact */
-}
-static swing_real est_pow2k(uint32_t n)
-{
-    swing_real k = SWING_R_ONE;
-    uint32_t i;
-    for (i = 0; i < n && i < 32u; ++i)
-        k = k * SWING_R_LIT(0.5);
-    return k;
+    (void)n; /* n = 0: nothing is kept scaled */
+    return x;
 }
 #endif
 
@@ -228,8 +222,9 @@ int swing_est_init(swing_est *est, const swing_params *p)
             kl = est_half(kl);
             dl = est_half(dl);
         }
+        if (!EST_SCALED)
+            n = 0; /* float/double: the scale is a power of two, exact, so none is kept */
         c->bias_shift = (uint16_t)n;
-        c->bias_k = est_pow2k(n);
         for (j = 0; j < 2; ++j) /* L3 2^n: exact (powers of two) */
             for (k = 0; k < (int)n; ++k) {
                 c->L[j][2] = swing_r_add_fit(c->L[j][2], c->L[j][2]);
@@ -263,9 +258,10 @@ int swing_est_init(swing_est *est, const swing_params *p)
             ++n;
         }
         c->vel_shift = (uint16_t)n;
-        c->vel_k = est_pow2k(n);
-        c->vel_k1 = est_pow2k(n + 1u);
-        c->bias_v_k = est_pow2k(c->bias_shift - n);
+        c->bias_n = (uint16_t)(c->bias_shift - n);
+        c->vel_rnd = n ? 1u << (n - 1u) : 0u;
+        c->half_rnd = 1u << n;
+        c->bias_rnd = c->bias_n ? 1u << (c->bias_n - 1u) : 0u;
         for (k = 0; k < (int)n; ++k) { /* times 2^n: exact (powers of two) */
             c->acc_k = swing_r_add_fit(c->acc_k, c->acc_k);
             for (j = 0; j < 2; ++j) {
@@ -286,6 +282,8 @@ int swing_est_init(swing_est *est, const swing_params *p)
     g = est_count((int32_t)c->glitch);
     c->r_max_m = swing_r_mag(g);
     c->pos_max = est_pos_max(p->meas_q_max_rad, c->rpc);
+    c->pos_max2 = 2u * c->pos_max; /* pos_max <= 2^30 (below) */
+    c->glitch2 = 2u * c->glitch;
     {
         /* the stale window W as swing_ctrl's (the same expression: the same W in every build;
          * a W beyond the range is clipped, not refused) */
@@ -295,6 +293,7 @@ int swing_est_init(swing_est *est, const swing_params *p)
                                                                         &ov2), 8u * hz, 1u, &ov2),
                                              SWING_R_LIT(0.5)), 65535u);
         c->stale_ticks = (uint16_t)(w < 2u ? 2u : w);
+        c->stale_trip = SWING_EST_STILL_FAST + c->stale_ticks;
     }
     /* q16 range proof: every value a tick computes, from the checks the tick makes (|c| <= G,
      * |r| <= G, |w| <= w_max, |d| <= d_max, |qdd_cmd| <= acc_max, |pos| <= pos_max, |q0| <=
@@ -309,8 +308,8 @@ int swing_est_init(swing_est *est, const swing_params *p)
      * within est_mulk's |a| <= 16384 by the same bounds. Float/double: the same checks, which
      * only a nonsense set fails. */
     /* S: the unscaled s bound (acc_k and d_max are kept scaled) */
-    s = swing_r_badd(est_mulk(est_mulk(c->acc_max, c->acc_k), c->vel_k),
-                     est_mulk(d_max, c->bias_k));
+    s = swing_r_badd(est_unscale_up(est_mulk(c->acc_max, c->acc_k), c->vel_shift),
+                     est_unscale_up(d_max, c->bias_shift));
     s = swing_r_badd(s, s);
     if (ov || c->pos_max > 0x40000000u || !(w_max <= lim) ||
         !(swing_r_badd(swing_r_badd(g, g), swing_r_badd(w_max, s)) <= lim) ||
@@ -341,33 +340,11 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
         s->pos = 0;
         s->q0 = q_rad[j];
         s->dq = s->w = s->d = SWING_R_ZERO;
-        s->still_n = 0;
-        s->still_v = 0;
+        s->still = 0;
     }
     est->s.faults = 0;
-    est->s.q2 = q_rad[1];
     est->s.magic = SWING_EST_RUN;
     return SWING_STATUS_OK;
-}
-
-/* The stale rule on counts for one joint whose count did not change (swing_est.h): W such
- * ticks after the velocity estimate reached V since the count last changed. In W ticks at V a
- * joint moves err_max / 8 (40 counts of a 4096-count encoder at the shipped limits); stopping
- * within one count from V needs V^2 / (2 rad_per_count), 800 rad/s^2 there. Out of line: a
- * moving joint's count changes on most ticks. */
-#if defined(__GNUC__)
-__attribute__((noinline))
-#endif
-static uint32_t est_still(const swing_est_const *c, swing_est_joint *s, swing_rmag wm)
-{
-    uint32_t n = s->still_n + 1u;
-    if (n > c->stale_ticks)
-        n = c->stale_ticks;
-    if (s->still_v > wm)
-        wm = s->still_v;
-    s->still_n = (uint16_t)n;
-    s->still_v = wm;
-    return (n >= c->stale_ticks && wm >= c->stale_v_m) ? SWING_EST_FAULT_STALE : 0u;
 }
 
 /* a commanded acceleration beyond +-acc_max (or NaN: no prediction from it) */
@@ -390,135 +367,162 @@ static swing_real est_acc_clip(const swing_est_const *c, swing_real a)
 #endif
 
 /* One joint's tick (swing_est_step): the equations of swing_est.h. Returns SWING_EST_FAULT_*
- * bits; on a fault the joint's state is left part-updated (the fault latches, start resets). */
+ * bits; on a fault the joint's state is left part-updated (the fault latches, start resets).
+ * The order of the work is the cost's: everything a moving joint needs inline, the count
+ * position and the stale rule's reset only on a tick whose count changed. */
 SWING_EST_TICK uint32_t est_joint(const swing_est_const *c, swing_est_joint *s,
                                   const swing_real *L, uint32_t count, swing_real a,
                                   swing_real *q, swing_real *qd)
 {
     /* the count change mod 2^bits as a signed number (wrap of a narrower counter) */
-    int32_t dc = (int32_t)((count - s->last) << c->shift) >> c->shift, pos;
-    uint32_t adc = dc < 0 ? 0u - (uint32_t)dc : (uint32_t)dc;
-    swing_real sa, r, w, d;
+    int32_t dc = (int32_t)((count - s->last) << c->shift) >> c->shift;
+    swing_real sa, r, w, d, dq;
     swing_rmag wm;
     s->last = count;
-    if (adc > c->glitch)
+    /* |dc| > glitch_counts: one unsigned compare */
+    if ((uint32_t)dc + c->glitch > c->glitch2)
         return SWING_EST_FAULT_GLITCH;
-    pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
-    if ((pos < 0 ? 0u - (uint32_t)pos : (uint32_t)pos) > c->pos_max)
-        return SWING_EST_FAULT_RANGE;
-    s->pos = pos;
     if (!(swing_r_mag(a) <= c->acc_max_m))
         a = est_acc_clip(c, a);
     /* s (times 2^vel_shift): the commanded acceleration and the bias in counts/tick^2 */
-    sa = swing_r_add_fit(est_mulk(a, c->acc_k),
-                         est_shr(s->d, c->bias_v_k, (uint32_t)(c->bias_shift - c->vel_shift)));
+    sa = swing_r_add_fit(est_mulk(a, c->acc_k), EST_SHR(s->d, c->bias_rnd, c->bias_n));
     /* innovation: the new count against the prediction (offset from the old count) */
     r = swing_r_sub_fit(est_count(dc),
-                        swing_r_add_fit(swing_r_add_fit(s->dq, est_shr(s->w, c->vel_k,
+                        swing_r_add_fit(swing_r_add_fit(s->dq, EST_SHR(s->w, c->vel_rnd,
                                                                        c->vel_shift)),
-                                        est_shr(sa, c->vel_k1, c->vel_shift + 1u)));
+                                        EST_HALF(sa, c->half_rnd, c->vel_shift)));
     if (!(swing_r_mag(r) <= c->r_max_m))
         return SWING_EST_FAULT_GLITCH;
-    s->dq = swing_r_sub_fit(swing_r_mul_fit(L[0], r), r);
+    dq = swing_r_sub_fit(swing_r_mul_fit(L[0], r), r);
     w = swing_r_add_fit(swing_r_add_fit(s->w, sa), est_mulk(r, L[1]));
     d = swing_r_add_fit(s->d, est_mulk(r, L[2]));
     wm = swing_r_mag(w);
     if (!(wm <= c->w_max_m) || !(swing_r_mag(d) <= c->d_max_m))
         return SWING_EST_FAULT_RANGE;
+    s->dq = dq;
     s->w = w;
     s->d = d;
-    *q = swing_r_add_fit(swing_r_add_fit(s->q0, est_angle(pos, c->rpc)), est_mulk(s->dq, c->rpc));
-    *qd = swing_r_mul_fit(est_shr(w, c->vel_k, c->vel_shift), c->rpc_hz);
+    *qd = swing_r_mul_fit(EST_SHR(w, c->vel_rnd, c->vel_shift), c->rpc_hz);
     if (dc != 0) {
-        s->still_n = 0;
-        s->still_v = wm;
-        return 0u;
+        /* the count moved: the count position (|pos| <= pos_max: one unsigned compare) and the
+         * stale rule's reset */
+        int32_t pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
+        s->pos = pos;
+        s->still = wm >= c->stale_v_m ? SWING_EST_STILL_FAST : 0u;
+        *q = swing_r_add_fit(swing_r_add_fit(s->q0, est_angle(pos, c->rpc)),
+                             est_mulk(dq, c->rpc));
+        return (uint32_t)pos + c->pos_max > c->pos_max2 ? SWING_EST_FAULT_RANGE : 0u;
     }
-    return est_still(c, s, wm);
+    *q = swing_r_add_fit(swing_r_add_fit(s->q0, est_angle(s->pos, c->rpc)), est_mulk(dq, c->rpc));
+    {
+        /* the stale rule on counts (swing_est.h): W ticks without a change after |w| reached V
+         * since the count last changed. In W ticks at V a joint moves err_max / 8 (40 counts
+         * of a 4096-count encoder at the shipped limits); stopping within one count from V
+         * needs V^2 / (2 rad_per_count), 800 rad/s^2 there. still: the unchanged ticks
+         * (clipped at W) plus SWING_EST_STILL_FAST once |w| >= V. */
+        uint32_t st = s->still;
+        if ((st & 0xFFFFu) < c->stale_ticks)
+            ++st;
+        if (wm >= c->stale_v_m)
+            st |= SWING_EST_STILL_FAST;
+        s->still = st;
+        return st >= c->stale_trip ? SWING_EST_FAULT_STALE : 0u;
+    }
+}
+
+/* a latched fault: the position is no longer known, a reading swing_ctrl_step refuses
+ * (EFAULT, and zero torque since q is not sane). Out of line. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int est_fail(swing_est *est, uint32_t bad, swing_meas *meas)
+{
+    est->s.faults |= bad;
+    meas->q_rad[0] = meas->q_rad[1] = swing_r_unseen();
+    meas->qd_rad_s[0] = meas->qd_rad_s[1] = swing_r_unseen();
+    return SWING_STATUS_EFAULT;
 }
 
 int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
                    uint32_t ctrl_flags, swing_meas *meas)
 {
     const swing_est_const *c;
+    const swing_real(*L)[3];
     uint32_t bad;
-    int hold;
     if (!est || est->s.magic != SWING_EST_RUN || !counts || !qdd_cmd_rad_s2 || !meas)
         return SWING_STATUS_EINVAL;
     c = &est->c;
-    hold = (ctrl_flags & SWING_CTRL_FLAG_DONE) != 0u; /* the hold's own (slower) gains */
-    bad = est_joint(c, &est->s.j[0], hold ? c->Lh[0] : c->L[0], counts[0], qdd_cmd_rad_s2[0],
-                    &meas->q_rad[0], &meas->qd_rad_s[0]);
-    bad |= est_joint(c, &est->s.j[1], hold ? c->Lh[1] : c->L[1], counts[1], qdd_cmd_rad_s2[1],
-                     &meas->q_rad[1], &meas->qd_rad_s[1]);
-    if (bad | est->s.faults) {
-        /* the position is no longer known: a reading swing_ctrl_step refuses (EFAULT, and
-         * zero torque since q is not sane) */
-        est->s.faults |= bad;
-        meas->q_rad[0] = meas->q_rad[1] = swing_r_unseen();
-        meas->qd_rad_s[0] = meas->qd_rad_s[1] = swing_r_unseen();
-        return SWING_STATUS_EFAULT;
-    }
+    L = (ctrl_flags & SWING_CTRL_FLAG_DONE) ? c->Lh : c->L; /* the hold's own (slower) gains */
+    bad = est_joint(c, &est->s.j[0], L[0], counts[0], qdd_cmd_rad_s2[0], &meas->q_rad[0],
+                    &meas->qd_rad_s[0]);
+    bad |= est_joint(c, &est->s.j[1], L[1], counts[1], qdd_cmd_rad_s2[1], &meas->q_rad[1],
+                     &meas->qd_rad_s[1]);
+    if (bad | est->s.faults)
+        return est_fail(est, bad, meas);
     return SWING_STATUS_OK;
 }
 
-/* The acceleration the model gives the applied torque when it is not the law's (a clipped or
- * zeroed tick): a += M(q)^-1 (tau_applied - tau_law), M at the estimate's q2 (report eq. A.6).
+/* A tick whose command was clipped or zeroed (last->flags has SATURATED or SAFE): the
+ * acceleration the model gives the applied torque, a = v + M(q)^-1 (tau_applied - tau_law), M
+ * at the estimate's q2 (the last tick's, from the state: report eq. A.6), then swing_est_step.
  * Saturating arithmetic; out of line: only on such ticks. */
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-static void est_clip_fix(const swing_est *est, const swing_pval *m, swing_real d0, swing_real d1,
-                         swing_real a[2])
+static int est_tick_clipped(swing_est *est, const uint32_t counts[2], const swing_ctrl *ctl,
+                            const swing_cmd *last, swing_meas *meas)
 {
-    /* m: the controller's model of this tick (alpha beta delta ...; the one after t_f past it) */
-    swing_real s2, c2, m11, m12, det;
+    swing_real a[2], s2, c2, m11, m12, det, q2, d0, d1;
+    const swing_est_joint *j2 = &est->s.j[1];
+    const swing_pval *m;
     uint32_t ov = 0;
-    swing_r_sincos(est->s.q2, &s2, &c2);
+    a[0] = ctl->s.qdd_cmd[0];
+    a[1] = ctl->s.qdd_cmd[1];
+    if (est->s.magic != SWING_EST_RUN ||
+        (swing_r_same(last->tau_Nm[0], ctl->s.tau_law[0]) &&
+         swing_r_same(last->tau_Nm[1], ctl->s.tau_law[1])))
+        return swing_est_step(est, counts, a, last->flags, meas);
+    /* the controller's model of the tick that made last (the one after t_f past it, format
+     * v2); its own parameter set's if ctl was never initialised. The clock has moved on since:
+     * at the first piece after t_f with r = 0, last was the motion's. */
+    m = ctl->s.cur.model ? ctl->s.cur.model : est->c.p->model;
+    if (ctl->s.cur.model && ctl->c.p && ctl->s.seg == ctl->c.n_seg && ctl->s.r == 0u)
+        m = ctl->c.p->model;
+    d0 = swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov);
+    d1 = swing_r_sub(last->tau_Nm[1], ctl->s.tau_law[1], &ov);
+    /* q2 as the last tick's output (the same expression as est_joint's) */
+    q2 = swing_r_add_fit(swing_r_add_fit(j2->q0, est_angle(j2->pos, est->c.rpc)),
+                         est_mulk(j2->dq, est->c.rpc));
+    swing_r_sincos(q2, &s2, &c2);
     m12 = swing_r_add(m[2], swing_r_mul(m[1], c2, &ov), &ov);
     m11 = swing_r_add(m[0], swing_r_mul(swing_r_add(m[1], m[1], &ov), c2, &ov), &ov);
     det = swing_r_sub(swing_r_mul(m11, m[2], &ov), swing_r_mul(m12, m12, &ov), &ov);
-    if (!(det > SWING_R_ZERO))
-        return;
-    /* M^-1 = [delta -M12; -M12 M11] / det, one division (q16: 1 / det <= 1 / det_min of the
-     * positive-definite M, Q16.16 step relative 1.5e-5 / (1 / det)) */
-    det = swing_r_div(SWING_R_ONE, det, &ov);
-    a[0] = swing_r_add(a[0], swing_r_mul(swing_r_sub(swing_r_mul(m[2], d0, &ov),
-                                                     swing_r_mul(m12, d1, &ov), &ov), det, &ov),
-                       &ov);
-    a[1] = swing_r_add(a[1], swing_r_mul(swing_r_sub(swing_r_mul(m11, d1, &ov),
-                                                     swing_r_mul(m12, d0, &ov), &ov), det, &ov),
-                       &ov);
+    if (det > SWING_R_ZERO) {
+        /* M^-1 = [delta -M12; -M12 M11] / det, one division (q16: 1 / det <= 1 / det_min of
+         * the positive-definite M, Q16.16 step relative 1.5e-5 / (1 / det)) */
+        det = swing_r_div(SWING_R_ONE, det, &ov);
+        a[0] = swing_r_add(a[0], swing_r_mul(swing_r_sub(swing_r_mul(m[2], d0, &ov),
+                                                         swing_r_mul(m12, d1, &ov), &ov),
+                                             det, &ov),
+                           &ov);
+        a[1] = swing_r_add(a[1], swing_r_mul(swing_r_sub(swing_r_mul(m11, d1, &ov),
+                                                         swing_r_mul(m12, d0, &ov), &ov),
+                                             det, &ov),
+                           &ov);
+    }
+    return swing_est_step(est, counts, a, last->flags, meas);
 }
+
+static const swing_real est_zero2[2] = {SWING_R_ZERO, SWING_R_ZERO};
 
 int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *ctl,
                    const swing_cmd *last, swing_meas *meas)
 {
-    swing_real a[2] = {SWING_R_ZERO, SWING_R_ZERO};
-    uint32_t flags = 0;
-    int st;
-    if (!est || est->s.magic != SWING_EST_RUN)
-        return SWING_STATUS_EINVAL;
-    if (ctl && last) {
-        a[0] = ctl->s.qdd_cmd[0];
-        a[1] = ctl->s.qdd_cmd[1];
-        flags = last->flags;
-        if (!swing_r_same(last->tau_Nm[0], ctl->s.tau_law[0]) ||
-            !swing_r_same(last->tau_Nm[1], ctl->s.tau_law[1])) {
-            uint32_t ov = 0;
-            /* the controller's model of the tick that made last (the one after t_f past it,
-             * format v2); its own parameter set's if ctl was never initialised. The clock has
-             * moved on since: at the first piece after t_f with r = 0, last was the motion's. */
-            const swing_pval *m = ctl->s.cur.model ? ctl->s.cur.model : est->c.p->model;
-            if (ctl->s.cur.model && ctl->c.p && ctl->s.seg == ctl->c.n_seg && ctl->s.r == 0u)
-                m = ctl->c.p->model;
-            est_clip_fix(est, m,
-                         swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov),
-                         swing_r_sub(last->tau_Nm[1], ctl->s.tau_law[1], &ov), a);
-        }
-    }
-    st = swing_est_step(est, counts, a, flags, meas);
-    if (st == SWING_STATUS_OK)
-        est->s.q2 = meas->q_rad[1];
-    return st;
+    if (!ctl || !last)
+        return swing_est_step(est, counts, est_zero2, 0u, meas);
+    /* only a clipped or zeroed command differs from the law's (swing_ctrl_step sets SATURATED
+     * on a clip, SAFE on every zeroed command) */
+    if (last->flags & (SWING_CTRL_FLAG_SATURATED | SWING_CTRL_FLAG_SAFE))
+        return est_tick_clipped(est, counts, ctl, last, meas);
+    return swing_est_step(est, counts, ctl->s.qdd_cmd, last->flags, meas);
 }
