@@ -59,15 +59,14 @@ typedef struct swing_ctrl_diag {
 } swing_ctrl_diag;
 
 /* One joint's reference on one piece of the motion, in the piece's parameter u in [0, 1]:
- *   q   = base + (c0 + u (3 cd + u (3 b + u a))) / 6
+ *   q   = base + (b + u (3 cd + u (3 b + u a))) / 6
  *   qd  = ((a u + 2 b) u + cd) k1
  *   qdd = (a u + b) k2
  * Spline segment s (report eq. 1.20, 1.21) from its control points P0..P3 = P[s..s+3]:
- * base = P1, c0 = b = P0 - 2 P1 + P2, a = P3 - P0 + 3 (P1 - P2), cd = P2 - P0, k1 = 1 / (2 h),
+ * base = P1, b = P0 - 2 P1 + P2, a = P3 - P0 + 3 (P1 - P2), cd = P2 - P0, k1 = 1 / (2 h),
  * k2 = 1 / h^2 (integer sums of the points: exact in q16). Braking tail: see swing_ctrl.c. */
 typedef struct swing_ctrl_form {
     swing_real base; /* rad */
-    swing_real c0;   /* rad */
     swing_real a;    /* rad */
     swing_real b;    /* rad */
     swing_real cd;   /* rad */
@@ -102,11 +101,13 @@ typedef struct swing_ctrl_const {
     swing_real k2[2];        /* [spline, after t_f]: 1 / h^2, 1 / T^2 [1/s^2] */
     swing_rmag q_max_m;      /* swing_r_mag keys of meas_q_max_rad, meas_qd_max_rad_s, */
     swing_rmag qd_max_m;     /* err_max_rad and tau_max_Nm[] (cheap compares per tick) */
-    swing_rmag err_max_m;
+    swing_rmag err_max_m;    /* (this one: 6 err_max_rad, see swing_ctrl_step) */
     swing_rmag tau_max_m[2];
     swing_rmag stale_qd_m;   /* key of the stale rule's speed V = meas_qd_max_rad_s / 64 */
     uint16_t stale_ticks;    /* the stale rule's window W (2..65535), see swing_ctrl_step */
     uint16_t brake_ticks;    /* after ETRACKING: brake this long, then safe torque off (0.5 s) */
+    swing_real kq6[2][2];    /* K[i][j] / 6 for the position gains j = 0, 1 (rounded): the tick
+                                multiplies them by 6 (q_d - q) [1/s^2] */
     swing_real hold_q_rad[2]; /* where the motion ends: the stop's last point, or the tail's
                                  end q(t_f) + qd(t_f) T / 3 */
     swing_ctrl_form tail[2];  /* the braking tail per joint (without a stop) */

@@ -115,8 +115,11 @@ static inline swing_real swing_r_mul(swing_real a, swing_real b, uint32_t *ov)
     (void)ov;
     return a * b;
 }
+/* The spline parameter u in [0, 1] (swing_u_at): a swing_real here; SWING_U_ONE is u = 1. */
+typedef swing_real swing_u;
+#define SWING_U_ONE SWING_R_ONE
 /* c * u with u in [0, 1] (the spline parameter). */
-static inline swing_real swing_r_mulu(swing_real c, swing_real u)
+static inline swing_real swing_r_mulu(swing_real c, swing_u u)
 {
     return c * u;
 }
@@ -167,7 +170,7 @@ static inline swing_uinv swing_uinv_make(uint32_t n_ticks)
     return SWING_R_ONE / (swing_real)n_ticks;
 }
 /* u = r / N for 0 <= r <= N. */
-static inline swing_real swing_u_at(uint32_t r, swing_uinv inv)
+static inline swing_u swing_u_at(uint32_t r, swing_uinv inv)
 {
     return (swing_real)r * inv;
 }
@@ -347,15 +350,30 @@ static inline swing_real swing_r_mul(swing_real a, swing_real b, uint32_t *ov)
                 (int64_t)((int32_t)al * bh) + (int64_t)((al * bl + 0x8000u) >> 16);
     return swing_q16_sat64(r, ov);
 }
-/* c * u for u in [0, 65536] (the spline parameter, Q16.16 in [0, 1]). |c*u| <= |c| so it never
- * saturates; bit-identical to swing_r_mul but done as two 32-bit products, c = ch 2^16 + cl:
- * (c u + 2^15) >> 16 = ch u + ((cl u + 2^15) >> 16), ch u fits int32, cl u + 2^15 fits uint32. */
-SWING_SCALAR_INLINE swing_real swing_r_mulu(swing_real c, swing_real u)
+/* The spline parameter u in [0, 1) as a Q0.32 fraction (uint32_t u / 2^32), and SWING_U_ONE =
+ * 2^32 - 1 standing for u = 1 (the end of a piece: init's evaluation there). Why 32 bits: q(u)
+ * moves by qd h per unit of u (h the piece's duration), e.g. 6 rad/s x 0.44 s = 2.7 rad, so a
+ * Q16.16 u (rounded, +-0.5 lsb, jittering from tick to tick) put +-1.3 lsb of jitter on q_d and
+ * so on the command (x Kp x M: 4.8 mN m per lsb of q for Kp 900, M11 0.35 kg m^2: 4.8 N m/s at
+ * 1 kHz, the q16 excess of the torque rate in tests/rt_sil_rate.c); a Q0.32 u moves it to
+ * 2^-16 lsb. */
+typedef uint32_t swing_u;
+#define SWING_U_ONE 0xFFFFFFFFu
+/* c * u / 2^32 rounded, (c u + 2^31) >> 32, for u in Q0.32 (the spline parameter): |result| <=
+ * |c| so it never saturates, and SWING_U_ONE gives c exactly ((c (2^32 - 1) + 2^31) >> 32 = c).
+ * Four 32-bit products, c = ch 2^16 + cl, u = uh 2^16 + ul, cl uh = th 2^16 + tl (cl, uh, ul,
+ * th, tl unsigned): ch uh + th + floor((ch ul + tl + floor(cl ul / 2^16) + 2^15) / 2^16)
+ * (dropping cl ul's low half inside a floor by 2^16 of an integer cannot change it). Every
+ * term fits 32 bits, and the middle sum does for ch <= 32766, i.e. exact for every c below
+ * 32767 2^16 (the tick's values are <= SWING_R_TICK_MAX = 2^30: tests/rt_scalar.c). */
+SWING_SCALAR_INLINE swing_real swing_r_mulu(swing_real c, swing_u u)
 {
     int32_t ch = c >> 16;
-    uint32_t cl = (uint32_t)c & 0xFFFFu;
-    return (int32_t)(ch * u + (int32_t)((cl * (uint32_t)u + 0x8000u) >> 16));
+    uint32_t cl = (uint32_t)c & 0xFFFFu, uh = u >> 16, ul = u & 0xFFFFu, t = cl * uh;
+    uint32_t mid = (uint32_t)(ch * (int32_t)ul) + (t & 0xFFFFu) + ((cl * ul) >> 16) + 0x8000u;
+    return ch * (int32_t)uh + (int32_t)(t >> 16) + ((int32_t)mid >> 16);
 }
+
 /* init: a * num / den rounded to nearest (ties away from zero), saturated; den > 0,
  * num < 2^31. Equal to (|a| num + floor(den / 2)) / den in 64-bit arithmetic with a's sign,
  * computed by swing_q16_umuldiv (no libgcc 64-bit helpers). */
@@ -412,13 +430,14 @@ static inline swing_uinv swing_uinv_make(uint32_t n_ticks)
         return 0xFFFFFFFFu; /* r is always 0 */
     return swing_q16_umuldiv(0xFFFFFFFFu, 1u, n_ticks, 0u) + 1u; /* floor((2^32 - 1) / N) + 1 */
 }
-/* u = r / N in Q16.16, within 1.5 lsb of exact, for 0 <= r <= N <= 65535 (r = N gives 65536). */
-static inline swing_real swing_u_at(uint32_t r, swing_uinv inv)
+/* u = r / N in Q0.32 for 0 <= r <= N <= 65535 (r = N gives SWING_U_ONE): r inv with inv =
+ * 2^32 / N + eps, 0 < eps <= 1, is r 2^32 / N + r eps, above the exact value by less than
+ * r 2^-32 (< 2^-16): a smooth ramp in r, no jitter from tick to tick. */
+static inline swing_u swing_u_at(uint32_t r, swing_uinv inv)
 {
     uint32_t x = r * inv;
-    if (inv != 0xFFFFFFFFu && x < r) /* r == N: the product wrapped past 2^32 */
-        return SWING_R_ONE;
-    return (int32_t)((x >> 16) + ((x >> 15) & 1u));
+    return x < r ? SWING_U_ONE : x; /* r == N >= 2: the product wrapped past 2^32 (N = 1: 1 inv
+                                       is SWING_U_ONE itself) */
 }
 
 /* ---- tick arithmetic (q16): the caller has proved the result fits.
@@ -555,11 +574,11 @@ static inline swing_real swing_oracle_div6(swing_real a)
     swing_real r = (swing_real)(((int64_t)a * 715827883 + 2147483648LL) >> 32);
     return swing_oracle_seen(r, swing_r_div6_fit(a), swing_r_mag(a) > (uint32_t)SWING_R_TICK_MAX);
 }
-static inline swing_real swing_oracle_mulu(swing_real c, swing_real u)
+static inline swing_real swing_oracle_mulu(swing_real c, swing_u u)
 {
-    uint32_t ov = (uint32_t)(u < 0 || u > SWING_R_ONE);
-    swing_real r = swing_r_mul(c, u, &ov);
-    return swing_oracle_seen(r, swing_r_mulu(c, u), ov);
+    /* (c u + 2^31) >> 32 in int64_t: |c u| < 2^63 */
+    swing_real r = (swing_real)(((int64_t)c * (int64_t)u + 2147483648LL) >> 32);
+    return swing_oracle_seen(r, swing_r_mulu(c, u), 0u);
 }
 #define swing_r_add_fit swing_oracle_add
 #define swing_r_sub_fit swing_oracle_sub

@@ -77,25 +77,32 @@ SWING_CTRL_TICK void swing_ctrl_form_points(swing_ctrl_form *f, const swing_pval
     swing_real p12 = swing_r_sub_fit(P[1], P[2]);
     swing_real b = swing_r_add_fit(swing_r_sub_fit(P[0], P[1]), swing_r_sub_fit(P[2], P[1]));
     f->base = P[1];
-    f->c0 = b;
     f->b = b;
     f->a = swing_r_add_fit(swing_r_sub_fit(P[3], P[0]), swing_r_scale_fit(p12, 3));
     f->cd = swing_r_sub_fit(P[2], P[0]);
 }
 
-/* Evaluate a form at u (see swing_ctrl_form): ref = {q, qd, qdd}. At u = 1 (init: the end of
- * a piece) the products by u are exact, so that is the tick's value there bit for bit. */
-SWING_SCALAR_TICK2 void swing_ctrl_form_eval(const swing_ctrl_form *f, swing_real u,
+/* Evaluate a form at u (see swing_ctrl_form): ref = {S, qd, qdd}, S = 6 (q - base) (q itself is
+ * swing_ctrl_form_q: the tick forms the position error from S, at 1/6 lsb in q16). At u = 1
+ * (SWING_U_ONE, init: the end of a piece) the products by u are exact, so that is the tick's
+ * value there bit for bit. */
+SWING_SCALAR_TICK2 void swing_ctrl_form_eval(const swing_ctrl_form *f, swing_u u,
                                              swing_real k1, swing_real k2, swing_real ref[3])
 {
-    swing_real a = f->a, b = f->b, cd = f->cd, c0 = f->c0, base = f->base;
+    swing_real a = f->a, b = f->b, cd = f->cd;
     swing_real au = swing_r_mulu(a, u);
     swing_real y = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 3)), u);
     swing_real yd = swing_r_mulu(swing_r_add_fit(au, swing_r_scale_fit(b, 2)), u);
     y = swing_r_mulu(swing_r_add_fit(y, swing_r_scale_fit(cd, 3)), u);
-    ref[0] = swing_r_add_fit(base, swing_r_div6_fit(swing_r_add_fit(y, c0)));
+    ref[0] = swing_r_add_fit(y, b);
     ref[1] = swing_r_mul_fit(swing_r_add_fit(yd, cd), k1);
     ref[2] = swing_r_mul_fit(swing_r_add_fit(au, b), k2);
+}
+
+/* q = base + S / 6 of a form's S (swing_ctrl_form_eval) */
+static swing_real swing_ctrl_form_q(const swing_ctrl_form *f, swing_real S)
+{
+    return swing_r_add_fit(f->base, swing_r_div6_fit(S));
 }
 
 /* Out-of-line copies for init and segment entry (one body each instead of one per caller). */
@@ -156,7 +163,7 @@ static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_c
             pc->form[j] = c->tail[j];
         } else {
             pc->form[j].base = c->hold_q_rad[j];
-            pc->form[j].c0 = pc->form[j].a = pc->form[j].b = pc->form[j].cd = SWING_R_ZERO;
+            pc->form[j].a = pc->form[j].b = pc->form[j].cd = SWING_R_ZERO;
         }
     }
 }
@@ -165,7 +172,7 @@ static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_c
 SWING_CTRL_TICK void swing_ctrl_piece_eval(const swing_ctrl_piece *pc, uint32_t r,
                                            swing_real ref[2][3])
 {
-    swing_real u = swing_u_at(r, pc->uinv);
+    swing_u u = swing_u_at(r, pc->uinv);
     swing_ctrl_form_eval(&pc->form[0], u, pc->k1, pc->k2, ref[0]);
     swing_ctrl_form_eval(&pc->form[1], u, pc->k1, pc->k2, ref[1]);
 }
@@ -204,7 +211,7 @@ int swing_ctrl_reference(const swing_ctrl *ctl, uint32_t k, swing_real q_rad[2],
     swing_ctrl_piece_eval(&pc, r, ref);
     for (j = 0; j < 2; ++j) {
         if (q_rad)
-            q_rad[j] = ref[j][0];
+            q_rad[j] = swing_ctrl_form_q(&pc.form[j], ref[j][0]);
         if (qd_rad_s)
             qd_rad_s[j] = ref[j][1];
         if (qdd_rad_s2)
@@ -314,7 +321,8 @@ static void swing_ctrl_rates(swing_ctrl_const *c, int slot, uint32_t N, uint32_t
 }
 
 /* Braking tail (see swing_ctrl.h): per joint, q = q_f + v T (u - u^2 + u^3 / 3), u = tau / T,
- * as a form: base = q_f, c0 = 0, a = cd = 2 v T, b = -2 v T, k1 = 1 / (2T), k2 = 1 / T^2
+ * as a form (its constant term is b, see swing_ctrl_form): base = q_f + v T / 3 (rounded: the
+ * q16 tail is off by <= 0.5 lsb), a = cd = 2 v T, b = -2 v T, k1 = 1 / (2T), k2 = 1 / T^2
  * (qd = v (1 - u)^2, qdd = -2 v (1 - u) / T); the hold point is the tail at u = 1. */
 static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
 {
@@ -331,8 +339,8 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
         swing_real t_s;
         uint32_t n;
         swing_ctrl_form_at(&f, p->traj + (uint32_t)j * c->n_ctrl + (c->n_seg - 1u));
-        swing_ctrl_form_eval(&f, SWING_R_ONE, c->k1[0], SWING_R_ZERO, ref); /* at t_f */
-        tl->base = ref[0]; /* q(t_f) */
+        swing_ctrl_form_eval(&f, SWING_U_ONE, c->k1[0], SWING_R_ZERO, ref); /* at t_f */
+        tl->base = swing_ctrl_form_q(&f, ref[0]); /* q(t_f) */
         tl->a = ref[1];    /* v = qd(t_f) until T is known */
         t_s = swing_r_div(swing_r_muldiv(swing_r_bmul(swing_r_abs(ref[1]), mjj), 4u, 1u, ov),
                           p->tau_max_Nm[j], ov);
@@ -346,13 +354,15 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
     for (j = 0; j < 2; ++j) {
         swing_ctrl_form *tl = &c->tail[j];
         swing_real vt2 = swing_r_muldiv(tl->a, 2u * nt, hz, ov); /* 2 v T */
-        tl->c0 = SWING_R_ZERO;
+        /* q_f + 2 v T / 6 cannot wrap in a set the range proof accepts (|q_f| <= 2048 +
+         * rounding there, |2 v T / 6| <= 5462): a wrapped sum belongs to a refused set */
+        tl->base = swing_r_add_fit(tl->base, swing_r_muldiv(vt2, 1u, 6u, ov));
         tl->a = vt2;
         tl->b = swing_r_sub_fit(SWING_R_ZERO, vt2); /* |vt2| <= INT32_MAX */
         tl->cd = vt2;
         /* the hold point is exactly where the tail evaluates at u = 1 */
-        swing_ctrl_form_eval(tl, SWING_R_ONE, SWING_R_ZERO, SWING_R_ZERO, ref);
-        c->hold_q_rad[j] = ref[0];
+        swing_ctrl_form_eval(tl, SWING_U_ONE, SWING_R_ZERO, SWING_R_ZERO, ref);
+        c->hold_q_rad[j] = swing_ctrl_form_q(tl, ref[0]);
     }
 }
 
@@ -376,7 +386,7 @@ static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing
                                            k1));
     b3 = swing_r_badd(swing_r_badd(b, b), b);
     s6 = swing_r_badd(swing_r_badd(swing_r_badd(a, b3), swing_r_badd(b3, b3)),
-                      swing_r_badd(swing_r_abs(f->c0), swing_r_badd(swing_r_badd(cd, cd), cd)));
+                      swing_r_badd(b, swing_r_badd(swing_r_badd(cd, cd), cd))); /* b: the c0 */
     swing_ctrl_bd_max(&bd[0], swing_r_badd(swing_r_abs(f->base), s6)); /* >= |base| + s6 / 6 */
 }
 
@@ -385,8 +395,12 @@ static void swing_ctrl_form_bound(const swing_ctrl_form *f, swing_real k1, swing
  * measurement limits; refuse (ERANGE) unless all are <= SWING_R_TICK_MAX. First every control
  * point |P| <= SWING_R_TICK_MAX / 8, so the segment sums (|a| <= 8 max |P|) are exact. With the
  * reference bounds Q, QD, QDD (forms above), W = meas_qd_max, Qm = meas_q_max:
- *   |q_d - q| <= Q + Qm, while tracking |e_q| <= err_max, |e_qd| <= QD + W (safe: 0 and W);
- *   |v_i| <= QDD + sum_k |K_ik| E_k = V_i (each partial sum too);
+ *   |q_d - q| <= Q + Qm, and the tick's 6 (q_d - q) = 6 (base - q) + S <= 6 (Q + Qm) (Q >=
+ *   |base| + |S|); while tracking |e_q| <= err_max, |e_qd| <= QD + W (safe: 0 and W);
+ *   |v_i| <= QDD + sum_k |K_ik| E_k = V_i (each partial sum too; the position terms are
+ *   kq6 (6 e_q) with |kq6| <= |K| / 6 + 2^-17, i.e. |K| E_q + 3 E_q 2^-16 <= |K| E_q + 1/8
+ *   because E_q <= (Q + Qm) <= TICK_MAX / 6: rounding, like every product's, far inside the
+ *   headroom below);
  *   |c|, |s| <= 1, |M11| <= alpha + 2 |beta|, |M12| <= delta + |beta|;
  *   |tau1| <= |g1| + |g2| + M11 V1 + M12 V2 + |beta| W 3W + |b1| W,
  *   |tau2| <= |g2| + M12 V1 + delta V2 + |beta| W W + |b2| W, and so every partial sum.
@@ -411,8 +425,10 @@ enum swing_ctrl_breg {
     SWING_CTRL_BR_QD,   /* QD >= |qd_d| */
     SWING_CTRL_BR_QDD,  /* QDD >= |qdd_d| */
     SWING_CTRL_BR_ZERO,
+    SWING_CTRL_BR_SIX,  /* the constant 6 */
     /* written by the program, each one checked <= SWING_R_TICK_MAX */
-    SWING_CTRL_BR_EQM,  /* Q + Qm >= |q_d - q| (e[0], e[1] before the watchdog) */
+    SWING_CTRL_BR_EQM,  /* Q + Qm >= |base - q|, |q_d - q| */
+    SWING_CTRL_BR_EQM6, /* 6 (Q + Qm) >= |6 (base - q) + S| (e[0], e[1] before the watchdog) */
     SWING_CTRL_BR_EQ,   /* E_q = min(Q + Qm, err_max) >= |e_q| in the law */
     SWING_CTRL_BR_EQD,  /* E_qd = QD + W >= |e_qd| (tracking), >= |qd| (brake) */
     SWING_CTRL_BR_W2,   /* 2W >= |2 qd1| */
@@ -437,13 +453,15 @@ typedef char swing_ctrl_breg_block_first[SWING_CTRL_B_IN == SWING_CTRL_NPV ? 1 :
 static const uint8_t swing_ctrl_bprog[][3] = {
 #define B_(op, d, a, b)                                                                    \
     {SWING_CTRL_B_##op | SWING_CTRL_BR_##d, SWING_CTRL_BR_##a, SWING_CTRL_BR_##b}
-    B_(ADD, EQM, Q, QM),       /* |q_d - q| <= Q + Qm */
+    B_(ADD, EQM, Q, QM),       /* |base - q|, |q_d - q| <= Q + Qm */
+    B_(ADD, EQM6, ZERO, ZERO), /* |6 (base - q) + S| */
+    B_(MAC, EQM6, EQM, SIX),   /*    <= 6 (Q + Qm) (Q >= |base| + |S|) */
     B_(MIN, EQ, EQM, ERR),     /* |e_q| <= min(Q + Qm, err_max) */
     B_(ADD, EQD, QD, W),       /* |e_qd| <= QD + W */
     B_(ADD, W2, W, W),         /* |2 qd1| <= 2W */
     B_(ADD, W3, W2, W),        /* |2 qd1 + qd2| <= 3W */
-    B_(ADD, V1, QDD, ZERO),    /* v1 = qdd_d1 */
-    B_(MAC, V1, K1Q1, EQ),     /*    + K11 e_q1 */
+    B_(ADD, V1, QDD, ZERO),    /* v1 = qdd_d1 (sums in any order: every term >= 0) */
+    B_(MAC, V1, K1Q1, EQ),     /*    + K11 e_q1 (kq6 e[0], see swing_ctrl_law) */
     B_(MAC, V1, K1Q2, EQ),     /*    + K12 e_q2 */
     B_(MAC, V1, K1V1, EQD),    /*    + K13 e_qd1 */
     B_(MAC, V1, K1V2, EQD),    /*    + K14 e_qd2 */
@@ -522,6 +540,7 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
         const swing_pval *m = sp ? swing_ctrl_model_after(p) : p->model;
         rg[SWING_CTRL_BR_ZERO - SWING_CTRL_B_IN] = SWING_R_ZERO; /* the program writes only
                                                                     registers after these */
+        rg[SWING_CTRL_BR_SIX - SWING_CTRL_B_IN] = SWING_R_LIT(6.0);
         for (s = 0; s < sizeof swing_ctrl_bprog / sizeof swing_ctrl_bprog[0]; ++s) {
             const uint8_t *o = swing_ctrl_bprog[s];
             swing_real *d = &rg[(o[0] & 0x3Fu) - SWING_CTRL_B_IN];
@@ -585,7 +604,16 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
     c->seg_uinv = swing_uinv_make(N);
     c->q_max_m = swing_r_mag(p->meas_q_max_rad);
     c->qd_max_m = swing_r_mag(p->meas_qd_max_rad_s);
-    c->err_max_m = swing_r_mag(p->err_max_rad);
+    {
+        /* the watchdog compares 6 |q_d - q| (swing_ctrl_step): the key of 6 err_max; in q16 a
+         * product beyond the range is clipped, above every 6 |q_d - q| the range proof allows */
+        uint32_t ov2 = 0;
+        int i, j;
+        c->err_max_m = swing_r_mag(swing_r_muldiv(p->err_max_rad, 6u, 1u, &ov2));
+        for (i = 0; i < 2; ++i)
+            for (j = 0; j < 2; ++j)
+                c->kq6[i][j] = swing_r_muldiv(p->K[i][j], 1u, 6u, &ov2);
+    }
     c->tau_max_m[0] = swing_r_mag(p->tau_max_Nm[0]);
     c->tau_max_m[1] = swing_r_mag(p->tau_max_Nm[1]);
     {
@@ -622,11 +650,12 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
     return swing_ctrl_reset(ctl);
 }
 
-/* tau = M(q) v + C(q, qd) qd + B qd + G(q), v = qdd_ref + K e (eq. 2.10, A.6). Ranges: see
- * swing_ctrl_range_ok. */
+/* tau = M(q) v + C(q, qd) qd + B qd + G(q), v = qdd_ref + K e (eq. 2.10, A.6), with e =
+ * {6 e_q1, 6 e_q2, e_qd1, e_qd2} (see swing_ctrl_step). Ranges: see swing_ctrl_range_ok. */
 /* The joint values come as scalars, not arrays: inlined, they stay in registers, and no
  * array crosses a call (cppcheck's cross-function analysis misread the former qd[2]). */
-SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, const swing_pval *m, swing_real q0,
+SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, const swing_real kq6[2][2],
+                                    const swing_pval *m, swing_real q0,
                                     swing_real q1, swing_real qd0, swing_real qd1,
                                     const swing_real e[4], const swing_real qdd_ref[2],
                                     swing_real tau[2], swing_real v_out[2])
@@ -634,10 +663,11 @@ SWING_CTRL_TICK void swing_ctrl_law(const swing_params *p, const swing_pval *m, 
     /* m: alpha beta delta g1 g2 b1 b2, the model of this tick (swing_ctrl_step) */
     swing_real v[2], s1, c1, s2, c2, c12, m11, m12, bs2, t1, t2, g2c12;
     int i;
+    /* e[0], e[1] are 6 (q_d - q) (swing_ctrl_step): K e_q = (K / 6) e[0..1] */
     for (i = 0; i < 2; ++i) {
         swing_real a = qdd_ref[i];
-        a = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][0], e[0]));
-        a = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][1], e[1]));
+        a = swing_r_add_fit(a, swing_r_mul_fit(kq6[i][0], e[0]));
+        a = swing_r_add_fit(a, swing_r_mul_fit(kq6[i][1], e[1]));
         a = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][2], e[2]));
         v[i] = swing_r_add_fit(a, swing_r_mul_fit(p->K[i][3], e[3]));
     }
@@ -767,20 +797,26 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         ctl->s.q_last[1] = meas->q_rad[1];
         ctl->s.stale_n[0] = ctl->s.stale_n[1] = 0;
     }
-    e[0] = swing_r_sub_fit(ref[0][0], q[0]);
-    e[1] = swing_r_sub_fit(ref[1][0], q[1]);
+    /* the position error as E = 6 (q_d - q) = 6 (base - q) + S (swing_ctrl_form_eval): q16
+     * keeps S's 1/6 lsb instead of rounding q_d to the lsb first (that rounding jittered the
+     * command by up to Kp M11 lsb / 2 from tick to tick: tests/rt_sil_rate.c) */
+    e[0] = swing_r_add_fit(swing_r_scale_fit(swing_r_sub_fit(ctl->s.cur.form[0].base, q[0]), 6),
+                           ref[0][0]);
+    e[1] = swing_r_add_fit(swing_r_scale_fit(swing_r_sub_fit(ctl->s.cur.form[1].base, q[1]), 6),
+                           ref[1][0]);
     e[2] = swing_r_sub_fit(ref[0][1], qd[0]);
     e[3] = swing_r_sub_fit(ref[1][1], qd[1]);
     qddr[0] = ref[0][2];
     qddr[1] = ref[1][2];
     if ((bad | (uint32_t)latched) == 0) {
-        /* the watchdog; the peak so far is <= err_max (it stops at the first fault) */
+        /* the watchdog on 6 |q_d - q| against 6 err_max; the peak so far is <= err_max (it
+         * stops at the first fault) */
         ea0 = swing_r_mag(e[0]);
         ea1 = swing_r_mag(e[1]);
         if (ea1 > ea0)
             ea0 = ea1;
-        if (ea0 > swing_r_mag(ctl->d.err_peak_rad))
-            ctl->d.err_peak_rad = swing_r_of_mag(ea0);
+        if (ea0 > swing_r_mag(swing_r_scale_fit(ctl->d.err_peak_rad, 6)))
+            ctl->d.err_peak_rad = swing_r_div6_fit(swing_r_of_mag(ea0));
         if (ea0 > c->err_max_m)
             bad = SWING_CTRL_FAULT_TRACKING;
     }
@@ -797,7 +833,7 @@ int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd)
         e[3] = swing_r_sub_fit(SWING_R_ZERO, qd[1]);
     }
     /* the piece's model: it switches at t_f to the one after the payload's release */
-    swing_ctrl_law(p, ctl->s.cur.model, q[0], q[1], qd[0], qd[1], e, qddr, tau, ctl->s.qdd_cmd);
+    swing_ctrl_law(p, c->kq6, ctl->s.cur.model, q[0], q[1], qd[0], qd[1], e, qddr, tau, ctl->s.qdd_cmd);
     ctl->s.tau_law[0] = tau[0]; /* for swing_est: the command's acceleration, clip included */
     ctl->s.tau_law[1] = tau[1];
     if (off)

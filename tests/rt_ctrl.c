@@ -446,10 +446,16 @@ static void ctrl_should_refuse_angle_limit_beyond_sincos_range(void)
     rt_fixture_seal(&f);
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), is_float ? SWING_STATUS_ERANGE : SWING_STATUS_OK);
     f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(1e7); /* the case: brake torque off by 2 N m */
-    if (SWING_R_FIXED)
-        f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(16000.0); /* the largest q16 holds and proves */
+    if (SWING_R_FIXED) /* about the largest q16 proves: the tick forms 6 (q_d - q), 6 (Q + Qm)
+                          <= 16384 (swing_ctrl_range_ok) */
+        f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(2700.0);
     rt_fixture_seal(&f);
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), is_float ? SWING_STATUS_ERANGE : SWING_STATUS_OK);
+    if (SWING_R_FIXED) { /* and beyond it, the proof refuses */
+        f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(2740.0);
+        rt_fixture_seal(&f);
+        CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_ERANGE);
+    }
 }
 
 /* A frozen reading while the reference moves: the stale rule (swing_ctrl.h) latches EFAULT

@@ -121,13 +121,24 @@ static void scalar_mulu_should_equal_int64_product(void)
     uint32_t s = 1u, ov = 0, bad = 0;
     int i;
     for (i = 0; i < 1000000; ++i) {
-        swing_real c, u;
+        swing_real c;
+        swing_u u;
         s = s * 1664525u + 1013904223u;
         c = (swing_real)(SWING_R_FIXED ? (int32_t)s : (int32_t)(s >> 12) - 524288);
-        u = (swing_real)(SWING_R_FIXED ? (int32_t)((s >> 7) % 65537u) : 0);
-        if (!SWING_R_FIXED)
-            u = (swing_real)((double)((s >> 7) % 65537u) / 65536.0);
+#if defined(SWING_SCALAR_Q16)
+        /* u in Q0.32 (SWING_U_ONE included): (c u + 2^31) >> 32 in int64_t, for every c
+         * below 32767 2^16 (its precondition) */
+        u = i % 1000 == 0 ? SWING_U_ONE : s * 2246822519u + (s >> 13);
+        if (c >= 32767 * 65536)
+            c = i % 2 ? 32767 * 65536 - 1 : (swing_real)(c - 65536);
+        bad += swing_r_mulu(c, u) !=
+               (swing_real)(((int64_t)c * (int64_t)u + 2147483648LL) >> 32);
+        if (u == SWING_U_ONE && c != INT32_MIN)
+            bad += swing_r_mulu(c, u) != c;
+#else
+        u = (swing_real)((double)((s >> 7) % 65537u) / 65536.0);
         bad += swing_r_mulu(c, u) != swing_r_mul(c, u, &ov);
+#endif
         if (SWING_R_FIXED) { /* swing_r_mul against the plain int64 formula, full range */
             uint32_t o2 = 0, t = s * 2654435761u;
             int64_t w = ((int64_t)(int32_t)s * (int32_t)(t >> (s & 15u)) + 0x8000) >> 16;
@@ -196,7 +207,9 @@ static void scalar_umuldiv_should_equal_uint64_formula(void)
     CHECK_INT(swing_q16_umuldiv(0xFFFFFFFFu, 1u, 7u, 0u), 0xFFFFFFFFu / 7u);
 }
 
-/* u = r / N from the integer tick, within 1.5 lsb (q16: ceil(2^32/N) adds < 1, rounding 0.5) or rounding (float/double), r = N -> 1. */
+/* u = r / N from the integer tick: q16 in Q0.32, r inv with inv = ceil(2^32 / N) is above the
+ * exact value by less than r 2^-32 (a ramp, no rounding); float/double within rounding; r = N
+ * -> 1. */
 static void scalar_u_clock_should_be_exact_function_of_tick(void)
 {
     static const uint32_t ns[] = {1u, 2u, 3u, 7u, 125u, 200u, 1000u, 4096u, 65521u, 65535u};
@@ -205,15 +218,24 @@ static void scalar_u_clock_should_be_exact_function_of_tick(void)
     for (i = 0; i < sizeof(ns) / sizeof(ns[0]); ++i) {
         uint32_t n = ns[i], r;
         swing_uinv inv = swing_uinv_make(n);
-        for (r = 0; r <= n; ++r) {
-            double u = SWING_R_TO_DOUBLE(swing_u_at(r, inv));
+        for (r = 0; r < n; ++r) {
+#if defined(SWING_SCALAR_Q16)
+            double u = (double)swing_u_at(r, inv) / 4294967296.0, ex = (double)r / (double)n;
+            CHECK(u >= ex && u - ex < (double)r / 4294967296.0 + 1e-15);
+#else
+            double u = (double)swing_u_at(r, inv);
+#endif
             worst = fmax(worst, fabs(u - (double)r / (double)n));
         }
-        CHECK_NEAR(SWING_R_TO_DOUBLE(swing_u_at(n, inv)), 1.0, SWING_R_FIXED ? 0.0 : 1e-6);
-        CHECK(swing_u_at(0, inv) == SWING_R_ZERO);
+#if defined(SWING_SCALAR_Q16)
+        CHECK(swing_u_at(n, inv) == SWING_U_ONE);
+#else
+        CHECK_NEAR((double)swing_u_at(n, inv), 1.0, 1e-6);
+#endif
+        CHECK(swing_u_at(0, inv) == 0);
     }
     printf("  [%s] u = r/N worst error %.3g\n", SWING_SCALAR_NAME, worst);
-    CHECK_NEAR(worst, 0.0, SWING_R_FIXED ? 1.5 / 65536.0 : 1e-6);
+    CHECK_NEAR(worst, 0.0, SWING_R_FIXED ? 65535.0 / 4294967296.0 : 1e-6);
 }
 
 int main(void)

@@ -4,10 +4,11 @@
  * binds: unbounded peak 46 N m/s); at a smooth rest end the torque step between the holding
  * torque and the first / last command is <= taud_max / tick_hz, and <= 1 % of tau_max without a
  * rate bound. Fast: few starts, no continuation.
- * q16: the command carries the quantisation of the angle error times the gain (one lsb,
- * 2^-16 rad, x Kp 900 x M11 0.35 kg m^2 = 4.7e-3 N m, i.e. 4.7 N m/s per lsb at 1 kHz), so its
- * tick-to-tick rate is reported, and the bound is asserted on the rate over 10 ticks (10 ms:
- * where a current loop's bandwidth sees it), where the jitter averages out. */
+ * Asserted per tick for every scalar type, and over 10 ticks (10 ms: where a current loop's
+ * bandwidth sees it). q16: one lsb of position error (2^-16 rad) x Kp 900 x M11 0.35 kg m^2 is
+ * 4.8 mN m, 4.8 N m/s at 1 kHz, so the reference's rounding matters: the runtime evaluates the
+ * spline at a Q0.32 u and forms 6 (q_d - q) at 1/6 lsb (runtime/swing_arith.h, swing_ctrl.c);
+ * with a Q16.16 u and q_d rounded to the lsb the throw's peak per tick was 1.36 x taud_max. */
 #include "sil_harness.h"
 #include "swing_test.h"
 
@@ -91,8 +92,7 @@ static void commanded_rate_should_stay_within_bound(void)
     CHECK_INT(o.faults, 0);
     for (j = 0; j < 2; j++) {
         CHECK(o.rate10_peak_Nm_s[j] <= 1.1 * TAUD);
-        if (!SWING_R_FIXED)
-            CHECK(o.rate_peak_Nm_s[j] <= 1.1 * TAUD);
+        CHECK(o.rate_peak_Nm_s[j] <= 1.1 * TAUD);
     }
 }
 
@@ -127,8 +127,7 @@ static void smooth_end_steps_should_be_small(void)
     CHECK(st[0] <= TAUD / 1000.0);
     CHECK(st[1] <= TAUD / 1000.0);
     CHECK(o.rate10_peak_Nm_s[0] <= 1.1 * TAUD && o.rate10_peak_Nm_s[1] <= 1.1 * TAUD);
-    if (!SWING_R_FIXED)
-        CHECK(o.rate_peak_Nm_s[0] <= 1.1 * TAUD && o.rate_peak_Nm_s[1] <= 1.1 * TAUD);
+    CHECK(o.rate_peak_Nm_s[0] <= 1.1 * TAUD && o.rate_peak_Nm_s[1] <= 1.1 * TAUD);
     /* without the rate bound the same task's ends: the step is at most 1 % of a torque bound
      * of 10 N m (tau_sat, what the drive is sized for) */
     t.taud_max_Nm_s[0] = t.taud_max_Nm_s[1] = 0.0;
