@@ -13,8 +13,8 @@ size_t swing_qp_memsize(int n, int m)
 {
     const size_t ipm = (size_t)(n * n + 5 * n + 8 * m);
     /* + ints: active set (n), row nonzero counts (m) and column indices (m n) */
-    const size_t gi = (size_t)(2 * n * n + 6 * n + 2 + 2 * m)
-                      + ((size_t)(n + m + m * n) * sizeof(int) + sizeof(double) - 1) / sizeof(double);
+    const size_t gi = (size_t)(2 * n * n + 6 * n + 2 + 2 * m + m * n)
+                      + ((size_t)(n + 3 * m + m * n) * sizeof(int) + sizeof(double) - 1) / sizeof(double);
     return sizeof(double) * (ipm > gi ? ipm : gi);
 }
 
@@ -229,12 +229,12 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
                    const double *h, double *x, double *lam, void *work, int *iters)
 {
     double *J = (double *)work, *R = J + n * n, *d = R + n * n, *z = d + n, *r = z + n;
-    double *u = r + n + 1, *sl = u + n + 1, *rn = sl + m, *tmp = rn + m;
+    double *u = r + n + 1, *sl = u + n + 1, *rn = sl + m, *tmp = rn + m, *gv = tmp + n;
     /* the int arrays are carved from the same double-aligned caller buffer (alignment of int
      * divides that of double): a storage reuse, not a reinterpretation of values */
     /* cppcheck-suppress invalidPointerCast */
-    int *act = (int *)(tmp + n), *nnz = act + n, *col = nnz + m;
-    int q = 0, it, i, j, k, status = SWING_QP_MAXITER;
+    int *act = (int *)(gv + m * n), *nnz = act + n, *col = nnz + m, *gs = col + m * n, *g2 = gs + m;
+    int q = 0, it, i, j, k, status = SWING_QP_MAXITER, ng = 0;
     const int maxit = 10 * (n + m) + 50;
     double gnorm = 0.0;
 
@@ -268,36 +268,72 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
     memcpy(J, R, sizeof(double) * (size_t)(n * n));
     memset(R, 0, sizeof(double) * (size_t)(n * n));
     for (i = 0; i < m; i++) {
-        /* rows are sparse (a torque row touches <= 9 variables): keep their nonzero columns */
+        /* rows are sparse (a torque row touches <= 9 variables): keep their nonzero columns
+         * and values packed (gv), so the scans below read them in sequence */
         const double *Gi = G + i * n;
         double nn = 0.0;
         nnz[i] = 0;
         for (j = 0; j < n; j++)
             if (Gi[j] != 0.0) {
                 nn += Gi[j] * Gi[j];
+                gv[i * n + nnz[i]] = Gi[j];
                 col[i * n + nnz[i]++] = j;
             }
         rn[i] = nn > 0.0 ? 1.0 / sqrt(nn) : 0.0; /* violations are compared per unit normal */
         lam[i] = 0.0;
+        /* rows in groups gs[g] (g2[g]: with row gs[g] + 1): row i + 1 pairs with row i when it
+         * is row i negated except its last nonzero, which is equal (the two sides of a bound
+         * |c| <= 1 beside the SQP's elastic slack column). With a = the negated part of G_i x
+         * and e = the last term, G_i x = a + e and G_{i+1} x = e - a: half the scan below. */
+        if (ng > 0 && !g2[ng - 1] && gs[ng - 1] == i - 1 && nnz[i] == nnz[i - 1] && nnz[i] > 0) {
+            const int L = nnz[i], *c0 = col + (i - 1) * n, *c1 = col + i * n;
+            const double *g0 = gv + (i - 1) * n, *g1 = gv + i * n;
+            int same = c0[L - 1] == c1[L - 1] && g0[L - 1] == g1[L - 1];
+            for (k = 0; k + 1 < L && same; k++)
+                same = c0[k] == c1[k] && g0[k] == -g1[k];
+            if (same) {
+                g2[ng - 1] = 1;
+                continue;
+            }
+        }
+        gs[ng] = i;
+        g2[ng++] = 0;
     }
 
     for (it = 0; it < maxit; it++) {
         /* most violated row: s_i = h_i - G_i x < 0, scaled by |G_i| */
-        int p = -1;
+        int p = -1, gg;
         double worst = 0.0, sp;
-        for (i = 0; i < m; i++) {
-            const double *Gi = G + i * n;
-            const int *ci = col + i * n;
-            double v = h[i];
-            for (k = 0; k < nnz[i]; k++)
-                v -= Gi[ci[k]] * x[ci[k]];
-            sl[i] = v;
-            if (lam[i] != 0.0 || rn[i] == 0.0) /* lam marks the active set while iterating */
+        for (gg = 0; gg < ng; gg++) {
+            /* lam marks the active set while iterating */
+            const int i0 = gs[gg], L = nnz[i0], *ci = col + i0 * n;
+            const int on0 = lam[i0] == 0.0 && rn[i0] != 0.0;
+            const int on1 = g2[gg] && lam[i0 + 1] == 0.0 && rn[i0 + 1] != 0.0;
+            const double *gi = gv + i0 * n;
+            double a = 0.0, e = 0.0, v;
+            if (!on0 && !on1)
                 continue;
-            v *= rn[i];
-            if (v < worst) {
-                worst = v;
-                p = i;
+            for (k = 0; k + 1 < L; k++)
+                a += gi[k] * x[ci[k]];
+            if (L > 0)
+                e = gi[L - 1] * x[ci[L - 1]];
+            if (on0) {
+                v = h[i0] - (a + e);
+                sl[i0] = v;
+                v *= rn[i0];
+                if (v < worst) {
+                    worst = v;
+                    p = i0;
+                }
+            }
+            if (on1) {
+                v = h[i0 + 1] - (e - a);
+                sl[i0 + 1] = v;
+                v *= rn[i0 + 1];
+                if (v < worst) {
+                    worst = v;
+                    p = i0 + 1;
+                }
             }
         }
         if (p < 0 || worst > -1e-11 * (1.0 + gnorm)) {
@@ -310,13 +346,14 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
             /* d = J' n+ with n+ = -G_p (the row as a >= constraint) */
             double t1 = HUGE_VAL, t2 = HUGE_VAL, zn = 0.0, t;
             int kdrop = -1;
-            const double *Gp = G + p * n;
+            const double *gp = gv + p * n;
             const int *cp = col + p * n;
-            for (j = 0; j < n; j++) {
-                double s = 0.0;
-                for (k = 0; k < nnz[p]; k++)
-                    s -= J[cp[k] * n + j] * Gp[cp[k]];
-                d[j] = s;
+            for (j = 0; j < n; j++)
+                d[j] = 0.0;
+            for (k = 0; k < nnz[p]; k++) {
+                const double *Jr = J + cp[k] * n, gk = gp[k];
+                for (j = 0; j < n; j++)
+                    d[j] -= Jr[j] * gk;
             }
             for (i = 0; i < n; i++) { /* z = J2 d2 */
                 double s = 0.0;
@@ -336,7 +373,7 @@ int swing_qp_solve(int n, int m, const double *H, const double *g, const double 
                     kdrop = j;
                 }
             for (k = 0; k < nnz[p]; k++)
-                zn -= z[cp[k]] * Gp[cp[k]];
+                zn -= z[cp[k]] * gp[k];
             if (fabs(zn) > 1e-14 * (1.0 + gnorm))
                 t2 = -sp / zn;
             if (t1 == HUGE_VAL && t2 == HUGE_VAL) {
