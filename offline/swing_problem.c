@@ -746,6 +746,8 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
             swing_model_inverse_hess(&pb->model, z, z + 2, z + 4, S);
             if (tff)
                 point_eval_d2(pb, tf, s, pb->quad_u[k], z, dz, lm.L, d2tt, d2tx);
+            double Sc[6][6], Tc[6], ci[2];
+            int a, c;
             memset(Hl, 0, sizeof(Hl));
             for (i = 0; i < 2; i++) {
                 const double wsum = W, sg = tau[i] > 0 ? 1.0 : -1.0;
@@ -753,11 +755,12 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                 T[i][0] = Jq[i][0]; T[i][1] = Jq[i][1];
                 T[i][2] = Jv[i][0]; T[i][3] = Jv[i][1];
                 T[i][4] = Ja[i][0]; T[i][5] = Ja[i][1];
-                tau_hess(S[i], T[i], dz, lm.L, tff, d2tt, d2tx, Ht);
-                /* 1/2 W tau^2: W (g g' + tau Ht) + tau (g Wt' + Wt g') */
+                /* 1/2 W tau^2: W (g g' + tau Ht) + tau (g Wt' + Wt g'); the curvature terms
+                 * c_i Ht_i of both joints are summed below as one Ht of sum c_i (S_i, T_i) */
+                ci[i] = W * tau[i];
                 for (l = 0; l < lm.L; l++)
                     for (m = 0; m < lm.L; m++)
-                        Hl[l][m] += W * (dtau[i][l] * dtau[i][m] + tau[i] * Ht[l][m]);
+                        Hl[l][m] += W * dtau[i][l] * dtau[i][m];
                 if (tff)
                     for (l = 0; l < lm.L; l++) {
                         Hl[l][0] += tau[i] * dtau[i][l] * Wt;
@@ -767,10 +770,10 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                     phi = fabs(tau[i]) - pb->tau_max_Nm[i];
                     if (phi > 0.0) {
                         const double ws = pb->tau_weight;
+                        ci[i] += ws * wsum * phi * sg;
                         for (l = 0; l < lm.L; l++)
                             for (m = 0; m < lm.L; m++)
-                                Hl[l][m] += ws * wsum * (dtau[i][l] * dtau[i][m]
-                                                         + phi * sg * Ht[l][m]);
+                                Hl[l][m] += ws * wsum * dtau[i][l] * dtau[i][m];
                         if (tff)
                             for (l = 0; l < lm.L; l++) {
                                 Hl[l][0] += ws * phi * sg * dtau[i][l] * Wt;
@@ -779,6 +782,16 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                     }
                 }
             }
+            /* Ht is linear in (S, T): one local Hessian for both joints */
+            for (a = 0; a < 6; a++) {
+                Tc[a] = ci[0] * T[0][a] + ci[1] * T[1][a];
+                for (c = 0; c < 6; c++)
+                    Sc[a][c] = ci[0] * S[0][a][c] + ci[1] * S[1][a][c];
+            }
+            tau_hess(Sc, Tc, dz, lm.L, tff, d2tt, d2tx, Ht);
+            for (l = 0; l < lm.L; l++)
+                for (m = 0; m < lm.L; m++)
+                    Hl[l][m] += Ht[l][m];
             scatter(H, nx, &lm, Hl);
         }
     if (!lam)
@@ -803,21 +816,29 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                 point_eval_d2(pb, tf, pb->pt_seg[k], pb->pt_u[k], z, dz, lm.L, d2tt, d2tx);
             memset(Hl, 0, sizeof(Hl));
             if (tau_rows) {
+                double Sc[6][6], wi[2];
+                int a, c;
                 point_tau(pb, z, dz, lm.L, tau, dtau);
                 swing_model_inverse_jac(&pb->model, z, z + 2, z + 4, 0, Jq, Jv, Ja);
                 swing_model_inverse_hess(&pb->model, z, z + 2, z + 4, S);
-                for (i = 0; i < 2; i++) {
-                    const double tm = pb->tau_max_Nm[i] - pb->tau_shrink_Nm;
-                    const double w = (lam[row + 2 * i] - lam[row + 2 * i + 1]) / tm;
-                    T[0] = Jq[i][0]; T[1] = Jq[i][1];
-                    T[2] = Jv[i][0]; T[3] = Jv[i][1];
-                    T[4] = Ja[i][0]; T[5] = Ja[i][1];
-                    if (w == 0.0)
-                        continue;
-                    tau_hess(S[i], T, dz, lm.L, tff, d2tt, d2tx, Ht);
+                for (i = 0; i < 2; i++)
+                    wi[i] = (lam[row + 2 * i] - lam[row + 2 * i + 1])
+                            / (pb->tau_max_Nm[i] - pb->tau_shrink_Nm);
+                /* sum_i w_i Ht_i = Ht of sum_i w_i (S_i, T_i): Ht is linear in them */
+                for (a = 0; a < 6; a++)
+                    for (c = 0; c < 6; c++)
+                        Sc[a][c] = wi[0] * S[0][a][c] + wi[1] * S[1][a][c];
+                T[0] = wi[0] * Jq[0][0] + wi[1] * Jq[1][0];
+                T[1] = wi[0] * Jq[0][1] + wi[1] * Jq[1][1];
+                T[2] = wi[0] * Jv[0][0] + wi[1] * Jv[1][0];
+                T[3] = wi[0] * Jv[0][1] + wi[1] * Jv[1][1];
+                T[4] = wi[0] * Ja[0][0] + wi[1] * Ja[1][0];
+                T[5] = wi[0] * Ja[0][1] + wi[1] * Ja[1][1];
+                if (wi[0] != 0.0 || wi[1] != 0.0) {
+                    tau_hess(Sc, T, dz, lm.L, tff, d2tt, d2tx, Ht);
                     for (l = 0; l < lm.L; l++)
                         for (m = 0; m < lm.L; m++)
-                            Hl[l][m] += w * Ht[l][m];
+                            Hl[l][m] += Ht[l][m];
                 }
             }
             if (vel_rows && tff)
