@@ -333,15 +333,30 @@ typedef struct ms_job {
  * lands most starts near the feasible set, where the hard SQP converges instead of stalling
  * at an infeasible stationary point. soft is caller memory for the problem copy. */
 #define SOFT_WEIGHT 1000.0
+/* A pre-phase (the soft penalty before the hard problem, the torque-regularised pre-phase) only
+ * has to land near a basin, the real problem follows from there: at most this many iterations.
+ * Run to convergence, the soft phase took up to 140 iterations (its penalty is only once
+ * differentiable) and 60-80 % of a bounded start's time (random n = 12 cells). */
+#define PRE_MAX_ITER 30
+
+static void pre_opts(const swing_opt_opts *o, swing_opt_opts *op)
+{
+    *op = *o;
+    if (op->sqp.max_iter > PRE_MAX_ITER)
+        op->sqp.max_iter = PRE_MAX_ITER;
+}
+
 static void solve_start(const swing_problem *pb, swing_problem *soft, double *x,
                         const swing_opt_opts *o, swing_sqp_result *r, void *w)
 {
     int it0 = 0, qit0 = 0, fev0 = 0;
     if (pb->tau_mode == SWING_TAU_HARD) {
+        swing_opt_opts op;
+        pre_opts(o, &op);
         *soft = *pb;
         soft->tau_mode = SWING_TAU_SOFT;
         soft->tau_weight = SOFT_WEIGHT;
-        run_solver(soft, x, o, r, w);
+        run_solver(soft, x, &op, r, w);
         it0 = r->iters;
         qit0 = r->qp_iters;
         fev0 = r->f_evals;
@@ -416,7 +431,9 @@ static void *ms_worker(void *arg)
                      jb->mem->sqpw[jb->tid]);
         else if (rc->seeded == 2) {
             int it0;
-            run_solver(jb->mem->pre, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
+            swing_opt_opts op;
+            pre_opts(jb->opts, &op);
+            run_solver(jb->mem->pre, rc->x, &op, &rc->r, jb->mem->sqpw[jb->tid]);
             it0 = rc->r.iters;
             run_solver(jb->pb, rc->x, jb->opts, &rc->r, jb->mem->sqpw[jb->tid]);
             rc->r.iters += it0;
