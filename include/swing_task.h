@@ -25,6 +25,8 @@ typedef enum swing_objective {
     SWING_OBJ_EFFORT_TIME = 2 /* J + time_weight t_f */
 } swing_objective;
 
+#define SWING_TARGET_OBJ_MOTION 0       /* target_objective = motion (default) */
+#define SWING_TARGET_OBJ_MOTION_STOP 1  /* target_objective = motion+stop */
 #define SWING_SMOOTH_START 1 /* smooth_ends: qdd = 0 at t = 0 */
 #define SWING_SMOOTH_END 2   /* qdd = 0 at t = t_f */
 #define SWING_TASK_MAX_KEYS 64      /* room for the key table (swing_task.c checks it) */
@@ -76,6 +78,18 @@ typedef struct swing_task {
     double target_xy_m[2];
     int qf_box;
     double qf_min[4], qf_max[4];
+    /* target_objective (issue 12): what the target throw's release state minimises -
+     * SWING_TARGET_OBJ_MOTION: the motion's effort (the stop is planned afterwards);
+     * SWING_TARGET_OBJ_MOTION_STOP: the motion's effort plus the planned stop's (swing_relstop.h) */
+    int target_objective;
+    /* Set by the offline outer loop of motion+stop (swing_relstop.c), never by the parser: a
+     * quadratic model of the stop's effort over the release state z = {q1, q2, qd1, qd2, qdd1,
+     * qdd2} at t_f, relcost_g' (z - z0) + 1/2 (z - z0)' relcost_H (z - z0) (relcost_H row-major,
+     * positive semi-definite), added to the motion's objective; and a trust box
+     * relbox_lo..relbox_hi on z (intersected with qf_min..qf_max). */
+    int relcost_on;
+    double relcost_z0[6], relcost_g[6], relcost_H[36];
+    double relbox_lo[6], relbox_hi[6];
     int starts;               /* multi-start count */
     unsigned long seed;       /* multi-start seed */
     double taud_max_Nm_s[2];  /* torque-rate bound |dtau_i/dt| (0 0 = none) */

@@ -15,6 +15,10 @@ static void taud_hess(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL
                       const double *lam, double thresh, double *H, int row0);
 static void verify_taud(const swing_problem *pb, const double *x, int tick_hz, int per_seg,
                         swing_verify *v);
+/* target_objective = motion+stop (issue 12), defined at the end of this file: adds the stop's
+ * effort model to grad / H (may be NULL; curv: with z's own curvature), returns its value */
+static double relcost_add(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                          double *grad, double *H, int curv);
 
 void swing_gauss_legendre(int n, double *u, double *w)
 {
@@ -193,12 +197,25 @@ int swing_problem_init(swing_problem *pb, const swing_task *task, int n_ctrl)
         pb->target_xy_m[0] = task->target_xy_m[0];
         pb->target_xy_m[1] = task->target_xy_m[1];
         pb->target_tol_m = SWING_PROBLEM_TARGET_TOL_M;
+        if (task->relcost_on) {
+            /* motion+stop's outer loop (swing_relstop.c): the stop's effort model */
+            pb->relcost_on = 1;
+            memcpy(pb->relcost_z0, task->relcost_z0, sizeof pb->relcost_z0);
+            memcpy(pb->relcost_g, task->relcost_g, sizeof pb->relcost_g);
+            memcpy(pb->relcost_H, task->relcost_H, sizeof pb->relcost_H);
+        }
         for (j = 0; j < 2; j++) {
             const double val[3] = {task->qf[j], task->qf[2 + j], 0.0};
-            const double lo[3] = {task->qf_box ? task->qf_min[j] : -HUGE_VAL,
-                                  task->qf_box ? task->qf_min[2 + j] : -HUGE_VAL, -HUGE_VAL};
-            const double hi[3] = {task->qf_box ? task->qf_max[j] : HUGE_VAL,
-                                  task->qf_box ? task->qf_max[2 + j] : HUGE_VAL, HUGE_VAL};
+            double lo[3] = {task->qf_box ? task->qf_min[j] : -HUGE_VAL,
+                            task->qf_box ? task->qf_min[2 + j] : -HUGE_VAL, -HUGE_VAL};
+            double hi[3] = {task->qf_box ? task->qf_max[j] : HUGE_VAL,
+                            task->qf_box ? task->qf_max[2 + j] : HUGE_VAL, HUGE_VAL};
+            int k;
+            if (task->relcost_on)
+                for (k = 0; k < 3; k++) {   /* its trust box on z, within the task's box */
+                    lo[k] = fmax(lo[k], task->relbox_lo[2 * k + j]);
+                    hi[k] = fmin(hi[k], task->relbox_hi[2 * k + j]);
+                }
             /* a smooth end (qdd = 0 fixed, above) stays fixed */
             if (swing_problem_set_bc(pb, j, 1, pb->bcs[j].fixed[1] & SWING_BC_QDD, val, lo, hi)
                 != SWING_STATUS_OK)
@@ -414,6 +431,8 @@ double swing_problem_objective(const swing_problem *pb, const double *x, double 
         }
     if (effort_out)
         *effort_out = J;
+    if (pb->relcost_on && swing_problem_objective_kind(pb) != SWING_OBJ_TIME)
+        Jsoft += relcost_add(pb, P, tf, grad, H, 0);   /* H: Gauss-Newton, dz' H dz (PSD) */
     switch (swing_problem_objective_kind(pb)) {
     case SWING_OBJ_TIME: /* f = t_f: the effort above is only reported */
         if (grad) {
@@ -794,6 +813,8 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                     Hl[l][m] += Ht[l][m];
             scatter(H, nx, &lm, Hl);
         }
+    if (pb->relcost_on && swing_problem_objective_kind(pb) != SWING_OBJ_TIME)
+        relcost_add(pb, P, tf, 0, H, 1);
     if (!lam)
         return;
     if (pb->taud_on)
@@ -1327,4 +1348,52 @@ double swing_problem_landing_x(const swing_model *mdl, const double z[4], double
     if (t_out)
         *t_out = t;
     return px + vx * t;
+}
+
+/* ---- target_objective = motion+stop (issue 12) ------------------------------------------------
+ * phi(z) = g' d + 1/2 d' H d, d = z - z0, z = {q1, q2, qd1, qd2, qdd1, qdd2} at t_f (u = 1 of
+ * the last segment), as a jet in point_eval's local coordinates: z is linear in the free points
+ * for a fixed t_f, so its own curvature (curv) is only through t_f (point_eval_d2). Without
+ * curv, the Hessian is dz' H dz: positive semi-definite, the Gauss-Newton part. */
+static double relcost_add(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTRL], double tf,
+                          double *grad, double *H, int curv)
+{
+    const int s = pb->nseg - 1, nx = pb->nx;
+    double z[6], dz[6][MAXL], d2tt[6], d2tx[6][MAXL];
+    jet d[6], phi, t;
+    jet_ctx c;
+    local_map lm;
+    int a, b, l, m;
+    point_eval(pb, P, tf, s, 1.0, z, dz, &lm);
+    c.L = (grad || H) ? lm.L : 0;
+    c.order = H ? 2 : 1;
+    if (H && curv && pb->tf_free)
+        point_eval_d2(pb, tf, s, 1.0, z, dz, lm.L, d2tt, d2tx);
+    for (a = 0; a < 6; a++) {
+        jet_const(&c, z[a] - pb->relcost_z0[a], &d[a]);
+        for (l = 0; l < c.L; l++)
+            d[a].g[l] = dz[a][l];
+        if (H && curv && pb->tf_free) {
+            d[a].H[0][0] = d2tt[a];
+            for (l = 1; l < c.L; l++)
+                d[a].H[l][0] = d[a].H[0][l] = d2tx[a][l];
+        }
+    }
+    jet_const(&c, 0.0, &phi);
+    for (a = 0; a < 6; a++) {
+        jet_lin(&c, 1.0, &phi, pb->relcost_g[a], &d[a], &phi);
+        for (b = 0; b < 6; b++)
+            if (pb->relcost_H[6 * a + b] != 0.0) {
+                jet_mul(&c, &d[a], &d[b], &t);
+                jet_lin(&c, 1.0, &phi, 0.5 * pb->relcost_H[6 * a + b], &t, &phi);
+            }
+    }
+    if (grad)
+        for (l = 0; l < c.L; l++)
+            grad[lm.gi[l]] += phi.g[l];
+    if (H)
+        for (l = 0; l < c.L; l++)
+            for (m = 0; m < c.L; m++)
+                H[lm.gi[l] * nx + lm.gi[m]] += phi.H[l][m];
+    return phi.v;
 }

@@ -61,6 +61,12 @@ typedef struct swing_problem {
      * y at x_land; rows +-(x_land - target x) - target_tol_m <= 0, after the box rows */
     int target_on;
     double target_xy_m[2], target_tol_m;
+    /* target_objective = motion+stop (issue 12, swing_relstop.h): a quadratic model of the
+     * planned stop's effort over the release state z = {q1, q2, qd1, qd2, qdd1, qdd2} at t_f,
+     * g' (z - z0) + 1/2 (z - z0)' H (z - z0) (H 6 x 6 row-major), added to the objective f
+     * (not to the effort), with exact first and second derivatives through the spline */
+    int relcost_on;
+    double relcost_z0[6], relcost_g[6], relcost_H[36];
     /* torque rate (issue 13): |dtau_i/dt| <= taud_max_i at the rate grid, both one-sided values
      * at every knot (the spline's jerk is piecewise constant); rows after all others */
     int taud_on;

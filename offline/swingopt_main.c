@@ -21,6 +21,7 @@
 #include "swing_header.h"
 #include "swing_lqr.h"
 #include "swing_opt.h"
+#include "swing_relstop.h"
 #include "swing_stop.h"
 #include "swing_report.h"
 #include "swing_report_csv.h"
@@ -1399,6 +1400,29 @@ int main(int argc, char **argv)
     if (rc)
         return rc;
     ok = result_ok(&task, &res);
+    if (ok && task.target_set && task.target_objective == SWING_TARGET_OBJ_MOTION_STOP) {
+        /* target_objective = motion+stop: the release that minimises J_motion + J_stop */
+        swing_relstop_info ri;
+        int rr = swing_relstop_solve(&task, &opts, &res, &ri);
+        if (rr == SWING_STATUS_ENOMEM) {
+            fprintf(stderr, "swingopt: out of memory\n");
+            return EXIT_INTERNAL;
+        }
+        ok = result_ok(&task, &res);
+        if (!c.quiet && rr == SWING_STATUS_OK) {
+            const double s0 = ri.J_motion0 + ri.J_stop0, s1 = ri.J_motion + ri.J_stop;
+            fprintf(info, "swingopt: target_objective = motion+stop: J_motion + J_stop = %.6g + "
+                    "%.6g = %.6g N^2 m^2 s (the motion's optimum alone: %.6g + %.6g = %.6g; "
+                    "%.2f %% lower), %d motion re-solves (%d accepted), %d stop solves for the "
+                    "models, %.2f s\n", ri.J_motion, ri.J_stop, s1, ri.J_motion0, ri.J_stop0, s0,
+                    s0 > 0.0 ? 100.0 * (s0 - s1) / s0 : 0.0, ri.iters, ri.accepted,
+                    ri.stop_solves, ri.time_s);
+        } else if (rr != SWING_STATUS_OK) {
+            fprintf(info, "swingopt: target_objective = motion+stop: the motion's optimum has no "
+                    "planned stop within the limits to start from: delivered as "
+                    "target_objective = motion\n");
+        }
+    }
     fill_header(&hin, &res, &opts, hash, c.storages);
     if (!c.quiet || !ok)
         print_summary(ok ? info : stderr, &task, &res);

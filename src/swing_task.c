@@ -30,12 +30,12 @@ enum key_id {
     KEY_PAYLOAD_KG, KEY_RELEASE, KEY_STOP_N_CTRL, KEY_STOP_TF_MIN, KEY_STOP_TF_MAX,
     KEY_STOP_Q_MIN, KEY_STOP_Q_MAX, KEY_STOP_OPTIONAL, KEY_STOP_TAU_SHARE,
     KEY_ENC_COUNTS, KEY_ENC_NOISE, KEY_ENC_BITS, KEY_TARGET, KEY_QF_MIN, KEY_QF_MAX,
-    KEY_TIME_LIMIT,
+    KEY_TIME_LIMIT, KEY_TARGET_OBJECTIVE,
     KEY_COUNT
 };
 
 enum key_kind { KIND_REAL, KIND_INT, KIND_TAU_MODE, KIND_VEL_MODE, KIND_OBJECTIVE, KIND_SMOOTH,
-                KIND_YESNO };
+                KIND_YESNO, KIND_TARGET_OBJ };
 
 
 /* Range rule for each number: lo < x (lo_open) or lo <= x, and x <= hi. */
@@ -108,6 +108,7 @@ static const key_def key_defs[KEY_COUNT] = {
     {"qf_max", KIND_REAL, 4, -BIG, BIG, 0, "upper bound of the release state theta1 theta2 "
      "theta1_dot theta2_dot"},
     {"time_limit", KIND_REAL, 1, 0.0, 1e6, 1, "solve time limit [s]"},
+    {"target_objective", KIND_TARGET_OBJ, 1, 0.0, 0.0, 0, "motion or motion+stop"},
 };
 
 typedef char swing_task_key_table_fits[KEY_COUNT <= SWING_TASK_MAX_KEYS ? 1 : -1];
@@ -528,8 +529,15 @@ static int parse_value(parse_state *ps, int line, int id, const char *val, size_
         return SWING_STATUS_OK;
     }
     if (kd->kind == KIND_TAU_MODE || kd->kind == KIND_VEL_MODE || kd->kind == KIND_OBJECTIVE
-        || kd->kind == KIND_SMOOTH) {
-        if (kd->kind == KIND_OBJECTIVE) {
+        || kd->kind == KIND_SMOOTH || kd->kind == KIND_TARGET_OBJ) {
+        if (kd->kind == KIND_TARGET_OBJ) {
+            if (is_word(val, vlen, "motion"))
+                ps->t.target_objective = SWING_TARGET_OBJ_MOTION;
+            else if (is_word(val, vlen, "motion+stop"))
+                ps->t.target_objective = SWING_TARGET_OBJ_MOTION_STOP;
+            else
+                goto bad_word;
+        } else if (kd->kind == KIND_OBJECTIVE) {
             if (is_word(val, vlen, "effort"))
                 ps->t.objective = SWING_OBJ_EFFORT;
             else if (is_word(val, vlen, "time"))
@@ -855,6 +863,14 @@ static int finish(parse_state *ps)
         return fail(ps->err, ps->line_of[KEY_TARGET], "target", 6,
                     "a target needs a payload that is released: payload_kg = <mass> and "
                     "release = yes");
+    if (ps->line_of[KEY_TARGET_OBJECTIVE] && !t->target_set)
+        return fail(ps->err, ps->line_of[KEY_TARGET_OBJECTIVE], "target_objective", 16,
+                    "target_objective says what a free release state minimises: it needs "
+                    "target = x y");
+    if (t->target_objective == SWING_TARGET_OBJ_MOTION_STOP && t->objective == SWING_OBJ_TIME)
+        return fail_key(ps, later(ps, KEY_TARGET_OBJECTIVE, KEY_OBJECTIVE),
+                        "target_objective = motion+stop adds the stop's effort to the motion's: "
+                        "expected objective = effort or effort+time, not time%.0s%.0s", 0.0, 0.0);
     if (ps->line_of[KEY_QF_MIN] || ps->line_of[KEY_QF_MAX]) {
         int j;
         const int id = ps->line_of[KEY_QF_MIN] ? KEY_QF_MIN : KEY_QF_MAX;
