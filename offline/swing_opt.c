@@ -647,6 +647,32 @@ static void kick_point(const swing_problem *pb, const swing_task *task, const do
     swing_problem_pack(pb, P, tf, x);
 }
 
+/* Transformed copies of a good point, kind 0..NXFORM-1 (the kicks stay within 0.6 rad of it):
+ * 0-2: its deviation from the cubic fit (same t_f) reflected, 2 C - P, on joint 1, joint 2 or
+ * both (the swing taken the other way); 3: the motion run backwards between the same ends,
+ * P'_i = q0 + qf - P_{m-i} (for a rest-to-rest task the time-reversed motion of the reversed
+ * task). Only the free points are taken over (pack). */
+#define NXFORM 4
+static void xform_point(const swing_problem *pb, const double *xb, int kind, double *x)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], Q[2][SWING_SPLINE_MAX_CTRL], C[SWING_SPLINE_MAX_CTRL];
+    const double tf = swing_problem_expand(pb, xb, P);
+    const int n = pb->n_ctrl;
+    int j, f;
+    for (j = 0; j < 2; j++) {
+        swing_spline_fit_cubic(n, tf, pb->bc[j], C);
+        for (f = 0; f < n; f++) {
+            if (kind == 3)
+                Q[j][f] = pb->bc[j][0] + pb->bc[j][2] - P[j][n - 1 - f];
+            else if (kind == 2 || kind == j)
+                Q[j][f] = 2.0 * C[f] - P[j][f];
+            else
+                Q[j][f] = P[j][f];
+        }
+    }
+    swing_problem_pack(pb, Q, tf, x);
+}
+
 /* The best distinct (by f, 1e-6 relative) converged minima among records [0, nrec), at most K,
  * best first, into top[] / topf[]; returns how many. */
 static int top_distinct(const opt_mem *m, int nrec, int K, double top[][SWING_PROBLEM_MAX_NX],
@@ -872,13 +898,18 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
         swing_opt_stats st2;
         const int nt = top_distinct(m, nrec, KICK_TOP, top, topf);
         int b2;
+        const int nk = nt * (KICK_EACH + NXFORM);
         for (k = 0; k < nt * KICK_EACH; k++) {
             kick_point(pb, task, top[k / KICK_EACH], o->seed, k, m->rec[k].x);
             m->rec[k].seeded = 1;
         }
-        b2 = multistart(pb, task, o, m, nt * KICK_EACH, &st2);
-        pool_add(cp, m, nt * KICK_EACH);
-        res->stats.n_kicks = nt * KICK_EACH;
+        for (k = 0; k < nt * NXFORM; k++) {
+            xform_point(pb, top[k / NXFORM], k % NXFORM, m->rec[nt * KICK_EACH + k].x);
+            m->rec[nt * KICK_EACH + k].seeded = 1;
+        }
+        b2 = multistart(pb, task, o, m, nk, &st2);
+        pool_add(cp, m, nk);
+        res->stats.n_kicks = nk;
         if (rec_ok(&m->rec[b2]) && m->rec[b2].r.f < last.f) {
             memcpy(x, m->rec[b2].x, sizeof(x));
             last = m->rec[b2].r;
@@ -894,28 +925,34 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
         swing_verify v;
         swing_opt_stats st3;
         const int nreg = o->starts / 2;
-        int b3, j;
+        int b3, j, nclip = 0;
         swing_problem_verify(pb, x, 0, SWING_OPT_VERIFY_PER_SEG, &v);
         *m->pre = *pb;
         m->pre->tau_mode = SWING_TAU_SOFT;
         m->pre->tau_weight = SOFT_WEIGHT;
         for (j = 0; j < 2; j++) {
             double tv = 1.2 * v.tau_peak_Nm[j];
-            if (pb->tau_mode == SWING_TAU_HARD && tv > pb->tau_max_Nm[j] - pb->tau_shrink_Nm)
+            if (pb->tau_mode == SWING_TAU_HARD && tv >= pb->tau_max_Nm[j] - pb->tau_shrink_Nm) {
                 tv = pb->tau_max_Nm[j] - pb->tau_shrink_Nm;
+                nclip++;
+            }
             m->pre->tau_max_Nm[j] = tv > 1e-6 ? tv : 1e-6;
         }
-        for (k = 0; k < nreg; k++) {
-            swing_opt_start_point(pb, task, o->seed, o->starts + k, m->rec[k].x);
-            m->rec[k].seeded = 2;
-        }
-        b3 = multistart(pb, task, o, m, nreg, &st3);
-        pool_add(cp, m, nreg);
-        res->stats.n_regularised = nreg;
-        if (rec_ok(&m->rec[b3]) && m->rec[b3].r.f < last.f) {
-            memcpy(x, m->rec[b3].x, sizeof(x));
-            last = m->rec[b3].r;
-            res->stats.J_best = last.effort;
+        /* both thresholds at the bound: the pre-phase is the random starts' own soft phase, the
+         * round would only be more random starts, which the adaptive stop has already judged */
+        if (nclip < 2) {
+            for (k = 0; k < nreg; k++) {
+                swing_opt_start_point(pb, task, o->seed, o->starts + k, m->rec[k].x);
+                m->rec[k].seeded = 2;
+            }
+            b3 = multistart(pb, task, o, m, nreg, &st3);
+            pool_add(cp, m, nreg);
+            res->stats.n_regularised = nreg;
+            if (rec_ok(&m->rec[b3]) && m->rec[b3].r.f < last.f) {
+                memcpy(x, m->rec[b3].x, sizeof(x));
+                last = m->rec[b3].r;
+                res->stats.J_best = last.effort;
+            }
         }
     }
     /* finish the best; should it fail snapping or verification, the next distinct minimum
