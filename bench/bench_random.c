@@ -109,16 +109,27 @@ static void fill_out(const swing_task *t, swing_opt_result *r, double c0, run_ou
     ro->cpu_s = cpu_s() - c0;
 }
 
-static int run_default(const swing_task *t, int starts, int threads, run_out *ro)
+static int exp_tau_points; /* experiment (--tau-points N): the solve's torque grid, 0 = task's */
+static int exp_redeliver;  /* experiment (--redeliver-dense N): see main */
+
+/* warm (may be NULL): an earlier result joining the starts (swing_opt_opts.warm); keep (may be
+ * NULL) receives the result. */
+static int run_default_warm(const swing_task *t0, int starts, int threads,
+                            const swing_opt_result *warm, swing_opt_result *keep, run_out *ro)
 {
     swing_opt_opts o;
     static swing_opt_result r;
     void *work;
     double c0 = cpu_s();
+    swing_task tt = *t0;
+    const swing_task *t = &tt;
+    if (exp_tau_points > 0)
+        tt.tau_points = exp_tau_points;
     swing_opt_defaults(t, &o);
     if (starts > 0)
         o.starts = starts;
     o.threads = threads;
+    o.warm = warm;
     work = malloc(swing_opt_memsize(t, &o));
     if (!work || swing_opt_solve(t, &o, work, &r) != SWING_STATUS_OK) {
         free(work);
@@ -132,7 +143,14 @@ static int run_default(const swing_task *t, int starts, int threads, run_out *ro
                 r.J_free, r.J, r.stats.refound, r.stats.random_starts, r.stats.n_kicks,
                 r.stats.n_regularised, r.refine_rounds, r.stats.n_fallback, r.time_s);
     fill_out(t, &r, c0, ro);
+    if (keep)
+        *keep = r;
     return 0;
+}
+
+static int run_default(const swing_task *t, int starts, int threads, run_out *ro)
+{
+    return run_default_warm(t, starts, threads, 0, 0, ro);
 }
 
 /* The default's delivery path from x0 (swing_opt_deliver_from), built-in or Ipopt backend. */
@@ -382,7 +400,8 @@ static int merge_refs(const char *outp, int nin, char **in)
 static int usage(void)
 {
     printf("usage: bench_random [--ref FILE] [--update] [-o MD] [--starts N] [--threads T]\n"
-           "                    [--only I,J,...]\n"
+           "                    [--only I,J,...] [--warm-looser | --warm-stretch]\n"
+           "                    [--tau-points N] [--redeliver-dense N]   (experiments: README)\n"
            "       bench_random --make-ref OUT [--from IN] [--seed S] [--cells N] [--deep K]\n"
            "                    [--threads T] [--range A-B]   (cells A..B-1 only, A a multiple of 3)\n"
            "       bench_random --merge OUT IN1 IN2 ...\n");
@@ -400,7 +419,7 @@ int main(int argc, char **argv)
     int ncells = 60, deep = 16, threads = 2, starts = 0, update = 0, i, rc, any_only = 0;
     int rfrom = 0, rto = RC_MAX_CELLS;
     int n_run = 0, n_t = 0, n_l = 0, n_false_inf = 0, n_improved = 0, n_noref = 0, n_both_inf = 0;
-    int n_dropped = 0, n_fb = 0;
+    int n_dropped = 0, n_fb = 0, warm_looser = 0;
     double times[RC_MAX_CELLS], cpus[RC_MAX_CELLS], ratio[RC_MAX_CELLS], t_begin = now_s();
     double c_begin = cpu_s();
     int order[RC_MAX_CELLS];
@@ -432,6 +451,14 @@ int main(int argc, char **argv)
             return merge_refs(v, argc - i - 2, argv + i + 2);
         else if (!strcmp(a, "--update"))
             update = 1;
+        else if (!strcmp(a, "--warm-looser"))
+            warm_looser = 1;
+        else if (!strcmp(a, "--warm-stretch"))
+            warm_looser = 2;
+        else if (!strcmp(a, "--tau-points") && v)
+            exp_tau_points = atoi(argv[++i]);
+        else if (!strcmp(a, "--redeliver-dense") && v)
+            exp_redeliver = atoi(argv[++i]);
         else if (!strcmp(a, "--only") && v) {
             char *p = argv[++i];
             any_only = 1;
@@ -467,6 +494,7 @@ int main(int argc, char **argv)
         swing_task t;
         double J, mg;
         const char *why;
+        int redelivered;
         if (any_only && !only[i])
             continue;
         /* only references that pass the delivery checks count */
@@ -479,11 +507,63 @@ int main(int argc, char **argv)
         }
         rc_task(set.seed, c, &t);
         fprintf(stderr, "bench-random: %s ...\n", c->name);
-        if (run_default(&t, starts, threads, &ro[i]) != 0) {
+        if (warm_looser && c->lim != RC_FREE) {
+            /* experiment (--warm-looser): the same task with the next looser limit set solved
+             * first (default), its delivered result a warm start of this one; the time
+             * columns are this cell's own solve */
+            static swing_opt_result lr;
+            swing_task tl;
+            run_out rl;
+            rc_task(set.seed, &set.c[i - 1], &tl);
+            if (run_default_warm(&tl, starts, threads, 0, &lr, &rl) != 0 || lr.status != SWING_SQP_CONVERGED)
+                rc = run_default(&t, starts, threads, &ro[i]);
+            else {
+                if (warm_looser == 2 && c->lim == RC_TAU_HULL) {
+                    /* --warm-stretch: the looser motion slowed down (same path, t_f scaled)
+                     * until its hull speeds meet this cell's bound */
+                    double st = 1.0;
+                    int j, k;
+                    for (j = 0; j < 2; j++)
+                        for (k = 0; k + 1 < lr.n_ctrl; k++) {
+                            const double v = fabs(lr.P[j][k + 1] - lr.P[j][k]) * (lr.n_ctrl - 3)
+                                             / lr.tf_s / c->qd_max[j];
+                            if (v > st)
+                                st = v;
+                        }
+                    lr.tf_s = fmin(lr.tf_s * st * 1.02, t.tf_max_s);
+                }
+                rc = run_default_warm(&t, starts, threads, &lr, 0, &ro[i]);
+            }
+        } else
+            rc = run_default(&t, starts, threads, &ro[i]);
+        if (rc != 0) {
             fprintf(stderr, "bench_random: %s: solve refused the task\n", c->name);
             return 4;
         }
-        if (ro[i].ok && offer(set.seed, c, ro[i].x, ro[i].nx, "default"))
+        redelivered = 0;
+        if (exp_redeliver > 0 && !ro[i].ok && ro[i].any) {
+            /* experiment (--redeliver-dense N): a grid minimum the default could not deliver,
+             * delivered again with an N-point torque grid (the time columns include it) */
+            swing_task td = t;
+            run_out rd;
+            const double tw = ro[i].time_s, tc = ro[i].cpu_s;
+            td.tau_points = exp_redeliver;
+            if (deliver(&td, ro[i].x_free, SWING_OPT_BUILTIN, &rd) == 0 && rd.ok) {
+                rd.J_free = ro[i].J_free;
+                rd.any = 1;
+                rd.starts = ro[i].starts;
+                rd.fallback = ro[i].fallback;
+                rd.time_s += tw;
+                rd.cpu_s += tc;
+                ro[i] = rd;
+                redelivered = 1;
+                fprintf(stderr, "  redelivered on %d points: J %.9g\n", exp_redeliver, rd.J);
+            }
+        }
+        if (ro[i].ok && offer(set.seed, c, ro[i].x, ro[i].nx,
+                              exp_tau_points ? "default-tau-points" :
+                              redelivered ? "default-redeliver" :
+                              (warm_looser && c->lim != RC_FREE ? "default-warm-looser" : "default")))
             n_improved++;
     }
 
