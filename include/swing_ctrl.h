@@ -156,7 +156,9 @@ uint32_t swing_params_checksum(const swing_params *p);
  *             outside [SWING_PARAMS_MIN_CTRL, SWING_CTRL_MAX_CTRL], stop.ticks_per_seg
  *             outside [1, SWING_CTRL_MAX_SEG_TICKS], its duration not
  *             stop.ticks_per_seg (stop.n_ctrl - 3) / tick_hz, its last three points not
- *             equal per joint (not at rest), stop.model not positive definite, a stop point
+ *             equal per joint (not at rest), its start not the motion's end state (q, qd,
+ *             qdd at t_f, per joint, within a tolerance from the storage's resolution:
+ *             swing_ctrl.c, swing_ctrl_stop_continues), stop.model not positive definite, a stop point
  *             or a tick value under stop.model beyond the q16 range; without it: a stop
  *             field that is not zero
  *   ECHECKSUM p->checksum != swing_params_checksum(p)

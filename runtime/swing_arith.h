@@ -144,6 +144,20 @@ static inline swing_real swing_r_bmul(swing_real a, swing_real b)
 {
     return a * b;
 }
+/* init: the resolution of stored values of magnitude <= m (m >= 0), for the planned stop's
+ * continuity check (swing_ctrl_init): a bound on one stored value's rounding and on the
+ * evaluation's, 8 units in the last place at m (float sums of points up to 8 m round at that
+ * size), and never below the producer's own tolerance, 1e-9 (1 + m) (swing_header.h,
+ * SWING_HEADER_STOP_CONT_TOL): (1 + m) 2^-29 in double, (1 + m) 2^-20 in float. */
+#if defined(SWING_SCALAR_DOUBLE)
+#define SWING_R_RES_REL 1.862645149230957e-09 /* 2^-29 */
+#else
+#define SWING_R_RES_REL 9.5367431640625e-07f /* 2^-20 */
+#endif
+static inline swing_real swing_r_res(swing_real m)
+{
+    return (SWING_R_ONE + m) * SWING_R_RES_REL;
+}
 /* init: smallest integer >= a (a >= 0), clipped to [0, lim]. */
 static inline uint32_t swing_r_ceil_u32(swing_real a, uint32_t lim)
 {
@@ -403,6 +417,12 @@ SWING_SCALAR_COLD swing_real swing_r_bmul(swing_real a, swing_real b)
 {
     uint32_t q = swing_q16_umuldiv((uint32_t)a, (uint32_t)b, 65536u, 32768u);
     return q > (uint32_t)SWING_Q16_MAX ? SWING_Q16_MAX : (int32_t)q;
+}
+/* init: the resolution of stored values (see the float build's): one lsb, whatever m. */
+static inline swing_real swing_r_res(swing_real m)
+{
+    (void)m;
+    return 1;
 }
 /* init: smallest integer >= a (a >= 0), clipped to [0, lim]. */
 static inline uint32_t swing_r_ceil_u32(swing_real a, uint32_t lim)

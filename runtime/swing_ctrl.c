@@ -327,8 +327,6 @@ static void swing_ctrl_rates(swing_ctrl_const *c, int slot, uint32_t N, uint32_t
 static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
 {
     const swing_params *p = c->p;
-    swing_ctrl_form f;
-    swing_real ref[3];
     uint32_t hz = p->tick_hz, nt = (hz + 63u) / 64u; /* T >= 1/64 s: 1/T^2 <= 4096 fits q16 */
     int j;
     for (j = 0; j < 2; ++j) {
@@ -336,13 +334,16 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
         /* M_jj,max: alpha + 2 |beta| for joint 1, delta for joint 2 */
         swing_real mjj = j ? p->model[2] : swing_r_badd(p->model[0], swing_r_badd(
                                                swing_r_abs(p->model[1]), swing_r_abs(p->model[1])));
-        swing_real t_s;
+        /* at t_f, the last segment's u = 1 in closed form from its last three points P1..P3
+         * (the form's values there, bit for bit): q = P1 + (P3 + 4 P2 - 5 P1) / 6, v = qd =
+         * (P3 - P1) k1 (exact sums: the points are <= 2048 by the range proof, or refused) */
+        const swing_pval *P = p->traj + (uint32_t)j * c->n_ctrl + c->n_ctrl - 3u;
+        swing_real v = swing_r_mul_fit(swing_r_sub_fit(P[2], P[0]), c->k1[0]), t_s;
         uint32_t n;
-        swing_ctrl_form_at(&f, p->traj + (uint32_t)j * c->n_ctrl + (c->n_seg - 1u));
-        swing_ctrl_form_eval(&f, SWING_U_ONE, c->k1[0], SWING_R_ZERO, ref); /* at t_f */
-        tl->base = swing_ctrl_form_q(&f, ref[0]); /* q(t_f) */
-        tl->a = ref[1];    /* v = qd(t_f) until T is known */
-        t_s = swing_r_div(swing_r_muldiv(swing_r_bmul(swing_r_abs(ref[1]), mjj), 4u, 1u, ov),
+        tl->base = swing_r_add_fit(P[0], swing_r_div6_fit(swing_r_add_fit(
+                       swing_r_sub_fit(P[2], swing_r_scale_fit(P[0], 5)), swing_r_scale_fit(P[1], 4))));
+        tl->a = v; /* v = qd(t_f) until T is known */
+        t_s = swing_r_div(swing_r_muldiv(swing_r_bmul(swing_r_abs(v), mjj), 4u, 1u, ov),
                           p->tau_max_Nm[j], ov);
         n = swing_r_ceil_u32(swing_r_muldiv(t_s, hz, 1u, ov), SWING_CTRL_MAX_SEG_TICKS);
         if (n > nt)
@@ -360,9 +361,9 @@ static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
         tl->a = vt2;
         tl->b = swing_r_sub_fit(SWING_R_ZERO, vt2); /* |vt2| <= INT32_MAX */
         tl->cd = vt2;
-        /* the hold point is exactly where the tail evaluates at u = 1 */
-        swing_ctrl_form_eval(tl, SWING_U_ONE, SWING_R_ZERO, SWING_R_ZERO, ref);
-        c->hold_q_rad[j] = swing_ctrl_form_q(tl, ref[0]);
+        /* the hold point is exactly where the tail evaluates at u = 1: there S = a + 4 b + 3 cd
+         * = 0, so it is base */
+        c->hold_q_rad[j] = tl->base;
     }
 }
 
@@ -560,6 +561,52 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
     return 1;
 }
 
+/* The planned stop starts at the motion's end state: q, qd, qdd of the main spline at t_f and
+ * of the stop at its start, per joint, within the storage's resolution. From the last three
+ * points P1..P3 of the motion and the first three S0..S2 of the stop (report eq. 1.20, 1.21,
+ * the weights table): 6 q = P1 + 4 P2 + P3, 2 h qd = P3 - P1, h^2 qdd = P1 - 2 P2 + P3, h =
+ * N / tick_hz, so continuity is D_s = D_m (Ns / Nm)^k for the k-th derivative (exact integer
+ * sums of stored points in q16; each scaling rounded to R/2). R = swing_r_res(M), M = max |P|
+ * of the six: each stored point is off by <= R/2, so D is off by <= 3 R, R, 2 R (k = 0, 1, 2)
+ * per spline; the check allows four times that: |dD| <= c (1 + (Ns/Nm)^k) R, c = 12, 4, 8,
+ * i.e. 4 R in q, 4 R (k1m + k1s) in qd, 8 R (k2m + k2s) in qdd (q16, R = 2^-16: the throw's
+ * stop 6e-5 rad, 7e-4 rad/s, 1.6e-2 rad/s^2). A scaled D that saturates (q16) is far above
+ * any stored |D_s| <= 4 max |P|: refused, rightly. Float and double: R relative, covering the
+ * producer's own tolerance (swing_r_res). After the range proof (|P| <= 2048). 1 if continuous.
+ * Inlined into init: its locals share init's frame (out of line, the M0+ init stack was 280 B). */
+SWING_CTRL_TICK int swing_ctrl_stop_continues(const swing_ctrl_const *c)
+{
+    static const int8_t w[3][4] = {{1, 4, 1, 12}, {-1, 0, 1, 4}, {1, -2, 1, 8}}; /* weights, c */
+    const swing_params *p = c->p;
+    const swing_pval *Pm = p->traj + c->n_ctrl - 3u, *Ps = swing_ctrl_stop_pts(p);
+    uint32_t nm = p->ticks_per_seg, ns = p->stop.ticks_per_seg, j, k, i, ov = 0;
+    for (j = 0; j < 2u; ++j, Pm += c->n_ctrl, Ps += p->stop.n_ctrl) {
+        swing_real m = SWING_R_ZERO, r;
+        for (i = 0; i < 3u; ++i) {
+            if (swing_r_abs(Pm[i]) > m)
+                m = swing_r_abs(Pm[i]);
+            if (swing_r_abs(Ps[i]) > m)
+                m = swing_r_abs(Ps[i]);
+        }
+        r = swing_r_res(m);
+        for (k = 0; k < 3u; ++k) {
+            swing_real dm = SWING_R_ZERO, ds = SWING_R_ZERO, e, em;
+            for (i = 0; i < 3u; ++i) {
+                dm = swing_r_add_fit(dm, swing_r_scale_fit(Pm[i], w[k][i]));
+                ds = swing_r_add_fit(ds, swing_r_scale_fit(Ps[i], w[k][i]));
+            }
+            e = em = swing_r_muldiv(r, (uint32_t)w[k][3], 1u, &ov);
+            for (i = 0; i < k; ++i) {
+                dm = swing_r_muldiv(dm, ns, nm, &ov);
+                em = swing_r_muldiv(em, ns, nm, &ov);
+            }
+            if (!(swing_r_abs(swing_r_sub_fit(dm, ds)) <= swing_r_badd(e, em)))
+                return 0;
+        }
+    }
+    return 1;
+}
+
 int swing_ctrl_reset(swing_ctrl *ctl)
 {
     if (!ctl || ctl->s.magic != SWING_CTRL_MAGIC)
@@ -646,6 +693,8 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
     }
     if (ov || !swing_ctrl_range_ok(c))
         return SWING_STATUS_ERANGE; /* a derived value or a tick value beyond the q16 range */
+    if ((p->sections & SWING_PARAMS_SEC_STOP) && !swing_ctrl_stop_continues(c))
+        return SWING_STATUS_ERANGE; /* the stop does not start where the motion ends */
     ctl->s.magic = SWING_CTRL_MAGIC;
     return swing_ctrl_reset(ctl);
 }

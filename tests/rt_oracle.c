@@ -102,13 +102,24 @@ static void or_random(or_rng *r, or_set *s)
     if (or_u(r) < 0.5) {
         /* half the sets carry a planned stop: its own points (ending at rest), segment length
          * and a model after t_f (inertia and gravity scaled by their own factors) */
-        s->stop_n = 5u + (uint32_t)(or_u(r) * 4.0);
+        uint32_t n = s->n_ctrl, ns;
+        double h = (double)s->seg / (double)s->hz, hs;
+        s->stop_n = ns = 5u + (uint32_t)(or_u(r) * 4.0);
         s->stop_seg = 2u + (uint32_t)(or_u(r) * 16.0);
+        hs = (double)s->stop_seg / (double)s->hz;
         for (j = 0; j < 2; ++j) {
-            double amp = or_logu(r, 0.05, 2.0);
-            for (k = 0; k < s->stop_n; ++k)
-                s->stop_pts[j][k] = k + 3u >= s->stop_n ? s->stop_pts[j][s->stop_n - 4u]
-                                                        : amp * (2.0 * or_u(r) - 1.0);
+            /* its first three points continue the motion's q, qd, qdd at t_f (init checks
+             * it; report eq. 1.20, 1.21), linear in the points: the scaling keeps it */
+            const double *pm = &s->pts[j][n - 3u];
+            double q = (pm[0] + 4.0 * pm[1] + pm[2]) / 6.0, qd = (pm[2] - pm[0]) / (2.0 * h);
+            double qdd = (pm[0] - 2.0 * pm[1] + pm[2]) / (h * h), amp = or_logu(r, 0.05, 2.0);
+            double p1 = q - hs * hs * qdd / 6.0, mid = 3.0 * q - 2.0 * p1, rest;
+            s->stop_pts[j][0] = mid - hs * qd;
+            s->stop_pts[j][1] = p1;
+            s->stop_pts[j][2] = mid + hs * qd;
+            rest = ns - 3u < 3u ? s->stop_pts[j][ns - 3u] : amp * (2.0 * or_u(r) - 1.0);
+            for (k = 3; k < ns; ++k)
+                s->stop_pts[j][k] = k + 3u >= ns ? rest : amp * (2.0 * or_u(r) - 1.0);
         }
         for (k = 0; k < 7; ++k)
             s->after[k] = s->model[k] * (k < 3 ? 0.5 + or_u(r) : k < 5 ? 2.0 * or_u(r) : 1.0);

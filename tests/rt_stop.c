@@ -365,6 +365,51 @@ static void stop_init_should_refuse_bad_sections(void)
     CHECK_INT(swing_ctrl_init(&ctl, &sc.f.p), SWING_STATUS_OK); /* every change undone */
 }
 
+/* Init checks that the stop starts at the motion's end state (swing_ctrl_stop_continues): a
+ * header whose stop jumps in q, qd or qdd alone at t_f is refused (ERANGE), in every storage,
+ * by jumps of 1e-3 rad, 1e-2 rad/s, 0.3 rad/s^2; a change of its start by a quarter of the
+ * q tolerance (the storage's resolution, swing_r_res) is accepted. */
+static void stop_init_should_refuse_a_jump_at_tf(void)
+{
+    static stop_case sc;
+    static swing_ctrl ctl;
+    swing_pval *P, d = SWING_R_FROM_DOUBLE(1e-3), d2 = SWING_R_FROM_DOUBLE(5e-4), r;
+    uint32_t j, i;
+    double m = 0.0;
+    stop_make(&sc);
+    P = sc.f.traj + 2u * sc.f.p.n_ctrl + 1u;
+    CHECK_INT(swing_ctrl_init(&ctl, &sc.f.p), SWING_STATUS_OK);
+    for (j = 0; j < 2u; ++j) {
+        swing_pval *S = P + j * STOP_N, s0 = S[0], s1 = S[1], s2 = S[2];
+#define JUMP(a, b, c)                                                                   \
+    do {                                                                                \
+        S[0] = (swing_pval)(s0 + (a));                                                  \
+        S[1] = (swing_pval)(s1 + (b));                                                  \
+        S[2] = (swing_pval)(s2 + (c));                                                  \
+        rt_fixture_seal(&sc.f);                                                         \
+        CHECK_INT(swing_ctrl_init(&ctl, &sc.f.p), SWING_STATUS_ERANGE);                \
+        S[0] = s0;                                                                      \
+        S[1] = s1;                                                                      \
+        S[2] = s2;                                                                      \
+    } while (0)
+        JUMP(d, d, d);     /* q + 1e-3 rad, qd and qdd unchanged */
+        JUMP(-d, 0, d);    /* qd + 2e-3 / (2 h) = 1e-2 rad/s */
+        JUMP(d, -d2, d);   /* qdd + 3e-3 / h^2 = 0.3 rad/s^2, q and qd unchanged */
+#undef JUMP
+        for (i = 0; i < 3u; ++i)
+            m = fmax(m, fmax(fabs(D(S[i])), fabs(D(sc.f.traj[j * sc.f.p.n_ctrl +
+                                                              sc.f.p.n_ctrl - 1u - i]))));
+    }
+    /* inside: the start moved by R (a quarter of the q tolerance 4 R) */
+    r = SWING_R_FIXED ? 1 : (swing_pval)((1.0 + m) * (sizeof(swing_real) == 4 ? 0x1p-20 : 0x1p-29));
+    for (i = 0; i < 3u; ++i)
+        P[i] = (swing_pval)(P[i] + r);
+    rt_fixture_seal(&sc.f);
+    CHECK_INT(swing_ctrl_init(&ctl, &sc.f.p), SWING_STATUS_OK);
+    printf("  [%s] a stop that jumps at t_f by 1e-3 rad, 1e-2 rad/s or 0.3 rad/s^2: ERANGE; moved "
+           "by %.3g rad: accepted\n", SWING_SCALAR_NAME, D(r));
+}
+
 int main(void)
 {
     (void)rt_fixture_shoulder; /* the fixture header's other task: not needed here */
@@ -374,5 +419,6 @@ int main(void)
     RUN(stop_closed_loop_should_come_to_rest);
     RUN(stop_checksum_should_cover_every_new_field);
     RUN(stop_init_should_refuse_bad_sections);
+    RUN(stop_init_should_refuse_a_jump_at_tf);
     return TEST_SUMMARY();
 }
