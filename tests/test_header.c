@@ -458,8 +458,11 @@ static void stop_section_should_render_and_init(void)
     CHECK_INT(bad, 0);
     CHECK_INT(swing_pset_build(&in, traj, &p), SWING_STATUS_OK);
     CHECK(p.sections == SWING_PARAMS_SEC_STOP && p.stop.n_ctrl == 6u && p.stop.ticks_per_seg == 150u);
-    CHECK_INT(swing_ctrl_init(&ctl, &p), SWING_STATUS_OK);
-    CHECK_INT(swing_ctrl_motion_ticks(&ctl), 401u * 5u + 150u * 3u);
+    /* the sample's stop does not start at its motion's end state: the writer refuses it
+     * (stop_continuity_should_be_checked), and so does the runtime's init; a continuous stop
+     * inits there */
+    CHECK_INT(swing_ctrl_init(&ctl, &p), SWING_STATUS_ERANGE);
+    CHECK_INT(swing_ctrl_motion_ticks(&ctl), 0u);
     /* a stop that does not end at rest, or too short a spline: refused by the setter */
     bad_ctrl[0][5] = 0.1;
     CHECK_INT(swing_header_set_stop(&in, 6, (const double(*)[SWING_PARAMS_MAX_CTRL])bad_ctrl, 10u,
@@ -504,6 +507,15 @@ static void stop_continuity_should_be_checked(void)
               SWING_STATUS_OK);
     CHECK_INT(swing_header_stop_continuity(&in, dev, msg, sizeof msg), SWING_STATUS_OK);
     CHECK(dev[0] < 1e-14 && dev[1] < 1e-13 && dev[2] < 1e-11);
+    {
+        /* the runtime's init checks the same continuity (within its storage's rounding) */
+        static swing_pval traj[SWING_PARAMS_MAX_TRAJ];
+        static swing_params p;
+        static swing_ctrl ctl;
+        CHECK_INT(swing_pset_build(&in, traj, &p), SWING_STATUS_OK);
+        CHECK_INT(swing_ctrl_init(&ctl, &p), SWING_STATUS_OK);
+        CHECK_INT(swing_ctrl_motion_ticks(&ctl), 401u * 5u + 150u * 4u);
+    }
     /* p0 of joint 2 moved by 1e-6 rad: q by 1.7e-7, qd by 1e-6 / (2 h), qdd by 1e-6 / h^2 */
     in.stop.ctrl[1][0] += 1e-6;
     CHECK_INT(swing_header_stop_continuity(&in, dev, msg, sizeof msg), SWING_STATUS_EINVAL);
