@@ -1378,6 +1378,10 @@ int main(int argc, char **argv)
     opts.solver = strcmp(solver, "ipopt") ? SWING_OPT_BUILTIN : SWING_OPT_IPOPT;
     if (time_limit > 0.0)
         deadline = opts.deadline_s = swing_opt_now_s() + time_limit;
+    if (sweep && task.target_objective == SWING_TARGET_OBJ_MOTION_STOP && !c.quiet)
+        fprintf(info, "swingopt: note: target_objective = motion+stop applies to single solves; "
+                "the sweep's rows minimise the motion's effort alone (target_objective = "
+                "motion)\n");
     if (sweep == 2) {
         rc = run_key_sweep(&c, &kspec, sweep_text, text_len, &opts, starts > 0, have_seed,
                            (int)n_ctrl);
