@@ -111,6 +111,61 @@ static void fill_out(const swing_task *t, swing_opt_result *r, double c0, run_ou
 
 static int exp_tau_points; /* experiment (--tau-points N): the solve's torque grid, 0 = task's */
 static int exp_redeliver;  /* experiment (--redeliver-dense N): see main */
+static int exp_hull_homotopy; /* experiment (--hull-homotopy K): see hull_homotopy */
+static int run_default_warm(const swing_task *t0, int starts, int threads,
+                            const swing_opt_result *warm, swing_opt_result *keep, run_out *ro);
+static int deliver(const swing_task *t, const double *x0, int solver, run_out *ro);
+
+/* Experiment: a tau+hull cell from its torque-only cell's delivered result, the speed bound
+ * tightened geometrically from that motion's hull peaks to the cell's bound in K steps (free-t_f
+ * SQP from the previous step), then delivered by the default's path. Returns 0 and fills ro when
+ * the delivery converged. */
+static swing_problem pb_hh;
+static int hull_homotopy(unsigned long seed, const rc_cell *c, const rc_cell *looser, int threads,
+                         run_out *ro)
+{
+    static swing_opt_result lr;
+    swing_task tl, t, tk;
+    run_out rl;
+    swing_sqp_opts so;
+    swing_sqp_result sr;
+    double x[SWING_PROBLEM_MAX_NX], tpk[2], hpk[2], c0 = cpu_s(), w0 = now_s();
+    void *w;
+    int k, j, rc;
+    rc_task(seed, looser, &tl);
+    rc_task(seed, c, &t);
+    if (run_default_warm(&tl, 0, threads, 0, &lr, &rl) != 0 || !rl.ok)
+        return -1;
+    if (swing_problem_init(&pb_hh, &tl, c->n) != SWING_STATUS_OK)
+        return -1;
+    memcpy(x, rl.x, sizeof(x));
+    rc_peaks(&pb_hh, x, tpk, hpk);
+    swing_sqp_defaults(&so);
+    for (k = 1; k < exp_hull_homotopy; k++) {
+        tk = t;
+        for (j = 0; j < 2; j++)
+            if (hpk[j] > c->qd_max[j])
+                tk.qd_max_rad_s[j] = hpk[j] * pow(c->qd_max[j] / hpk[j],
+                                                  (double)k / exp_hull_homotopy);
+        if (swing_problem_init(&pb_hh, &tk, c->n) != SWING_STATUS_OK)
+            return -1;
+        w = malloc(swing_sqp_memsize(&pb_hh));
+        if (!w)
+            return -1;
+        swing_sqp_solve(&pb_hh, x, &so, &sr, w);
+        free(w);
+        if (getenv("BENCH_RANDOM_VERBOSE"))
+            fprintf(stderr, "  hull homotopy step %d: qd_max %.3f %.3f: %s, J %.6g\n", k,
+                    tk.qd_max_rad_s[0], tk.qd_max_rad_s[1], swing_sqp_status_str(sr.status),
+                    sr.effort);
+        if (sr.status != SWING_SQP_CONVERGED)
+            return -1;
+    }
+    rc = deliver(&t, x, SWING_OPT_BUILTIN, ro);
+    ro->time_s = now_s() - w0;
+    ro->cpu_s = cpu_s() - c0;
+    return rc == 0 && ro->ok ? 0 : -1;
+}
 
 /* warm (may be NULL): an earlier result joining the starts (swing_opt_opts.warm); keep (may be
  * NULL) receives the result. */
@@ -401,7 +456,8 @@ static int usage(void)
 {
     printf("usage: bench_random [--ref FILE] [--update] [-o MD] [--starts N] [--threads T]\n"
            "                    [--only I,J,...] [--warm-looser | --warm-stretch]\n"
-           "                    [--tau-points N] [--redeliver-dense N]   (experiments: README)\n"
+           "                    [--tau-points N] [--redeliver-dense N] [--hull-homotopy K]\n"
+           "                    (experiments: README)\n"
            "       bench_random --make-ref OUT [--from IN] [--seed S] [--cells N] [--deep K]\n"
            "                    [--threads T] [--range A-B]   (cells A..B-1 only, A a multiple of 3)\n"
            "       bench_random --merge OUT IN1 IN2 ...\n");
@@ -459,6 +515,8 @@ int main(int argc, char **argv)
             exp_tau_points = atoi(argv[++i]);
         else if (!strcmp(a, "--redeliver-dense") && v)
             exp_redeliver = atoi(argv[++i]);
+        else if (!strcmp(a, "--hull-homotopy") && v)
+            exp_hull_homotopy = atoi(argv[++i]);
         else if (!strcmp(a, "--only") && v) {
             char *p = argv[++i];
             any_only = 1;
@@ -541,6 +599,21 @@ int main(int argc, char **argv)
             return 4;
         }
         redelivered = 0;
+        if (exp_hull_homotopy > 0 && c->lim == RC_TAU_HULL) {
+            run_out rh;
+            if (hull_homotopy(set.seed, c, &set.c[i - 1], threads, &rh) == 0) {
+                fprintf(stderr, "  hull homotopy: delivered J %.9g (default %s %.9g)\n", rh.J,
+                        ro[i].ok ? "J" : "infeasible, J_free", ro[i].ok ? ro[i].J : ro[i].J_free);
+                if (!ro[i].ok || rh.J < ro[i].J) {
+                    rh.starts = ro[i].starts;
+                    rh.time_s += ro[i].time_s;
+                    rh.cpu_s += ro[i].cpu_s;
+                    ro[i] = rh;
+                    redelivered = 2;
+                }
+            } else
+                fprintf(stderr, "  hull homotopy: no delivered point\n");
+        }
         if (exp_redeliver > 0 && !ro[i].ok && ro[i].any) {
             /* experiment (--redeliver-dense N): a grid minimum the default could not deliver,
              * delivered again with an N-point torque grid (the time columns include it) */
@@ -562,6 +635,7 @@ int main(int argc, char **argv)
         }
         if (ro[i].ok && offer(set.seed, c, ro[i].x, ro[i].nx,
                               exp_tau_points ? "default-tau-points" :
+                              redelivered == 2 ? "hull-homotopy" :
                               redelivered ? "default-redeliver" :
                               (warm_looser && c->lim != RC_FREE ? "default-warm-looser" : "default")))
             n_improved++;
