@@ -277,6 +277,7 @@ void swing_problem_pack(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CT
 /* Local sparse derivative bookkeeping for one evaluation point. */
 typedef struct local_map {
     int L;
+    int j1;             /* point_eval: joint 2's entries are [j1, L), joint 1's before (after t_f) */
     int gi[MAXL];
 } local_map;
 
@@ -313,6 +314,8 @@ static void point_eval(const swing_problem *pb, double P[2][SWING_SPLINE_MAX_CTR
     for (j = 0; j < 2; j++) {
         double q = 0, v = 0, acc = 0, qh = 0, vh = 0, ah = 0;
         const int j0 = dz ? lm->L : 0;
+        if (dz && j == 1)
+            lm->j1 = j0;
         for (a = 0; a < 4; a++) {
             const double p = P[j][s + a];
             q += b[a] * p;
@@ -701,27 +704,36 @@ static void point_eval_d2(const swing_problem *pb, double tf, int s, double u, c
     }
 }
 
-/* Local Hessian of tau_i: dz' S_i dz + sum_k T_ik d2z_k. */
-static void tau_hess(double S[6][6], const double T[6], double dz[6][MAXL], int L, int tff,
-                     const double d2tt[6], double d2tx[6][MAXL], double Ht[MAXL][MAXL])
+/* Local Hessian of tau_i: dz' S_i dz + sum_k T_ik d2z_k. z_c of joint c % 2 depends on t_f
+ * (local 0 if tff) and that joint's entries only ([tff, j1) or [j1, L)): the products with the
+ * other joint's entries, exact zeros, are skipped (the sums are bit for bit the full ones). */
+static void tau_hess(double S[6][6], const double T[6], double dz[6][MAXL], int L, int j1,
+                     int tff, const double d2tt[6], double d2tx[6][MAXL], double Ht[MAXL][MAXL])
 {
     double Sd[6][MAXL];
     int a, c, l, m;
+    const int lo[2] = {tff, j1}, hi[2] = {j1, L};
     for (a = 0; a < 6; a++) {
         for (l = 0; l < L; l++)
             Sd[a][l] = 0.0;
         for (c = 0; c < 6; c++)
-            if (S[a][c] != 0.0) /* S is sparse: about 15 of 36 entries */
-                for (l = 0; l < L; l++)
+            if (S[a][c] != 0.0) { /* S is sparse: about 15 of 36 entries */
+                if (tff)
+                    Sd[a][0] += S[a][c] * dz[c][0];
+                for (l = lo[c & 1]; l < hi[c & 1]; l++)
                     Sd[a][l] += S[a][c] * dz[c][l];
+            }
     }
-    for (l = 0; l < L; l++)
+    for (l = 0; l < L; l++) {
+        /* row l: t_f sees all six z, a joint entry only its joint's three */
+        const int a0 = (tff && l == 0) ? 0 : (l < j1 ? 0 : 1), da = (tff && l == 0) ? 1 : 2;
         for (m = 0; m <= l; m++) {
             double v = 0.0;
-            for (a = 0; a < 6; a++)
+            for (a = a0; a < 6; a += da)
                 v += dz[a][l] * Sd[a][m];
             Ht[l][m] = v;
         }
+    }
     if (tff) {
         for (a = 0; a < 6; a++) {
             if (a < 2 && d2tt[a] == 0.0)
@@ -807,7 +819,7 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                 for (c = 0; c < 6; c++)
                     Sc[a][c] = ci[0] * S[0][a][c] + ci[1] * S[1][a][c];
             }
-            tau_hess(Sc, Tc, dz, lm.L, tff, d2tt, d2tx, Ht);
+            tau_hess(Sc, Tc, dz, lm.L, lm.j1, tff, d2tt, d2tx, Ht);
             for (l = 0; l < lm.L; l++)
                 for (m = 0; m < lm.L; m++)
                     Hl[l][m] += Ht[l][m];
@@ -856,7 +868,7 @@ void swing_problem_hessian(const swing_problem *pb, const double *x, const doubl
                 T[4] = wi[0] * Ja[0][0] + wi[1] * Ja[1][0];
                 T[5] = wi[0] * Ja[0][1] + wi[1] * Ja[1][1];
                 if (wi[0] != 0.0 || wi[1] != 0.0) {
-                    tau_hess(Sc, T, dz, lm.L, tff, d2tt, d2tx, Ht);
+                    tau_hess(Sc, T, dz, lm.L, lm.j1, tff, d2tt, d2tx, Ht);
                     for (l = 0; l < lm.L; l++)
                         for (m = 0; m < lm.L; m++)
                             Hl[l][m] += Ht[l][m];
