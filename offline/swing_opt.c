@@ -891,21 +891,24 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     cp->n = 0;
     pool_add(cp, m, nrec);
     res->stats.J_before_kicks = res->stats.J_best;
-    if (rec_ok(&m->rec[best]) && o->starts >= KICK_TOP * KICK_EACH && !past_deadline(o)) {
+    if (rec_ok(&m->rec[best]) && o->starts >= 16 && !past_deadline(o)) {
         /* basin hopping around the best distinct minima: cheap, from good points, and it finds
-         * neighbouring better minima the random starts missed */
+         * neighbouring better minima the random starts missed; the transformed copies also in
+         * the continuation's smaller rounds (their optima seed the next n: r07-n12-free reached
+         * its reference only so) */
         double top[KICK_TOP][SWING_PROBLEM_MAX_NX], topf[KICK_TOP];
         swing_opt_stats st2;
         const int nt = top_distinct(m, nrec, KICK_TOP, top, topf);
+        const int ke = o->starts >= KICK_TOP * KICK_EACH ? KICK_EACH : 0;
+        const int nk = nt * (ke + NXFORM);
         int b2;
-        const int nk = nt * (KICK_EACH + NXFORM);
-        for (k = 0; k < nt * KICK_EACH; k++) {
-            kick_point(pb, task, top[k / KICK_EACH], o->seed, k, m->rec[k].x);
+        for (k = 0; k < nt * ke; k++) {
+            kick_point(pb, task, top[k / ke], o->seed, k, m->rec[k].x);
             m->rec[k].seeded = 1;
         }
         for (k = 0; k < nt * NXFORM; k++) {
-            xform_point(pb, top[k / NXFORM], k % NXFORM, m->rec[nt * KICK_EACH + k].x);
-            m->rec[nt * KICK_EACH + k].seeded = 1;
+            xform_point(pb, top[k / NXFORM], k % NXFORM, m->rec[nt * ke + k].x);
+            m->rec[nt * ke + k].seeded = 1;
         }
         b2 = multistart(pb, task, o, m, nk, &st2);
         pool_add(cp, m, nk);
