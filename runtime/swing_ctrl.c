@@ -41,34 +41,47 @@ static uint32_t swing_ctrl_ntraj(const swing_params *p)
     return 2u * swing_ctrl_npts(p->n_ctrl) + 1u + (ns ? 2u * ns + 1u : 0u);
 }
 
-static uint32_t swing_ctrl_fnv_pv(uint32_t h, const swing_pval *v, uint32_t n)
+/* FNV-1a over n stored values; *nonfinite counts the NaN / infinite ones (float, double; init
+ * checks them in the same pass) */
+static uint32_t swing_ctrl_fnv_pv(uint32_t h, const swing_pval *v, uint32_t n,
+                                  uint32_t *nonfinite)
 {
     uint32_t i;
-    for (i = 0; i < n; ++i)
+    for (i = 0; i < n; ++i) {
         h = swing_pval_fnv1a(h, v[i]);
+        *nonfinite += (uint32_t)!swing_r_isfinite(v[i]);
+    }
     return h;
 }
 
-uint32_t swing_params_checksum(const swing_params *p)
+/* The checksum; *nonfinite: how many of the values init checks (traj, the parameter block,
+ * stop.model) are NaN or infinite. */
+static uint32_t swing_ctrl_hash(const swing_params *p, uint32_t *nonfinite)
 {
-    uint32_t h = 2166136261u;
+    uint32_t h = 2166136261u, est = 0;
     h = swing_fnv1a_u32(h, p->format);
     h = swing_fnv1a_u32(h, p->n_ctrl);
     h = swing_fnv1a_u32(h, p->tick_hz);
     h = swing_fnv1a_u32(h, p->ticks_per_seg);
     if (p->traj)
-        h = swing_ctrl_fnv_pv(h, p->traj, swing_ctrl_ntraj(p));
-    h = swing_ctrl_fnv_pv(h, swing_ctrl_pv(p), SWING_CTRL_NPV);
+        h = swing_ctrl_fnv_pv(h, p->traj, swing_ctrl_ntraj(p), nonfinite);
+    h = swing_ctrl_fnv_pv(h, swing_ctrl_pv(p), SWING_CTRL_NPV, nonfinite);
     /* format v2: the sections, every field in declaration order */
     h = swing_fnv1a_u32(h, p->sections);
     h = swing_fnv1a_u32(h, p->stop.n_ctrl);
     h = swing_fnv1a_u32(h, p->stop.ticks_per_seg);
-    h = swing_ctrl_fnv_pv(h, p->stop.model, 7u);
+    h = swing_ctrl_fnv_pv(h, p->stop.model, 7u, nonfinite);
     h = swing_fnv1a_u32(h, p->est.counts_per_turn);
     h = swing_fnv1a_u32(h, p->est.counter_bits);
     h = swing_fnv1a_u32(h, p->est.glitch_counts);
-    h = swing_ctrl_fnv_pv(h, &p->est.L[0][0], 6u);
-    return swing_ctrl_fnv_pv(h, &p->est.L_hold[0][0], 6u);
+    h = swing_ctrl_fnv_pv(h, &p->est.L[0][0], 6u, &est); /* swing_est_init checks these */
+    return swing_ctrl_fnv_pv(h, &p->est.L_hold[0][0], 6u, &est);
+}
+
+uint32_t swing_params_checksum(const swing_params *p)
+{
+    uint32_t nonfinite = 0;
+    return swing_ctrl_hash(p, &nonfinite);
 }
 
 /* One joint's form on spline segment s from its control points P[0..3] (exact in q16). */
@@ -270,20 +283,14 @@ static int swing_ctrl_check(const swing_params *p)
                    sp->ticks_per_seg > SWING_CTRL_MAX_SEG_TICKS
              : ns || sp->ticks_per_seg)
         return SWING_STATUS_ERANGE;
-    if (p->checksum != swing_params_checksum(p))
+    i = 0; /* the values that are NaN or infinite, counted while hashing */
+    if (p->checksum != swing_ctrl_hash(p, &i))
         return SWING_STATUS_ECHECKSUM;
-    for (i = swing_ctrl_ntraj(p); i-- > 0;)
-        if (!swing_r_isfinite(p->traj[i]))
-            return SWING_STATUS_ENONFINITE;
-    for (i = 0; i < SWING_CTRL_NPV; ++i)
-        if (!swing_r_isfinite(swing_ctrl_pv(p)[i]))
-            return SWING_STATUS_ENONFINITE;
-    for (i = 0; i < 7u; ++i) {
-        if (!swing_r_isfinite(sp->model[i]))
-            return SWING_STATUS_ENONFINITE;
+    if (i)
+        return SWING_STATUS_ENONFINITE;
+    for (i = 0; i < 7u; ++i)
         if (!stop && sp->model[i] != SWING_R_ZERO)
             return SWING_STATUS_ERANGE;
-    }
     if (p->tick_hz < 1u || p->tick_hz > SWING_CTRL_MAX_TICK_HZ || p->ticks_per_seg < 1u ||
         p->ticks_per_seg > SWING_CTRL_MAX_SEG_TICKS)
         return SWING_STATUS_ERANGE;
