@@ -26,39 +26,57 @@
 #define SWING_EST_FAULT_RANGE 0x4u  /* the estimate left its proven range (|q| beyond
                                        meas_q_max_rad, |qd| beyond meas_qd_max_rad_s) */
 
-/* Derived at init (count units: counts, counts/tick, counts/tick^2). */
+/* A constant factor of the tick (swing_est.c est_kmul). float/double: k is the factor (n, rnd
+ * are 0). q16: k is a 16-bit mantissa m (in [2^15, 2^16) unless the factor is that small) and
+ * x k = (floor(x m / 2^16) + rnd) >> n, rnd = 2^(n-1): two 16x16 products on a Cortex-M0+,
+ * relative error <= 2^-16 of the factor. */
+typedef struct swing_est_k {
+    swing_real k;
+    uint32_t n;
+    uint32_t rnd;
+} swing_est_k;
+
+/* Derived at init (count units: counts, counts/tick, counts/tick^2). The tick's first (small
+ * load offsets on a Cortex-M0+). Keys (swing_rmag) *_m; q16's range compares use the bound b
+ * as (uint32_t)(x + b) > 2 b, *_m2 = 2 b (float/double: unused). */
 typedef struct swing_est_const {
-    const swing_params *p;    /* the controller's set (kept: its model for swing_est_tick) */
-    swing_real L[2][3];       /* gains: L1 as stored, L2, L3 as est_mulk factors */
-    swing_real Lh[2][3];      /* hold gains, the same */
-    swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
-    swing_real rpc_hz;        /* rad per count * tick_hz: counts/tick -> rad/s */
-    swing_real acc_k;         /* dt^2 / rad per count: rad/s^2 -> counts/tick^2 (q16: Q0.32) */
-    swing_real acc_max;       /* commanded accelerations are clipped to +-this [rad/s^2] */
-    swing_rmag acc_max_m;     /* its key */
-    swing_rmag w_max_m;       /* key of the largest |velocity| [counts/tick]: meas_qd_max */
-    swing_rmag d_max_m;       /* key of the largest |acceleration bias| [counts/tick^2] */
-    swing_rmag r_max_m;       /* key of glitch_counts (the innovation bound) */
-    swing_rmag stale_v_m;     /* key of V = meas_qd_max / 64 in counts/tick */
-    swing_rmag q_lim_m;       /* key of meas_q_max_rad (|q0| at start) */
-    uint32_t pos_max;         /* |count position| bound: 2 meas_q_max_rad in counts */
-    uint32_t pos_max2;        /* 2 pos_max, 2 glitch (the tick's unsigned range compares) */
-    uint32_t glitch2;
-    uint32_t glitch;          /* glitch_counts */
     uint32_t shift;           /* 32 - counter_bits */
-    uint32_t stale_trip;      /* SWING_EST_STILL_FAST + stale_ticks */
+    uint32_t glitch;          /* glitch_counts, and 2 glitch_counts */
+    uint32_t glitch2;
+    swing_rmag acc_max_m;     /* commanded accelerations beyond this are clipped */
+    swing_rmag acc_max_m2;
+    swing_rmag r_max_m;       /* glitch_counts (the innovation bound) */
+    swing_rmag r_max_m2;
+    swing_rmag w_max_m;       /* the largest |velocity| [counts/tick]: meas_qd_max */
+    swing_rmag w_max_m2;
+    swing_rmag d_max_m;       /* the largest |acceleration bias| [counts/tick^2] */
+    swing_rmag d_max_m2;
+    swing_rmag stale_v_m;     /* V = meas_qd_max / 64 in counts/tick */
+    uint32_t pos_max;         /* |count position| bound: 2 meas_q_max_rad in counts */
+    uint32_t pos_max2;        /* 2 pos_max */
+    uint32_t stale_ticks;     /* W of the stale rule (as swing_ctrl's) */
+    uint32_t vel_shift;       /* w and s are kept times 2^this (q16: 0..bias_shift; else 0) */
+    uint32_t bias_n;          /* bias_shift - vel_shift */
     uint32_t vel_rnd;         /* q16 rounding terms of the scale shifts: 2^(vel_shift - 1), */
     uint32_t half_rnd;        /* 2^vel_shift, 2^(bias_n - 1) (0 for a shift of 0) */
     uint32_t bias_rnd;
-    uint16_t stale_ticks;     /* W of the stale rule (as swing_ctrl's) */
+    swing_est_k kacc;         /* dt^2 / rad per count 2^vel_shift: rad/s^2 -> counts/tick^2 */
+    swing_est_k krpc;         /* rad per count */
+    swing_est_k kqd;          /* rad per count * tick_hz 2^-vel_shift: w -> qd [rad/s] */
+    uint32_t qd_ln;           /* q16: kqd's left shift (a factor >= 1; else 0) */
+    swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
+    swing_est_k kL[2][3];     /* per joint: 1 - L1, L2 2^vel_shift, L3 2^bias_shift */
+    swing_est_k kLh[2][3];    /* the hold's, the same */
+    /* init's and the clip correction's */
+    const swing_params *p;    /* the controller's set (kept: its model for swing_est_tick) */
+    swing_real L[2][3];       /* gains: L1 as stored, L2, L3 as est_mulk factors (scaled) */
+    swing_real Lh[2][3];      /* hold gains, the same */
+    swing_real rpc_hz;        /* rad per count * tick_hz: counts/tick -> rad/s */
+    swing_real acc_k;         /* dt^2 / rad per count 2^vel_shift (q16: Q0.32) */
+    swing_real acc_max;       /* commanded accelerations are clipped to +-this [rad/s^2] */
+    swing_rmag q_lim_m;       /* key of meas_q_max_rad (|q0| at start) */
     uint16_t bias_shift;      /* the bias state is kept times 2^this (q16: 1..12; else 0) */
-    uint16_t vel_shift;       /* w and s are kept times 2^this (0..bias_shift) */
-    uint16_t bias_n;          /* bias_shift - vel_shift */
 } swing_est_const;
-
-/* swing_est_joint.still: the unchanged ticks (clipped at W) plus this bit once |w| reached V
- * since the count last changed */
-#define SWING_EST_STILL_FAST 0x10000u
 
 /* One joint's part of the state. */
 typedef struct swing_est_joint {
@@ -68,7 +86,9 @@ typedef struct swing_est_joint {
     swing_real dq;            /* estimate - count position [counts] */
     swing_real w;             /* velocity estimate [counts/tick] times 2^vel_shift */
     swing_real d;             /* acceleration-bias estimate [counts/tick^2] times 2^bias_shift */
-    uint32_t still;           /* the stale rule's: unchanged ticks | SWING_EST_STILL_FAST */
+    swing_real qa;            /* q0 + rad_per_count pos: the angle of the count [rad] */
+    uint32_t still_n;         /* the stale rule: ticks the count has not changed (<= W), */
+    swing_rmag still_v;       /* the key of the largest |w| since it last changed */
 } swing_est_joint;
 
 typedef struct swing_est_state {

@@ -5,6 +5,14 @@
 #include "swing_est.h"
 #include "swing_arith.h"
 
+/* the tick's helpers are inlined even at -Os (a call costs more than their body on a
+ * Cortex-M0+) */
+#if defined(__GNUC__)
+#define EST_INLINE static inline __attribute__((always_inline))
+#else
+#define EST_INLINE static inline
+#endif
+
 #define SWING_EST_MAGIC 0x53574553u /* "SWES": initialised */
 #define SWING_EST_RUN 0x53574552u   /* "SWER": initialised and started */
 #define SWING_EST_MIN_CPT 32u       /* counts per turn: rad per count < 0.25 (q16: Q0.32 < 2^30) */
@@ -37,14 +45,68 @@ static inline swing_real est_mulk(swing_real a, swing_real k)
                   0x8000;
     return ah * kh + (mid >> 16);
 }
-static inline swing_real est_count(int32_t c)
+EST_INLINE swing_real est_count(int32_t c)
 {
     return (int32_t)((uint32_t)c << 16);
 }
-/* n k / 2^16 with k in Q0.32: the product swing_r_mul_fit forms, exact where it fits */
-static inline swing_real est_angle(int32_t n, swing_real k)
+/* x k for a tick factor (swing_est.h swing_est_k): t = floor(x m / 2^16) exactly from two
+ * 16x16-bit products (x = xh 2^16 + xl, |xh| <= 2^14 since |x| <= 16384, m < 2^16: |xh m| <
+ * 2^30, xl m < 2^32), then the rounding shift (ties up). Error <= 1 lsb + 2^-16 |x k|. */
+EST_INLINE swing_real est_kmul(swing_real x, const swing_est_k *k)
 {
-    return swing_r_mul_fit(n, k);
+    int32_t t = (x >> 16) * k->k + (int32_t)((((uint32_t)x & 0xFFFFu) * (uint32_t)k->k) >> 16);
+    return (int32_t)((uint32_t)t + k->rnd) >> k->n;
+}
+/* -(x k) (the tick's dq = (L1 - 1) r: k holds 1 - L1, a mantissa is not negative) */
+EST_INLINE swing_real est_kmul_neg(swing_real x, const swing_est_k *k)
+{
+    return (int32_t)(0u - (uint32_t)est_kmul(x, k));
+}
+/* x k for a factor that may be >= 1: t shifted left by ln first (ln = 0 below 1) */
+EST_INLINE swing_real est_kmul_ln(swing_real x, const swing_est_k *k, uint32_t ln)
+{
+    int32_t t = (x >> 16) * k->k + (int32_t)((((uint32_t)x & 0xFFFFu) * (uint32_t)k->k) >> 16);
+    return (int32_t)(((uint32_t)t << ln) + k->rnd) >> k->n;
+}
+/* init: the tick factor of v 2^-s (v >= 0; s = 32 for a Q0.32 factor, 16 + n for Q16.16 times
+ * 2^-n): the mantissa rounded to 16 bits; *ln its left shift, refused (1) when ln is NULL and
+ * the factor is >= 1 */
+static int est_kmake(swing_est_k *k, swing_real x, uint32_t s, uint32_t *ln)
+{
+    uint32_t e = 0, v = (uint32_t)x, m = v, sh;
+    while (m > 0xFFFFu) {
+        ++e;
+        m = (v >> e) + ((v >> (e - 1u)) & 1u); /* rounded; <= 2^16 exactly at the top */
+    }
+    sh = s - e;
+    if (ln)
+        *ln = 0;
+    if (sh < 16u) {
+        if (!ln)
+            return 1;
+        *ln = 16u - sh;
+        sh = 16u;
+    }
+    k->k = (int32_t)m;
+    k->n = sh - 16u;
+    k->rnd = k->n ? 1u << (k->n - 1u) : 0u;
+    return 0;
+}
+#define EST_L1K(l1) (SWING_R_ONE - (l1)) /* 1 - L1 in Q16.16 (0 < L1 <= 1) */
+#define EST_KQD(v, n) (v) /* q16: the shift is est_kmake's s */
+#define EST_Q32 32u /* est_kmake's s of a Q0.32 factor, of a Q16.16 one */
+#define EST_Q16 16u
+/* |x| beyond m as the unsigned compare of x + m with 2 m = m2 (m < 2^30) */
+#define EST_OUT(x, m, m2) ((uint32_t)(x) + (m) > (m2))
+/* n k / 2^16 with k in Q0.32: the product swing_r_mul_fit forms (bit for bit), exact where it
+ * fits; inlined */
+EST_INLINE swing_real est_angle(int32_t n, swing_real k)
+{
+    int32_t nh = n >> 16, kh = k >> 16;
+    uint32_t nl = (uint32_t)n & 0xFFFFu, kl = (uint32_t)k & 0xFFFFu;
+    uint32_t r = ((uint32_t)(nh * kh) << 16) + (uint32_t)(nh * (int32_t)kl) +
+                 (uint32_t)((int32_t)nl * kh) + ((nl * kl + 0x8000u) >> 16);
+    return (int32_t)r;
 }
 /* init: rad per count 2 pi / N in Q0.32 (2 pi 2^29 = 3373259426.3, times 8 / N) */
 static swing_real est_rpc(uint32_t n)
@@ -93,11 +155,38 @@ static inline swing_real est_mulk(swing_real a, swing_real k)
 {
     return a * k;
 }
-static inline swing_real est_count(int32_t c)
+EST_INLINE swing_real est_count(int32_t c)
 {
     return (swing_real)c;
 }
-static inline swing_real est_angle(int32_t n, swing_real k)
+EST_INLINE swing_real est_kmul(swing_real x, const swing_est_k *k)
+{
+    return x * k->k;
+}
+EST_INLINE swing_real est_kmul_neg(swing_real x, const swing_est_k *k)
+{
+    return x * k->k; /* k holds L1 - 1 */
+}
+EST_INLINE swing_real est_kmul_ln(swing_real x, const swing_est_k *k, uint32_t ln)
+{
+    (void)ln;
+    return x * k->k;
+}
+static int est_kmake(swing_est_k *k, swing_real v, uint32_t s, uint32_t *ln)
+{
+    (void)s;
+    if (ln)
+        *ln = 0;
+    k->k = v;
+    k->n = k->rnd = 0;
+    return 0;
+}
+#define EST_L1K(l1) ((l1) - SWING_R_ONE)
+#define EST_Q32 0u
+#define EST_KQD(v, n) (v) /* n = 0 */
+#define EST_Q16 0u
+#define EST_OUT(x, m, m2) (!(swing_r_mag(x) <= (m)))
+EST_INLINE swing_real est_angle(int32_t n, swing_real k)
 {
     return (swing_real)n * k;
 }
@@ -258,7 +347,7 @@ int swing_est_init(swing_est *est, const swing_params *p)
             ++n;
         }
         c->vel_shift = (uint16_t)n;
-        c->bias_n = (uint16_t)(c->bias_shift - n);
+        c->bias_n = c->bias_shift - n;
         c->vel_rnd = n ? 1u << (n - 1u) : 0u;
         c->half_rnd = 1u << n;
         c->bias_rnd = c->bias_n ? 1u << (c->bias_n - 1u) : 0u;
@@ -292,8 +381,7 @@ int swing_est_init(swing_est *est, const swing_params *p)
                                                                         p->meas_qd_max_rad_s,
                                                                         &ov2), 8u * hz, 1u, &ov2),
                                              SWING_R_LIT(0.5)), 65535u);
-        c->stale_ticks = (uint16_t)(w < 2u ? 2u : w);
-        c->stale_trip = SWING_EST_STILL_FAST + c->stale_ticks;
+        c->stale_ticks = w < 2u ? 2u : w;
     }
     /* q16 range proof: every value a tick computes, from the checks the tick makes (|c| <= G,
      * |r| <= G, |w| <= w_max, |d| <= d_max, |qdd_cmd| <= acc_max, |pos| <= pos_max, |q0| <=
@@ -320,6 +408,28 @@ int swing_est_init(swing_est *est, const swing_params *p)
         return SWING_STATUS_ERANGE;
     c->q_lim_m = swing_r_mag(p->meas_q_max_rad);
     c->acc_max_m = swing_r_mag(c->acc_max);
+    /* the q16 range compares' 2 b (every bound < 2^30 here: each <= 16384.0); float: unused */
+    c->acc_max_m2 = 2u * (uint32_t)c->acc_max_m;
+    c->r_max_m2 = 2u * (uint32_t)c->r_max_m;
+    c->w_max_m2 = 2u * (uint32_t)c->w_max_m;
+    c->d_max_m2 = 2u * (uint32_t)c->d_max_m;
+    /* the tick's factors (q16: 16-bit mantissas, swing_est.h); all below 1 but qd's */
+    {
+        uint32_t bad = (uint32_t)est_kmake(&c->kacc, c->acc_k, EST_Q32, NULL) |
+                       (uint32_t)est_kmake(&c->krpc, c->rpc, EST_Q32, NULL) |
+                       (uint32_t)est_kmake(&c->kqd, EST_KQD(c->rpc_hz, c->vel_shift),
+                                           EST_Q16 + c->vel_shift, &c->qd_ln);
+        for (j = 0; j < 2; ++j) {
+            bad |= (uint32_t)est_kmake(&c->kL[j][0], EST_L1K(c->L[j][0]), EST_Q16, NULL);
+            bad |= (uint32_t)est_kmake(&c->kLh[j][0], EST_L1K(c->Lh[j][0]), EST_Q16, NULL);
+            for (k = 1; k < 3; ++k) {
+                bad |= (uint32_t)est_kmake(&c->kL[j][k], c->L[j][k], EST_Q32, NULL);
+                bad |= (uint32_t)est_kmake(&c->kLh[j][k], c->Lh[j][k], EST_Q32, NULL);
+            }
+        }
+        if (bad)
+            return SWING_STATUS_ERANGE; /* not reached: each factor is checked below 0.25 / 1 */
+    }
     c->p = p;
     est->s.magic = SWING_EST_MAGIC;
     return SWING_STATUS_OK;
@@ -340,7 +450,9 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
         s->pos = 0;
         s->q0 = q_rad[j];
         s->dq = s->w = s->d = SWING_R_ZERO;
-        s->still = 0;
+        s->qa = q_rad[j];
+        s->still_n = 0;
+        s->still_v = 0;
     }
     est->s.faults = 0;
     est->s.magic = SWING_EST_RUN;
@@ -362,17 +474,20 @@ static swing_real est_acc_clip(const swing_est_const *c, swing_real a)
 
 #if defined(__GNUC__)
 #define SWING_EST_TICK static inline __attribute__((always_inline))
+#define EST_RESTRICT __restrict__
 #else
 #define SWING_EST_TICK static inline
+#define EST_RESTRICT
 #endif
 
 /* One joint's tick (swing_est_step): the equations of swing_est.h. Returns SWING_EST_FAULT_*
  * bits; on a fault the joint's state is left part-updated (the fault latches, start resets).
  * The order of the work is the cost's: everything a moving joint needs inline, the count
- * position and the stale rule's reset only on a tick whose count changed. */
-SWING_EST_TICK uint32_t est_joint(const swing_est_const *c, swing_est_joint *s,
-                                  const swing_real *L, uint32_t count, swing_real a,
-                                  swing_real *q, swing_real *qd)
+ * position's angle and the stale rule's reset only on a tick whose count changed. */
+SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
+                                  swing_est_joint *EST_RESTRICT s,
+                                  const swing_est_k *EST_RESTRICT L, uint32_t count, swing_real a,
+                                  swing_real *EST_RESTRICT q, swing_real *EST_RESTRICT qd)
 {
     /* the count change mod 2^bits as a signed number (wrap of a narrower counter) */
     int32_t dc = (int32_t)((count - s->last) << c->shift) >> c->shift;
@@ -382,51 +497,51 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *c, swing_est_joint *s,
     /* |dc| > glitch_counts: one unsigned compare */
     if ((uint32_t)dc + c->glitch > c->glitch2)
         return SWING_EST_FAULT_GLITCH;
-    if (!(swing_r_mag(a) <= c->acc_max_m))
+    if (EST_OUT(a, c->acc_max_m, c->acc_max_m2))
         a = est_acc_clip(c, a);
     /* s (times 2^vel_shift): the commanded acceleration and the bias in counts/tick^2 */
-    sa = swing_r_add_fit(est_mulk(a, c->acc_k), EST_SHR(s->d, c->bias_rnd, c->bias_n));
+    sa = swing_r_add_fit(est_kmul(a, &c->kacc), EST_SHR(s->d, c->bias_rnd, c->bias_n));
     /* innovation: the new count against the prediction (offset from the old count) */
     r = swing_r_sub_fit(est_count(dc),
                         swing_r_add_fit(swing_r_add_fit(s->dq, EST_SHR(s->w, c->vel_rnd,
                                                                        c->vel_shift)),
                                         EST_HALF(sa, c->half_rnd, c->vel_shift)));
-    if (!(swing_r_mag(r) <= c->r_max_m))
+    if (EST_OUT(r, c->r_max_m, c->r_max_m2))
         return SWING_EST_FAULT_GLITCH;
-    dq = swing_r_sub_fit(swing_r_mul_fit(L[0], r), r);
-    w = swing_r_add_fit(swing_r_add_fit(s->w, sa), est_mulk(r, L[1]));
-    d = swing_r_add_fit(s->d, est_mulk(r, L[2]));
-    wm = swing_r_mag(w);
-    if (!(wm <= c->w_max_m) || !(swing_r_mag(d) <= c->d_max_m))
+    dq = est_kmul_neg(r, &L[0]); /* L1 r - r */
+    w = swing_r_add_fit(swing_r_add_fit(s->w, sa), est_kmul(r, &L[1]));
+    d = swing_r_add_fit(s->d, est_kmul(r, &L[2]));
+    if (EST_OUT(w, c->w_max_m, c->w_max_m2) || EST_OUT(d, c->d_max_m, c->d_max_m2))
         return SWING_EST_FAULT_RANGE;
     s->dq = dq;
     s->w = w;
     s->d = d;
-    *qd = swing_r_mul_fit(EST_SHR(w, c->vel_rnd, c->vel_shift), c->rpc_hz);
+    *qd = est_kmul_ln(w, &c->kqd, c->qd_ln);
+    wm = swing_r_mag(w);
     if (dc != 0) {
-        /* the count moved: the count position (|pos| <= pos_max: one unsigned compare) and the
-         * stale rule's reset */
+        /* the count moved: the count position (|pos| <= pos_max: one unsigned compare), its
+         * angle and the stale rule's reset */
         int32_t pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
+        swing_real qa = swing_r_add_fit(s->q0, est_angle(pos, c->rpc));
         s->pos = pos;
-        s->still = wm >= c->stale_v_m ? SWING_EST_STILL_FAST : 0u;
-        *q = swing_r_add_fit(swing_r_add_fit(s->q0, est_angle(pos, c->rpc)),
-                             est_mulk(dq, c->rpc));
+        s->qa = qa;
+        s->still_n = 0;
+        s->still_v = wm;
+        *q = swing_r_add_fit(qa, est_kmul(dq, &c->krpc));
         return (uint32_t)pos + c->pos_max > c->pos_max2 ? SWING_EST_FAULT_RANGE : 0u;
     }
-    *q = swing_r_add_fit(swing_r_add_fit(s->q0, est_angle(s->pos, c->rpc)), est_mulk(dq, c->rpc));
+    *q = swing_r_add_fit(s->qa, est_kmul(dq, &c->krpc));
     {
         /* the stale rule on counts (swing_est.h): W ticks without a change after |w| reached V
          * since the count last changed. In W ticks at V a joint moves err_max / 8 (40 counts
          * of a 4096-count encoder at the shipped limits); stopping within one count from V
-         * needs V^2 / (2 rad_per_count), 800 rad/s^2 there. still: the unchanged ticks
-         * (clipped at W) plus SWING_EST_STILL_FAST once |w| >= V. */
-        uint32_t st = s->still;
-        if ((st & 0xFFFFu) < c->stale_ticks)
-            ++st;
-        if (wm >= c->stale_v_m)
-            st |= SWING_EST_STILL_FAST;
-        s->still = st;
-        return st >= c->stale_trip ? SWING_EST_FAULT_STALE : 0u;
+         * needs V^2 / (2 rad_per_count), 800 rad/s^2 there. */
+        uint32_t n = s->still_n;
+        if (n < c->stale_ticks)
+            s->still_n = ++n;
+        if (wm > s->still_v)
+            s->still_v = wm;
+        return (n >= c->stale_ticks && s->still_v >= c->stale_v_m) ? SWING_EST_FAULT_STALE : 0u;
     }
 }
 
@@ -447,12 +562,12 @@ int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qd
                    uint32_t ctrl_flags, swing_meas *meas)
 {
     const swing_est_const *c;
-    const swing_real(*L)[3];
+    const swing_est_k(*L)[3];
     uint32_t bad;
     if (!est || est->s.magic != SWING_EST_RUN || !counts || !qdd_cmd_rad_s2 || !meas)
         return SWING_STATUS_EINVAL;
     c = &est->c;
-    L = (ctrl_flags & SWING_CTRL_FLAG_DONE) ? c->Lh : c->L; /* the hold's own (slower) gains */
+    L = (ctrl_flags & SWING_CTRL_FLAG_DONE) ? c->kLh : c->kL; /* the hold's own (slower) gains */
     bad = est_joint(c, &est->s.j[0], L[0], counts[0], qdd_cmd_rad_s2[0], &meas->q_rad[0],
                     &meas->qd_rad_s[0]);
     bad |= est_joint(c, &est->s.j[1], L[1], counts[1], qdd_cmd_rad_s2[1], &meas->q_rad[1],
@@ -491,8 +606,7 @@ static int est_tick_clipped(swing_est *est, const uint32_t counts[2], const swin
     d0 = swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov);
     d1 = swing_r_sub(last->tau_Nm[1], ctl->s.tau_law[1], &ov);
     /* q2 as the last tick's output (the same expression as est_joint's) */
-    q2 = swing_r_add_fit(swing_r_add_fit(j2->q0, est_angle(j2->pos, est->c.rpc)),
-                         est_mulk(j2->dq, est->c.rpc));
+    q2 = swing_r_add_fit(j2->qa, est_kmul(j2->dq, &est->c.krpc));
     swing_r_sincos(q2, &s2, &c2);
     m12 = swing_r_add(m[2], swing_r_mul(m[1], c2, &ov), &ov);
     m11 = swing_r_add(m[0], swing_r_mul(swing_r_add(m[1], m[1], &ov), c2, &ov), &ov);
