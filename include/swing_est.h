@@ -61,9 +61,11 @@ typedef struct swing_est_const {
     uint32_t half_rnd;        /* 2^vel_shift, 2^(bias_n - 1) (0 for a shift of 0) */
     uint32_t bias_rnd;
     swing_est_k kacc;         /* dt^2 / rad per count 2^vel_shift: rad/s^2 -> counts/tick^2 */
-    swing_est_k krpc;         /* rad per count */
+    swing_est_k krpc;         /* rad per count (an innovation product: of dq) */
     swing_est_k kqd;          /* rad per count * tick_hz 2^-vel_shift: w -> qd [rad/s] */
     uint32_t qd_ln;           /* q16: kqd's left shift (a factor >= 1; else 0) */
+    uint32_t r_pre;           /* q16: the innovation products' pre-shift p and 2^(p-1) */
+    uint32_t r_prnd;
     swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
     swing_est_k kL[2][3];     /* per joint: 1 - L1, L2 2^vel_shift, L3 2^bias_shift */
     swing_est_k kLh[2][3];    /* the hold's, the same */

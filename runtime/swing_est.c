@@ -57,10 +57,21 @@ EST_INLINE swing_real est_kmul(swing_real x, const swing_est_k *k)
     int32_t t = (x >> 16) * k->k + (int32_t)((((uint32_t)x & 0xFFFFu) * (uint32_t)k->k) >> 16);
     return (int32_t)((uint32_t)t + k->rnd) >> k->n;
 }
-/* -(x k) (the tick's dq = (L1 - 1) r: k holds 1 - L1, a mantissa is not negative) */
-EST_INLINE swing_real est_kmul_neg(swing_real x, const swing_est_k *k)
+/* The innovation's products (|x| <= glitch_counts G): one 32-bit product. x' = x 2^-p rounded
+ * (est_pre, p = c->r_pre: |x'| <= 2^16), m < 2^15 (so |x' m| < 2^31), x k = (x' m + rnd) >> n.
+ * Error <= 1 lsb + G 2^-16 k + 2^-15 |x k|: the innovation's resolution is G / 2^15 counts. */
+EST_INLINE swing_real est_pre(swing_real x, uint32_t p, uint32_t prnd)
 {
-    return (int32_t)(0u - (uint32_t)est_kmul(x, k));
+    return (int32_t)((uint32_t)x + prnd) >> p;
+}
+EST_INLINE swing_real est_kmul1(swing_real xp, const swing_est_k *k)
+{
+    return (int32_t)((uint32_t)(xp * k->k) + k->rnd) >> k->n;
+}
+/* -(x k) (the tick's dq = (L1 - 1) r: k holds 1 - L1, a mantissa is not negative) */
+EST_INLINE swing_real est_kmul1_neg(swing_real xp, const swing_est_k *k)
+{
+    return (int32_t)(0u - (uint32_t)est_kmul1(xp, k));
 }
 /* x k for a factor that may be >= 1: t shifted left by ln first (ln = 0 below 1) */
 EST_INLINE swing_real est_kmul_ln(swing_real x, const swing_est_k *k, uint32_t ln)
@@ -69,28 +80,52 @@ EST_INLINE swing_real est_kmul_ln(swing_real x, const swing_est_k *k, uint32_t l
     return (int32_t)(((uint32_t)t << ln) + k->rnd) >> k->n;
 }
 /* init: the tick factor of v 2^-s (v >= 0; s = 32 for a Q0.32 factor, 16 + n for Q16.16 times
- * 2^-n): the mantissa rounded to 16 bits; *ln its left shift, refused (1) when ln is NULL and
- * the factor is >= 1 */
-static int est_kmake(swing_est_k *k, swing_real x, uint32_t s, uint32_t *ln)
+ * 2^-n) for a product whose Q16.16 input is taken times 2^-p (est_kmul: p = 16; est_kmul1: the
+ * innovation's pre-shift): the mantissa rounded to mbits bits; *ln its left shift, refused
+ * (1) when ln is NULL and one would be needed */
+static int est_kmake_p(swing_est_k *k, swing_real x, uint32_t s, uint32_t p, uint32_t mbits,
+                       uint32_t *ln)
 {
-    uint32_t e = 0, v = (uint32_t)x, m = v, sh;
-    while (m > 0xFFFFu) {
+    uint32_t e = 0, v = (uint32_t)x, m = v, sh, top = (1u << mbits) - 1u;
+    while (m > top) {
         ++e;
-        m = (v >> e) + ((v >> (e - 1u)) & 1u); /* rounded; <= 2^16 exactly at the top */
+        m = (v >> e) + ((v >> (e - 1u)) & 1u); /* rounded; <= 2^mbits exactly at the top */
     }
     sh = s - e;
     if (ln)
         *ln = 0;
-    if (sh < 16u) {
+    if (sh < p) {
         if (!ln)
             return 1;
-        *ln = 16u - sh;
-        sh = 16u;
+        *ln = p - sh;
+        sh = p;
     }
     k->k = (int32_t)m;
-    k->n = sh - 16u;
+    k->n = sh - p;
     k->rnd = k->n ? 1u << (k->n - 1u) : 0u;
     return 0;
+}
+static int est_kmake(swing_est_k *k, swing_real x, uint32_t s, uint32_t *ln)
+{
+    return est_kmake_p(k, x, s, 16u, 16u, ln);
+}
+/* init: the innovation products' pre-shift p for |x| <= g (Q16.16: the least with g 2^-p + 1
+ * <= 2^15, at most 8: a resolution of 1/256 count or finer) and their mantissa bits mb (<= 15,
+ * the most with (g 2^-p + 1) (2^mb - 1) <= 2^30: the product plus its rounding term fits) */
+static uint32_t est_pre_shift(swing_real g, uint32_t *mb)
+{
+    uint32_t p = 0, xm;
+    while (p < 8u && ((uint32_t)g >> p) + 1u > 32768u)
+        ++p;
+    xm = ((uint32_t)g >> p) + 1u;
+    *mb = 15u;
+    while (*mb > 1u && (uint64_t)xm * ((1u << *mb) - 1u) > 0x40000000u)
+        --*mb;
+    return p;
+}
+static int est_kmake1(swing_est_k *k, swing_real x, uint32_t s, uint32_t p, uint32_t mb)
+{
+    return est_kmake_p(k, x, s, p, mb, NULL);
 }
 #define EST_L1K(l1) (SWING_R_ONE - (l1)) /* 1 - L1 in Q16.16 (0 < L1 <= 1) */
 #define EST_KQD(v, n) (v) /* q16: the shift is est_kmake's s */
@@ -163,9 +198,19 @@ EST_INLINE swing_real est_kmul(swing_real x, const swing_est_k *k)
 {
     return x * k->k;
 }
-EST_INLINE swing_real est_kmul_neg(swing_real x, const swing_est_k *k)
+EST_INLINE swing_real est_pre(swing_real x, uint32_t p, uint32_t prnd)
 {
-    return x * k->k; /* k holds L1 - 1 */
+    (void)p;
+    (void)prnd;
+    return x;
+}
+EST_INLINE swing_real est_kmul1(swing_real xp, const swing_est_k *k)
+{
+    return xp * k->k;
+}
+EST_INLINE swing_real est_kmul1_neg(swing_real xp, const swing_est_k *k)
+{
+    return xp * k->k; /* k holds L1 - 1 */
 }
 EST_INLINE swing_real est_kmul_ln(swing_real x, const swing_est_k *k, uint32_t ln)
 {
@@ -182,6 +227,18 @@ static int est_kmake(swing_est_k *k, swing_real v, uint32_t s, uint32_t *ln)
     return 0;
 }
 #define EST_L1K(l1) ((l1) - SWING_R_ONE)
+static uint32_t est_pre_shift(swing_real g, uint32_t *mb)
+{
+    (void)g;
+    *mb = 0;
+    return 0;
+}
+static int est_kmake1(swing_est_k *k, swing_real x, uint32_t s, uint32_t p, uint32_t mb)
+{
+    (void)p;
+    (void)mb;
+    return est_kmake(k, x, s, NULL);
+}
 #define EST_Q32 0u
 #define EST_KQD(v, n) (v) /* n = 0 */
 #define EST_Q16 0u
@@ -415,18 +472,20 @@ int swing_est_init(swing_est *est, const swing_params *p)
     c->d_max_m2 = 2u * (uint32_t)c->d_max_m;
     /* the tick's factors (q16: 16-bit mantissas, swing_est.h); all below 1 but qd's */
     {
+        uint32_t mb, pp = c->r_pre = est_pre_shift(g, &mb);
         uint32_t bad = (uint32_t)est_kmake(&c->kacc, c->acc_k, EST_Q32, NULL) |
-                       (uint32_t)est_kmake(&c->krpc, c->rpc, EST_Q32, NULL) |
+                       (uint32_t)est_kmake1(&c->krpc, c->rpc, EST_Q32, pp, mb) |
                        (uint32_t)est_kmake(&c->kqd, EST_KQD(c->rpc_hz, c->vel_shift),
                                            EST_Q16 + c->vel_shift, &c->qd_ln);
         for (j = 0; j < 2; ++j) {
-            bad |= (uint32_t)est_kmake(&c->kL[j][0], EST_L1K(c->L[j][0]), EST_Q16, NULL);
-            bad |= (uint32_t)est_kmake(&c->kLh[j][0], EST_L1K(c->Lh[j][0]), EST_Q16, NULL);
+            bad |= (uint32_t)est_kmake1(&c->kL[j][0], EST_L1K(c->L[j][0]), EST_Q16, pp, mb);
+            bad |= (uint32_t)est_kmake1(&c->kLh[j][0], EST_L1K(c->Lh[j][0]), EST_Q16, pp, mb);
             for (k = 1; k < 3; ++k) {
-                bad |= (uint32_t)est_kmake(&c->kL[j][k], c->L[j][k], EST_Q32, NULL);
-                bad |= (uint32_t)est_kmake(&c->kLh[j][k], c->Lh[j][k], EST_Q32, NULL);
+                bad |= (uint32_t)est_kmake1(&c->kL[j][k], c->L[j][k], EST_Q32, pp, mb);
+                bad |= (uint32_t)est_kmake1(&c->kLh[j][k], c->Lh[j][k], EST_Q32, pp, mb);
             }
         }
+        c->r_prnd = pp ? 1u << (pp - 1u) : 0u;
         if (bad)
             return SWING_STATUS_ERANGE; /* not reached: each factor is checked below 0.25 / 1 */
     }
@@ -491,7 +550,7 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
 {
     /* the count change mod 2^bits as a signed number (wrap of a narrower counter) */
     int32_t dc = (int32_t)((count - s->last) << c->shift) >> c->shift;
-    swing_real sa, r, w, d, dq;
+    swing_real sa, r, rp, w, d, dq, dqk;
     swing_rmag wm;
     s->last = count;
     /* |dc| > glitch_counts: one unsigned compare */
@@ -508,15 +567,17 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
                                         EST_HALF(sa, c->half_rnd, c->vel_shift)));
     if (EST_OUT(r, c->r_max_m, c->r_max_m2))
         return SWING_EST_FAULT_GLITCH;
-    dq = est_kmul_neg(r, &L[0]); /* L1 r - r */
-    w = swing_r_add_fit(swing_r_add_fit(s->w, sa), est_kmul(r, &L[1]));
-    d = swing_r_add_fit(s->d, est_kmul(r, &L[2]));
+    rp = est_pre(r, c->r_pre, c->r_prnd);
+    dq = est_kmul1_neg(rp, &L[0]); /* L1 r - r */
+    w = swing_r_add_fit(swing_r_add_fit(s->w, sa), est_kmul1(rp, &L[1]));
+    d = swing_r_add_fit(s->d, est_kmul1(rp, &L[2]));
     if (EST_OUT(w, c->w_max_m, c->w_max_m2) || EST_OUT(d, c->d_max_m, c->d_max_m2))
         return SWING_EST_FAULT_RANGE;
     s->dq = dq;
     s->w = w;
     s->d = d;
     *qd = est_kmul_ln(w, &c->kqd, c->qd_ln);
+    dqk = est_kmul1(est_pre(dq, c->r_pre, c->r_prnd), &c->krpc); /* rad per count dq */
     wm = swing_r_mag(w);
     if (dc != 0) {
         /* the count moved: the count position (|pos| <= pos_max: one unsigned compare), its
@@ -527,10 +588,10 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
         s->qa = qa;
         s->still_n = 0;
         s->still_v = wm;
-        *q = swing_r_add_fit(qa, est_kmul(dq, &c->krpc));
+        *q = swing_r_add_fit(qa, dqk);
         return (uint32_t)pos + c->pos_max > c->pos_max2 ? SWING_EST_FAULT_RANGE : 0u;
     }
-    *q = swing_r_add_fit(s->qa, est_kmul(dq, &c->krpc));
+    *q = swing_r_add_fit(s->qa, dqk);
     {
         /* the stale rule on counts (swing_est.h): W ticks without a change after |w| reached V
          * since the count last changed. In W ticks at V a joint moves err_max / 8 (40 counts
@@ -606,7 +667,8 @@ static int est_tick_clipped(swing_est *est, const uint32_t counts[2], const swin
     d0 = swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov);
     d1 = swing_r_sub(last->tau_Nm[1], ctl->s.tau_law[1], &ov);
     /* q2 as the last tick's output (the same expression as est_joint's) */
-    q2 = swing_r_add_fit(j2->qa, est_kmul(j2->dq, &est->c.krpc));
+    q2 = swing_r_add_fit(j2->qa, est_kmul1(est_pre(j2->dq, est->c.r_pre, est->c.r_prnd),
+                                           &est->c.krpc));
     swing_r_sincos(q2, &s2, &c2);
     m12 = swing_r_add(m[2], swing_r_mul(m[1], c2, &ov), &ov);
     m11 = swing_r_add(m[0], swing_r_mul(swing_r_add(m[1], m[1], &ov), c2, &ov), &ov);
