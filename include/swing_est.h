@@ -57,8 +57,7 @@ typedef struct swing_est_const {
     uint32_t stale_ticks;     /* W of the stale rule (as swing_ctrl's) */
     uint32_t vel_shift;       /* w and s are kept times 2^this (q16: 0..bias_shift; else 0) */
     uint32_t bias_n;          /* bias_shift - vel_shift */
-    uint32_t vel_rnd;         /* q16 rounding terms of the scale shifts: 2^(vel_shift - 1), */
-    uint32_t half_rnd;        /* 2^vel_shift, 2^(bias_n - 1) (0 for a shift of 0) */
+    uint32_t half_rnd;        /* q16 rounding terms: 2^vel_shift, 2^(bias_n - 1) (0 for 0) */
     uint32_t bias_rnd;
     swing_est_k kacc;         /* dt^2 / rad per count 2^vel_shift: rad/s^2 -> counts/tick^2 */
     swing_est_k krpc;         /* rad per count (an innovation product: of dq) */

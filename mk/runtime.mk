@@ -137,6 +137,8 @@ $(MCU)/$(1)/est_image.elf: $(RT_C:runtime/%.c=$(MCU)/$(1)/rt/%.o) $(MCU)/$(1)/es
 	    -Wl,-Map=$(MCU)/$(1)/est_image.map -o $$@ $$(filter %.o,$$^) -lgcc
 endef
 $(foreach t,m4f m0p,$(eval $(call MCU_EST_RULES,$(t))))
+# the generic runtime object rule above does not know the estimator's own header
+$(MCU)/m4f/rt/swing_est.o $(MCU)/m0p/rt/swing_est.o: include/swing_est.h
 $(MCU)/host-%/est_image: mcu/est_image.c mcu/host_main.c mcu/rt_image.h $(EST_VEC) $(B)/rt-%/libswingrt.a
 	@mkdir -p $(dir $@)
 	$(CC) $(ALLCFLAGS) $(SCALAR_DEF_$*) -Iruntime -Imcu -I$(MCU) -o $@ mcu/est_image.c mcu/host_main.c $(B)/rt-$*/libswingrt.a $(LDLIBS)

@@ -31,7 +31,7 @@
  * EST_SHR(x, rnd, n)  a state kept times 2^n back to its own scale: q16 (x + rnd) >> n with
  *                 rnd = 2^(n-1) (0 for n = 0), rounded to nearest, ties up; float/double keep
  *                 no scale (n = 0: powers of two are exact there), so x
- * EST_HALF(x, rnd, n) x 2^-(n+1), rnd = 2^n (the prediction's s / 2)
+ * EST_PRED(w, s, rnd, n) the prediction's w + s / 2 (q16: both kept times 2^n, rnd = 2^n)
  * EST_SCALED      1 when the states are kept scaled (q16: finer than the Q16.16 step) */
 #if SWING_R_FIXED
 /* (a k + 2^31) >> 32 from 16-bit halves (a = ah 2^16 + al, k = kh 2^16 + kl, kh < 2^14, |ah| <=
@@ -174,7 +174,10 @@ static inline swing_real est_half(swing_real x)
 }
 #define EST_SCALED 1
 #define EST_SHR(x, rnd, n) ((int32_t)((uint32_t)(x) + (rnd)) >> (n))
-#define EST_HALF(x, rnd, n) ((int32_t)((uint32_t)(x) + (rnd)) >> ((n) + 1u))
+/* the prediction's w + s / 2 from their values kept times 2^n: (2 w + s + 2^n) >> (n + 1), one
+ * rounding shift (|2 w + s| <= 2 (w_max + 2 a_max) 2^n <= 16384.0: init's vel_shift rule) */
+#define EST_PRED(w, sa, rnd, n)                                                                 \
+    ((int32_t)((uint32_t)(w) + (uint32_t)(w) + (uint32_t)(sa) + (rnd)) >> ((n) + 1u))
 /* init: a bound x >= 0 kept times 2^n back to its own scale, rounded up */
 static swing_real est_unscale_up(swing_real x, uint32_t n)
 {
@@ -274,7 +277,7 @@ static inline swing_real est_half(swing_real x)
 }
 #define EST_SCALED 0
 #define EST_SHR(x, rnd, n) (x)
-#define EST_HALF(x, rnd, n) ((x) * SWING_R_LIT(0.5))
+#define EST_PRED(w, sa, rnd, n) ((w) + (sa) * SWING_R_LIT(0.5))
 static swing_real est_unscale_up(swing_real x, uint32_t n)
 {
     (void)n; /* n = 0: nothing is kept scaled */
@@ -405,7 +408,6 @@ int swing_est_init(swing_est *est, const swing_params *p)
         }
         c->vel_shift = (uint16_t)n;
         c->bias_n = c->bias_shift - n;
-        c->vel_rnd = n ? 1u << (n - 1u) : 0u;
         c->half_rnd = 1u << n;
         c->bias_rnd = c->bias_n ? 1u << (c->bias_n - 1u) : 0u;
         for (k = 0; k < (int)n; ++k) { /* times 2^n: exact (powers of two) */
@@ -561,10 +563,8 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
     /* s (times 2^vel_shift): the commanded acceleration and the bias in counts/tick^2 */
     sa = swing_r_add_fit(est_kmul(a, &c->kacc), EST_SHR(s->d, c->bias_rnd, c->bias_n));
     /* innovation: the new count against the prediction (offset from the old count) */
-    r = swing_r_sub_fit(est_count(dc),
-                        swing_r_add_fit(swing_r_add_fit(s->dq, EST_SHR(s->w, c->vel_rnd,
-                                                                       c->vel_shift)),
-                                        EST_HALF(sa, c->half_rnd, c->vel_shift)));
+    r = swing_r_sub_fit(swing_r_sub_fit(est_count(dc), s->dq),
+                        EST_PRED(s->w, sa, c->half_rnd, c->vel_shift));
     if (EST_OUT(r, c->r_max_m, c->r_max_m2))
         return SWING_EST_FAULT_GLITCH;
     rp = est_pre(r, c->r_pre, c->r_prnd);
