@@ -18,7 +18,9 @@
 #define SWING_EST_MIN_CPT 32u       /* counts per turn: rad per count < 0.25 (q16: Q0.32 < 2^30) */
 #define SWING_EST_MAX_CPT 1048576u  /* 2^20: rad per count keeps >= 15 bits in Q0.32 */
 #define SWING_EST_MAX_GLITCH 4096u
-#define SWING_EST_ACC_MAX 16000.0   /* commanded accelerations are clipped to this [rad/s^2] */
+#define SWING_EST_ACC_MAX 16384.0   /* the largest commanded acceleration [rad/s^2]: the bound of
+                                       swing_ctrl's q16 range proof on every tick value
+                                       (SWING_R_TICK_MAX); swing_est_step clips to it */
 
 /* ---- arithmetic that differs between the number types --------------------------------------
  * (kept here, not in swing_scalar.h, until the runtime's private arithmetic header exists)
@@ -558,8 +560,6 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
     /* |dc| > glitch_counts: one unsigned compare */
     if ((uint32_t)dc + c->glitch > c->glitch2)
         return SWING_EST_FAULT_GLITCH;
-    if (EST_OUT(a, c->acc_max_m, c->acc_max_m2))
-        a = est_acc_clip(c, a);
     /* s (times 2^vel_shift): the commanded acceleration and the bias in counts/tick^2 */
     sa = swing_r_add_fit(est_kmul(a, &c->kacc), EST_SHR(s->d, c->bias_rnd, c->bias_n));
     /* innovation: the new count against the prediction (offset from the old count) */
@@ -619,13 +619,20 @@ static int est_fail(swing_est *est, uint32_t bad, swing_meas *meas)
     return SWING_STATUS_EFAULT;
 }
 
-int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
-                   uint32_t ctrl_flags, swing_meas *meas)
+/* The tick proper (swing_est_step, swing_est_tick): |qdd_cmd| <= acc_max, which swing_est_step
+ * makes sure of and the controller's own range proof gives swing_est_tick's ctl->s.qdd_cmd
+ * (swing_ctrl_init: every value its tick computes <= SWING_R_TICK_MAX). Out of line: both
+ * entries tail-call it. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int est_core(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
+                    uint32_t ctrl_flags, swing_meas *meas)
 {
     const swing_est_const *c;
     const swing_est_k(*L)[3];
     uint32_t bad;
-    if (!est || est->s.magic != SWING_EST_RUN || !counts || !qdd_cmd_rad_s2 || !meas)
+    if (!est || est->s.magic != SWING_EST_RUN || !counts || !meas)
         return SWING_STATUS_EINVAL;
     c = &est->c;
     L = (ctrl_flags & SWING_CTRL_FLAG_DONE) ? c->kLh : c->kL; /* the hold's own (slower) gains */
@@ -636,6 +643,21 @@ int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qd
     if (bad | est->s.faults)
         return est_fail(est, bad, meas);
     return SWING_STATUS_OK;
+}
+
+int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
+                   uint32_t ctrl_flags, swing_meas *meas)
+{
+    swing_real a[2];
+    int j;
+    if (!est || est->s.magic != SWING_EST_RUN || !qdd_cmd_rad_s2)
+        return SWING_STATUS_EINVAL;
+    for (j = 0; j < 2; ++j) {
+        a[j] = qdd_cmd_rad_s2[j];
+        if (EST_OUT(a[j], est->c.acc_max_m, est->c.acc_max_m2))
+            a[j] = est_acc_clip(&est->c, a[j]);
+    }
+    return est_core(est, counts, a, ctrl_flags, meas);
 }
 
 /* A tick whose command was clipped or zeroed (last->flags has SATURATED or SAFE): the
@@ -695,10 +717,10 @@ int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *c
                    const swing_cmd *last, swing_meas *meas)
 {
     if (!ctl || !last)
-        return swing_est_step(est, counts, est_zero2, 0u, meas);
+        return est_core(est, counts, est_zero2, 0u, meas);
     /* only a clipped or zeroed command differs from the law's (swing_ctrl_step sets SATURATED
      * on a clip, SAFE on every zeroed command) */
     if (last->flags & (SWING_CTRL_FLAG_SATURATED | SWING_CTRL_FLAG_SAFE))
         return est_tick_clipped(est, counts, ctl, last, meas);
-    return swing_est_step(est, counts, ctl->s.qdd_cmd, last->flags, meas);
+    return est_core(est, counts, ctl->s.qdd_cmd, last->flags, meas);
 }
