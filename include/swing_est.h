@@ -66,6 +66,8 @@ typedef struct swing_est_const {
     uint32_t r_pre;           /* q16: the innovation products' pre-shift p and 2^(p-1) */
     uint32_t r_prnd;
     swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
+    uint32_t rpc_hi;          /* q16: its high and low 16 bits (float: unused) */
+    uint32_t rpc_lo;
     swing_est_k kL[2][3];     /* per joint: 1 - L1, L2 2^vel_shift, L3 2^bias_shift */
     swing_est_k kLh[2][3];    /* the hold's, the same */
     /* init's and the clip correction's */
@@ -88,6 +90,8 @@ typedef struct swing_est_joint {
     swing_real w;             /* velocity estimate [counts/tick] times 2^vel_shift */
     swing_real d;             /* acceleration-bias estimate [counts/tick^2] times 2^bias_shift */
     swing_real qa;            /* q0 + rad_per_count pos: the angle of the count [rad] */
+    swing_real qa_hi;         /* q16: qa kept exactly, q0 + floor(pos rpc / 2^16) and */
+    uint32_t qa_lo;           /* pos rpc mod 2^16 (rpc in Q0.32; float: unused) */
     uint32_t still_n;         /* the stale rule: ticks the count has not changed (<= W), */
     swing_rmag still_v;       /* the key of the largest |w| since it last changed */
 } swing_est_joint;

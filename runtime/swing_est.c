@@ -145,6 +145,21 @@ EST_INLINE swing_real est_angle(int32_t n, swing_real k)
                  (uint32_t)((int32_t)nl * kh) + ((nl * kl + 0x8000u) >> 16);
     return (int32_t)r;
 }
+/* The count's angle after a change dc, kept exactly: Q = pos rpc (rpc in Q0.32) as qa_hi =
+ * q0 + floor(Q / 2^16), qa_lo = Q mod 2^16, updated with dc rpc = dc rpc_hi 2^16 + dc rpc_lo
+ * (|dc| <= G: both products within 2^29); returns q0 + est_angle(pos, rpc), bit for bit, for
+ * two products instead of four. */
+EST_INLINE swing_real est_qa(swing_est_joint *s, const swing_est_const *c, int32_t dc,
+                             int32_t pos)
+{
+    int32_t t = (int32_t)s->qa_lo + dc * (int32_t)c->rpc_lo;
+    int32_t hi = s->qa_hi + dc * (int32_t)c->rpc_hi + (t >> 16);
+    uint32_t lo = (uint32_t)t & 0xFFFFu;
+    (void)pos;
+    s->qa_lo = lo;
+    s->qa_hi = hi;
+    return (int32_t)((uint32_t)hi + ((lo + 0x8000u) >> 16));
+}
 /* init: rad per count 2 pi / N in Q0.32 (2 pi 2^29 = 3373259426.3, times 8 / N) */
 static swing_real est_rpc(uint32_t n)
 {
@@ -252,6 +267,12 @@ EST_INLINE swing_real est_angle(int32_t n, swing_real k)
 {
     return (swing_real)n * k;
 }
+EST_INLINE swing_real est_qa(swing_est_joint *s, const swing_est_const *c, int32_t dc,
+                             int32_t pos)
+{
+    (void)dc;
+    return s->q0 + est_angle(pos, c->rpc);
+}
 static swing_real est_rpc(uint32_t n)
 {
     return SWING_R_LIT(6.283185307179586) / (swing_real)n;
@@ -341,6 +362,8 @@ int swing_est_init(swing_est *est, const swing_params *p)
     c->glitch = pe->glitch_counts;
     c->shift = 32u - pe->counter_bits;
     c->rpc = est_rpc(pe->counts_per_turn);
+    c->rpc_hi = (uint32_t)c->rpc >> 16; /* q16: its 16-bit halves (est_qa) */
+    c->rpc_lo = (uint32_t)c->rpc & 0xFFFFu;
     c->rpc_hz = est_rpc_hz(c->rpc, hz);
     c->acc_k = est_acc_k(pe->counts_per_turn, hz);
     c->acc_max = SWING_R_LIT(SWING_EST_ACC_MAX);
@@ -513,7 +536,8 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
         s->pos = 0;
         s->q0 = q_rad[j];
         s->dq = s->w = s->d = SWING_R_ZERO;
-        s->qa = q_rad[j];
+        s->qa = s->qa_hi = q_rad[j];
+        s->qa_lo = 0;
         s->still_n = 0;
         s->still_v = 0;
     }
@@ -583,7 +607,7 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
         /* the count moved: the count position (|pos| <= pos_max: one unsigned compare), its
          * angle and the stale rule's reset */
         int32_t pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
-        swing_real qa = swing_r_add_fit(s->q0, est_angle(pos, c->rpc));
+        swing_real qa = est_qa(s, c, dc, pos);
         s->pos = pos;
         s->qa = qa;
         s->still_n = 0;
