@@ -51,7 +51,8 @@ typedef struct swing_est_const {
     swing_rmag w_max_m2;
     swing_rmag d_max_m;       /* the largest |acceleration bias| [counts/tick^2] */
     swing_rmag d_max_m2;
-    swing_rmag stale_v_m;     /* V = meas_qd_max / 64 in counts/tick */
+    swing_rmag stale_v_m;     /* V = meas_qd_max / 64 in counts/tick (q16: V - 1, and */
+    swing_rmag stale_v_m2;    /* 2 (V - 1): swing_est.c EST_GE_V) */
     uint32_t pos_max;         /* |count position| bound: 2 meas_q_max_rad in counts */
     uint32_t pos_max2;        /* 2 pos_max */
     uint32_t stale_ticks;     /* W of the stale rule (as swing_ctrl's) */
@@ -93,7 +94,7 @@ typedef struct swing_est_joint {
     swing_real qa_hi;         /* q16: qa kept exactly, q0 + floor(pos rpc / 2^16) and */
     uint32_t qa_lo;           /* pos rpc mod 2^16 (rpc in Q0.32; float: unused) */
     uint32_t still_n;         /* the stale rule: ticks the count has not changed (<= W), */
-    swing_rmag still_v;       /* the key of the largest |w| since it last changed */
+    swing_real still_w;       /* a w with |w| >= V since then, else the w of the change */
 } swing_est_joint;
 
 typedef struct swing_est_state {

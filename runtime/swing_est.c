@@ -131,6 +131,14 @@ static int est_kmake1(swing_est_k *k, swing_real x, uint32_t s, uint32_t p, uint
 }
 #define EST_L1K(l1) (SWING_R_ONE - (l1)) /* 1 - L1 in Q16.16 (0 < L1 <= 1) */
 #define EST_KQD(v, n) (v) /* q16: the shift is est_kmake's s */
+/* |x| >= V (the stale rule): q16 stores V - 1 and 2 (V - 1) for the one unsigned compare */
+#define EST_GE_V(x, c) ((uint32_t)(x) + (c)->stale_v_m > (c)->stale_v_m2)
+static void est_v_bound(swing_est_const *c)
+{
+    uint32_t v = c->stale_v_m ? c->stale_v_m : 1u; /* at least one lsb */
+    c->stale_v_m = v - 1u;
+    c->stale_v_m2 = 2u * (v - 1u);
+}
 #define EST_Q32 32u /* est_kmake's s of a Q0.32 factor, of a Q16.16 one */
 #define EST_Q16 16u
 /* |x| beyond m as the unsigned compare of x + m with 2 m = m2 (m < 2^30) */
@@ -260,6 +268,11 @@ static int est_kmake1(swing_est_k *k, swing_real x, uint32_t s, uint32_t p, uint
     return est_kmake(k, x, s, NULL);
 }
 #define EST_Q32 0u
+#define EST_GE_V(x, c) (swing_r_mag(x) >= (c)->stale_v_m)
+static void est_v_bound(swing_est_const *c)
+{
+    (void)c;
+}
 #define EST_KQD(v, n) (v) /* n = 0 */
 #define EST_Q16 0u
 #define EST_OUT(x, m, m2) (!(swing_r_mag(x) <= (m)))
@@ -450,6 +463,7 @@ int swing_est_init(swing_est *est, const swing_params *p)
             }
             c->w_max_m = swing_r_mag(wmx);
             c->stale_v_m = swing_r_mag(vv);
+            est_v_bound(c);
         }
     }
     g = est_count((int32_t)c->glitch);
@@ -539,7 +553,7 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
         s->qa = s->qa_hi = q_rad[j];
         s->qa_lo = 0;
         s->still_n = 0;
-        s->still_v = 0;
+        s->still_w = SWING_R_ZERO;
     }
     est->s.faults = 0;
     est->s.magic = SWING_EST_RUN;
@@ -579,7 +593,6 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
     /* the count change mod 2^bits as a signed number (wrap of a narrower counter) */
     int32_t dc = (int32_t)((count - s->last) << c->shift) >> c->shift;
     swing_real sa, r, rp, w, d, dq, dqk;
-    swing_rmag wm;
     s->last = count;
     /* |dc| > glitch_counts: one unsigned compare */
     if ((uint32_t)dc + c->glitch > c->glitch2)
@@ -602,7 +615,6 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
     s->d = d;
     *qd = est_kmul_ln(w, &c->kqd, c->qd_ln);
     dqk = est_kmul1(est_pre(dq, c->r_pre, c->r_prnd), &c->krpc); /* rad per count dq */
-    wm = swing_r_mag(w);
     if (dc != 0) {
         /* the count moved: the count position (|pos| <= pos_max: one unsigned compare), its
          * angle and the stale rule's reset */
@@ -611,7 +623,7 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
         s->pos = pos;
         s->qa = qa;
         s->still_n = 0;
-        s->still_v = wm;
+        s->still_w = w;
         *q = swing_r_add_fit(qa, dqk);
         return (uint32_t)pos + c->pos_max > c->pos_max2 ? SWING_EST_FAULT_RANGE : 0u;
     }
@@ -624,9 +636,9 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
         uint32_t n = s->still_n;
         if (n < c->stale_ticks)
             s->still_n = ++n;
-        if (wm > s->still_v)
-            s->still_v = wm;
-        return (n >= c->stale_ticks && s->still_v >= c->stale_v_m) ? SWING_EST_FAULT_STALE : 0u;
+        if (EST_GE_V(w, c))
+            s->still_w = w; /* once |still_w| >= V it stays so until the count changes */
+        return (n >= c->stale_ticks && EST_GE_V(s->still_w, c)) ? SWING_EST_FAULT_STALE : 0u;
     }
 }
 
