@@ -40,9 +40,9 @@ typedef struct swing_est_k {
  * load offsets on a Cortex-M0+). Keys (swing_rmag) *_m; q16's range compares use the bound b
  * as (uint32_t)(x + b) > 2 b, *_m2 = 2 b (float/double: unused). */
 typedef struct swing_est_const {
-    uint32_t shift;           /* 32 - counter_bits */
-    uint32_t glitch;          /* glitch_counts, and 2 glitch_counts */
-    uint32_t glitch2;
+    uint32_t shift;           /* 32 - min(counter_bits, 16), and that - 16 (q16) */
+    uint32_t shift_q;
+    uint32_t glitch;          /* glitch_counts */
     swing_rmag acc_max_m;     /* commanded accelerations beyond this are clipped */
     swing_rmag acc_max_m2;
     swing_rmag r_max_m;       /* glitch_counts (the innovation bound) */

@@ -139,6 +139,13 @@ static void est_v_bound(swing_est_const *c)
     c->stale_v_m = v - 1u;
     c->stale_v_m2 = 2u * (v - 1u);
 }
+/* the count change u mod 2^b (b = min(bits, 16)) as an integer dc and as Q16.16 counts dcq:
+ * one shift pair (shift = 32 - b, shift_q = shift - 16) */
+#define EST_DCOUNT(u, c, dc, dcq)                                                               \
+    do {                                                                                        \
+        (dcq) = (int32_t)((u) << (c)->shift) >> (c)->shift_q;                                  \
+        (dc) = (dcq) >> 16;                                                                     \
+    } while (0)
 #define EST_Q32 32u /* est_kmake's s of a Q0.32 factor, of a Q16.16 one */
 #define EST_Q16 16u
 /* |x| beyond m as the unsigned compare of x + m with 2 m = m2 (m < 2^30) */
@@ -268,6 +275,11 @@ static int est_kmake1(swing_est_k *k, swing_real x, uint32_t s, uint32_t p, uint
     return est_kmake(k, x, s, NULL);
 }
 #define EST_Q32 0u
+#define EST_DCOUNT(u, c, dc, dcq)                                                               \
+    do {                                                                                        \
+        (dc) = (int32_t)((u) << (c)->shift) >> (c)->shift;                                     \
+        (dcq) = (swing_real)(dc);                                                               \
+    } while (0)
 #define EST_GE_V(x, c) (swing_r_mag(x) >= (c)->stale_v_m)
 static void est_v_bound(swing_est_const *c)
 {
@@ -373,7 +385,8 @@ int swing_est_init(swing_est *est, const swing_params *p)
         }
     }
     c->glitch = pe->glitch_counts;
-    c->shift = 32u - pe->counter_bits;
+    c->shift = 32u - (pe->counter_bits < 16u ? pe->counter_bits : 16u);
+    c->shift_q = c->shift - 16u;
     c->rpc = est_rpc(pe->counts_per_turn);
     c->rpc_hi = (uint32_t)c->rpc >> 16; /* q16: its 16-bit halves (est_qa) */
     c->rpc_lo = (uint32_t)c->rpc & 0xFFFFu;
@@ -470,7 +483,6 @@ int swing_est_init(swing_est *est, const swing_params *p)
     c->r_max_m = swing_r_mag(g);
     c->pos_max = est_pos_max(p->meas_q_max_rad, c->rpc);
     c->pos_max2 = 2u * c->pos_max; /* pos_max <= 2^30 (below) */
-    c->glitch2 = 2u * c->glitch;
     {
         /* the stale window W as swing_ctrl's (the same expression: the same W in every build;
          * a W beyond the range is clipped, not refused) */
@@ -590,18 +602,20 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
                                   const swing_est_k *EST_RESTRICT L, uint32_t count, swing_real a,
                                   swing_real *EST_RESTRICT q, swing_real *EST_RESTRICT qd)
 {
-    /* the count change mod 2^bits as a signed number (wrap of a narrower counter) */
-    int32_t dc = (int32_t)((count - s->last) << c->shift) >> c->shift;
-    swing_real sa, r, rp, w, d, dq, dqk;
+    /* the count change mod 2^min(bits, 16) as a signed number (the wrap of the counter; a
+     * wider counter is taken mod 2^16: 2^16 divides its 2^bits, and a change of 2^15 or more
+     * in one tick is a glitch either way), dcq as a swing_real number of counts */
+    int32_t dc;
+    swing_real dcq, sa, r, rp, w, d, dq, dqk;
+    EST_DCOUNT(count - s->last, c, dc, dcq);
     s->last = count;
-    /* |dc| > glitch_counts: one unsigned compare */
-    if ((uint32_t)dc + c->glitch > c->glitch2)
-        return SWING_EST_FAULT_GLITCH;
     /* s (times 2^vel_shift): the commanded acceleration and the bias in counts/tick^2 */
     sa = swing_r_add_fit(est_kmul(a, &c->kacc), EST_SHR(s->d, c->bias_rnd, c->bias_n));
     /* innovation: the new count against the prediction (offset from the old count) */
-    r = swing_r_sub_fit(swing_r_sub_fit(est_count(dc), s->dq),
-                        EST_PRED(s->w, sa, c->half_rnd, c->vel_shift));
+    r = swing_r_sub_fit(swing_r_sub_fit(dcq, s->dq), EST_PRED(s->w, sa, c->half_rnd, c->vel_shift));
+    /* the glitch test, one compare: the count more than glitch_counts from the prediction
+     * (q16: |dcq| <= 2^31 and |dq + prediction| <= 2^29, so a difference the int32 cannot
+     * hold wraps to a magnitude above 2^30, far beyond the bound) */
     if (EST_OUT(r, c->r_max_m, c->r_max_m2))
         return SWING_EST_FAULT_GLITCH;
     rp = est_pre(r, c->r_pre, c->r_prnd);
