@@ -42,9 +42,6 @@ typedef struct swing_est_k {
 typedef struct swing_est_const {
     uint32_t shift;           /* 32 - min(counter_bits, 16), and that - 16 (q16) */
     uint32_t shift_q;
-    uint32_t glitch;          /* glitch_counts */
-    swing_rmag acc_max_m;     /* commanded accelerations beyond this are clipped */
-    swing_rmag acc_max_m2;
     swing_rmag r_max_m;       /* glitch_counts (the innovation bound) */
     swing_rmag r_max_m2;
     swing_rmag w_max_m;       /* the largest |velocity| [counts/tick]: meas_qd_max */
@@ -66,12 +63,19 @@ typedef struct swing_est_const {
     uint32_t qd_ln;           /* q16: kqd's left shift (a factor >= 1; else 0) */
     uint32_t r_pre;           /* q16: the innovation products' pre-shift p and 2^(p-1) */
     uint32_t r_prnd;
-    swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
-    uint32_t rpc_hi;          /* q16: its high and low 16 bits (float: unused) */
+    uint32_t rpc_hi;          /* q16: rad per count's high and low 16 bits (float: unused) */
     uint32_t rpc_lo;
+    swing_real rpc;           /* rad per count (q16: Q0.32 in the int32, see swing_est.c) */
+} swing_est_const;
+
+/* Derived at init, the rest: the gains (reached through one pointer per tick) and what init
+ * and the clip correction use. */
+typedef struct swing_est_cold {
     swing_est_k kL[2][3];     /* per joint: 1 - L1, L2 2^vel_shift, L3 2^bias_shift */
     swing_est_k kLh[2][3];    /* the hold's, the same */
-    /* init's and the clip correction's */
+    uint32_t glitch;          /* glitch_counts */
+    swing_rmag acc_max_m;     /* swing_est_step clips accelerations beyond this */
+    swing_rmag acc_max_m2;
     const swing_params *p;    /* the controller's set (kept: its model for swing_est_tick) */
     swing_real L[2][3];       /* gains: L1 as stored, L2, L3 as est_mulk factors (scaled) */
     swing_real Lh[2][3];      /* hold gains, the same */
@@ -80,7 +84,7 @@ typedef struct swing_est_const {
     swing_real acc_max;       /* commanded accelerations are clipped to +-this [rad/s^2] */
     swing_rmag q_lim_m;       /* key of meas_q_max_rad (|q0| at start) */
     uint16_t bias_shift;      /* the bias state is kept times 2^this (q16: 1..12; else 0) */
-} swing_est_const;
+} swing_est_cold;
 
 /* One joint's part of the state. */
 typedef struct swing_est_joint {
@@ -104,8 +108,9 @@ typedef struct swing_est_state {
 } swing_est_state;
 
 typedef struct swing_est {
-    swing_est_const c;
+    swing_est_const c;        /* the tick's constants, then its state: small offsets */
     swing_est_state s;
+    swing_est_cold g;
 } swing_est;
 
 /* Check p's estimator section p->est against p (tick rate and measurement limits come from the

@@ -351,7 +351,8 @@ int swing_est_init(swing_est *est, const swing_params *p)
 {
     const swing_params_est *pe;
     swing_est_const *c;
-    swing_real lim = SWING_R_TICK_MAX, g, s, w_max, d_max;
+    swing_est_cold *g;
+    swing_real lim = SWING_R_TICK_MAX, gb, s, w_max, d_max;
     uint32_t hz, ov = 0, w;
     int j, k;
     if (!est || !p)
@@ -361,6 +362,7 @@ int swing_est_init(swing_est *est, const swing_params *p)
         return SWING_STATUS_EFORMAT;
     pe = &p->est;
     c = &est->c;
+    g = &est->g;
     hz = p->tick_hz;
     for (j = 0; j < 2; ++j)
         for (k = 0; k < 3; ++k)
@@ -377,29 +379,29 @@ int swing_est_init(swing_est *est, const swing_params *p)
          * [0, 16384): est_mulk factors below 0.25 */
         if (!est_gains_ok(pe->L[j]) || !est_gains_ok(pe->L_hold[j]))
             return SWING_STATUS_ERANGE;
-        c->L[j][0] = pe->L[j][0];
-        c->Lh[j][0] = pe->L_hold[j][0];
+        g->L[j][0] = pe->L[j][0];
+        g->Lh[j][0] = pe->L_hold[j][0];
         for (k = 1; k < 3; ++k) {
-            c->L[j][k] = est_k16(pe->L[j][k]);
-            c->Lh[j][k] = est_k16(pe->L_hold[j][k]);
+            g->L[j][k] = est_k16(pe->L[j][k]);
+            g->Lh[j][k] = est_k16(pe->L_hold[j][k]);
         }
     }
-    c->glitch = pe->glitch_counts;
+    g->glitch = pe->glitch_counts;
     c->shift = 32u - (pe->counter_bits < 16u ? pe->counter_bits : 16u);
     c->shift_q = c->shift - 16u;
     c->rpc = est_rpc(pe->counts_per_turn);
     c->rpc_hi = (uint32_t)c->rpc >> 16; /* q16: its 16-bit halves (est_qa) */
     c->rpc_lo = (uint32_t)c->rpc & 0xFFFFu;
-    c->rpc_hz = est_rpc_hz(c->rpc, hz);
-    c->acc_k = est_acc_k(pe->counts_per_turn, hz);
-    c->acc_max = SWING_R_LIT(SWING_EST_ACC_MAX);
-    if (!(c->acc_k < EST_K_LIMIT) || !(c->rpc_hz > SWING_R_ZERO) || !(c->rpc_hz <= lim))
+    g->rpc_hz = est_rpc_hz(c->rpc, hz);
+    g->acc_k = est_acc_k(pe->counts_per_turn, hz);
+    g->acc_max = SWING_R_LIT(SWING_EST_ACC_MAX);
+    if (!(g->acc_k < EST_K_LIMIT) || !(g->rpc_hz > SWING_R_ZERO) || !(g->rpc_hz <= lim))
         return SWING_STATUS_ERANGE;
     /* velocity bound: meas_qd_max in counts/tick; the stale rule's V = that / 64 */
-    w_max = swing_r_div(p->meas_qd_max_rad_s, c->rpc_hz, &ov);
+    w_max = swing_r_div(p->meas_qd_max_rad_s, g->rpc_hz, &ov);
     c->w_max_m = swing_r_mag(w_max);
     c->stale_v_m = swing_r_mag(swing_r_muldiv(w_max, 1u, 64u, &ov));
-    d_max = est_mulk(c->acc_max, c->acc_k); /* bias: as large as the largest command */
+    d_max = est_mulk(g->acc_max, g->acc_k); /* bias: as large as the largest command */
     {
         /* the bias state is kept times 2^bias_shift (q16: finer than the Q16.16 step, which a
          * hold's slow gains would round away): the largest shift in [1, 12] with every bias
@@ -407,10 +409,10 @@ int swing_est_init(swing_est *est, const swing_params *p)
         swing_real kl = EST_K_LIMIT, dl = SWING_R_LIT(4096.0), l3 = SWING_R_ZERO;
         uint32_t n;
         for (j = 0; j < 2; ++j) {
-            if (c->L[j][2] > l3)
-                l3 = c->L[j][2];
-            if (c->Lh[j][2] > l3)
-                l3 = c->Lh[j][2];
+            if (g->L[j][2] > l3)
+                l3 = g->L[j][2];
+            if (g->Lh[j][2] > l3)
+                l3 = g->Lh[j][2];
         }
         kl = est_half(kl);
         dl = est_half(dl);
@@ -424,11 +426,11 @@ int swing_est_init(swing_est *est, const swing_params *p)
         }
         if (!EST_SCALED)
             n = 0; /* float/double: the scale is a power of two, exact, so none is kept */
-        c->bias_shift = (uint16_t)n;
+        g->bias_shift = (uint16_t)n;
         for (j = 0; j < 2; ++j) /* L3 2^n: exact (powers of two) */
             for (k = 0; k < (int)n; ++k) {
-                c->L[j][2] = swing_r_add_fit(c->L[j][2], c->L[j][2]);
-                c->Lh[j][2] = swing_r_add_fit(c->Lh[j][2], c->Lh[j][2]);
+                g->L[j][2] = swing_r_add_fit(g->L[j][2], g->L[j][2]);
+                g->Lh[j][2] = swing_r_add_fit(g->Lh[j][2], g->Lh[j][2]);
             }
         for (k = 0; k < (int)n; ++k)
             d_max = swing_r_add_fit(d_max, d_max); /* <= 4096: the bound on the kept bias */
@@ -440,32 +442,32 @@ int swing_est_init(swing_est *est, const swing_params *p)
          * [0, bias_shift] with L2 2^shift < 0.25, acc_k 2^shift < 0.25 and (w_max + 2 a_max)
          * 2^shift <= 8192 (a_max = acc_max acc_k, the largest commanded s) */
         swing_real kl = EST_K_LIMIT, wl = SWING_R_LIT(8192.0), l2 = SWING_R_ZERO, a0;
-        swing_real wb = swing_r_badd(w_max, swing_r_badd(est_mulk(c->acc_max, c->acc_k),
-                                                         est_mulk(c->acc_max, c->acc_k)));
+        swing_real wb = swing_r_badd(w_max, swing_r_badd(est_mulk(g->acc_max, g->acc_k),
+                                                         est_mulk(g->acc_max, g->acc_k)));
         uint32_t n = 0;
         for (j = 0; j < 2; ++j) {
-            if (c->L[j][1] > l2)
-                l2 = c->L[j][1];
-            if (c->Lh[j][1] > l2)
-                l2 = c->Lh[j][1];
+            if (g->L[j][1] > l2)
+                l2 = g->L[j][1];
+            if (g->Lh[j][1] > l2)
+                l2 = g->Lh[j][1];
         }
-        a0 = c->acc_k > l2 ? c->acc_k : l2;
+        a0 = g->acc_k > l2 ? g->acc_k : l2;
         if (!(wb <= wl))
             return SWING_STATUS_ERANGE;
-        while (n < c->bias_shift && a0 < est_half(kl) && wb <= est_half(wl)) {
+        while (n < g->bias_shift && a0 < est_half(kl) && wb <= est_half(wl)) {
             kl = est_half(kl);
             wl = est_half(wl);
             ++n;
         }
         c->vel_shift = (uint16_t)n;
-        c->bias_n = c->bias_shift - n;
+        c->bias_n = g->bias_shift - n;
         c->half_rnd = 1u << n;
         c->bias_rnd = c->bias_n ? 1u << (c->bias_n - 1u) : 0u;
         for (k = 0; k < (int)n; ++k) { /* times 2^n: exact (powers of two) */
-            c->acc_k = swing_r_add_fit(c->acc_k, c->acc_k);
+            g->acc_k = swing_r_add_fit(g->acc_k, g->acc_k);
             for (j = 0; j < 2; ++j) {
-                c->L[j][1] = swing_r_add_fit(c->L[j][1], c->L[j][1]);
-                c->Lh[j][1] = swing_r_add_fit(c->Lh[j][1], c->Lh[j][1]);
+                g->L[j][1] = swing_r_add_fit(g->L[j][1], g->L[j][1]);
+                g->Lh[j][1] = swing_r_add_fit(g->Lh[j][1], g->Lh[j][1]);
             }
         }
         {
@@ -479,8 +481,8 @@ int swing_est_init(swing_est *est, const swing_params *p)
             est_v_bound(c);
         }
     }
-    g = est_count((int32_t)c->glitch);
-    c->r_max_m = swing_r_mag(g);
+    gb = est_count((int32_t)g->glitch);
+    c->r_max_m = swing_r_mag(gb);
     c->pos_max = est_pos_max(p->meas_q_max_rad, c->rpc);
     c->pos_max2 = 2u * c->pos_max; /* pos_max <= 2^30 (below) */
     {
@@ -506,43 +508,43 @@ int swing_est_init(swing_est *est, const swing_params *p)
      * within est_mulk's |a| <= 16384 by the same bounds. Float/double: the same checks, which
      * only a nonsense set fails. */
     /* S: the unscaled s bound (acc_k and d_max are kept scaled) */
-    s = swing_r_badd(est_unscale_up(est_mulk(c->acc_max, c->acc_k), c->vel_shift),
-                     est_unscale_up(d_max, c->bias_shift));
+    s = swing_r_badd(est_unscale_up(est_mulk(g->acc_max, g->acc_k), c->vel_shift),
+                     est_unscale_up(d_max, g->bias_shift));
     s = swing_r_badd(s, s);
     if (ov || c->pos_max > 0x40000000u || !(w_max <= lim) ||
-        !(swing_r_badd(swing_r_badd(g, g), swing_r_badd(w_max, s)) <= lim) ||
-        !(swing_r_badd(swing_r_badd(w_max, s), g) <= lim) || !(swing_r_badd(d_max, g) <= lim) ||
+        !(swing_r_badd(swing_r_badd(gb, gb), swing_r_badd(w_max, s)) <= lim) ||
+        !(swing_r_badd(swing_r_badd(w_max, s), gb) <= lim) || !(swing_r_badd(d_max, gb) <= lim) ||
         !(swing_r_badd(swing_r_badd(swing_r_badd(p->meas_q_max_rad, p->meas_q_max_rad),
                                     p->meas_q_max_rad),
-                       est_mulk(g, c->rpc)) <= lim))
+                       est_mulk(gb, c->rpc)) <= lim))
         return SWING_STATUS_ERANGE;
-    c->q_lim_m = swing_r_mag(p->meas_q_max_rad);
-    c->acc_max_m = swing_r_mag(c->acc_max);
+    g->q_lim_m = swing_r_mag(p->meas_q_max_rad);
+    g->acc_max_m = swing_r_mag(g->acc_max);
     /* the q16 range compares' 2 b (every bound < 2^30 here: each <= 16384.0); float: unused */
-    c->acc_max_m2 = 2u * (uint32_t)c->acc_max_m;
+    g->acc_max_m2 = 2u * (uint32_t)g->acc_max_m;
     c->r_max_m2 = 2u * (uint32_t)c->r_max_m;
     c->w_max_m2 = 2u * (uint32_t)c->w_max_m;
     c->d_max_m2 = 2u * (uint32_t)c->d_max_m;
     /* the tick's factors (q16: 16-bit mantissas, swing_est.h); all below 1 but qd's */
     {
-        uint32_t mb, pp = c->r_pre = est_pre_shift(g, &mb);
-        uint32_t bad = (uint32_t)est_kmake(&c->kacc, c->acc_k, EST_Q32, NULL) |
+        uint32_t mb, pp = c->r_pre = est_pre_shift(gb, &mb);
+        uint32_t bad = (uint32_t)est_kmake(&c->kacc, g->acc_k, EST_Q32, NULL) |
                        (uint32_t)est_kmake1(&c->krpc, c->rpc, EST_Q32, pp, mb) |
-                       (uint32_t)est_kmake(&c->kqd, EST_KQD(c->rpc_hz, c->vel_shift),
+                       (uint32_t)est_kmake(&c->kqd, EST_KQD(g->rpc_hz, c->vel_shift),
                                            EST_Q16 + c->vel_shift, &c->qd_ln);
         for (j = 0; j < 2; ++j) {
-            bad |= (uint32_t)est_kmake1(&c->kL[j][0], EST_L1K(c->L[j][0]), EST_Q16, pp, mb);
-            bad |= (uint32_t)est_kmake1(&c->kLh[j][0], EST_L1K(c->Lh[j][0]), EST_Q16, pp, mb);
+            bad |= (uint32_t)est_kmake1(&g->kL[j][0], EST_L1K(g->L[j][0]), EST_Q16, pp, mb);
+            bad |= (uint32_t)est_kmake1(&g->kLh[j][0], EST_L1K(g->Lh[j][0]), EST_Q16, pp, mb);
             for (k = 1; k < 3; ++k) {
-                bad |= (uint32_t)est_kmake1(&c->kL[j][k], c->L[j][k], EST_Q32, pp, mb);
-                bad |= (uint32_t)est_kmake1(&c->kLh[j][k], c->Lh[j][k], EST_Q32, pp, mb);
+                bad |= (uint32_t)est_kmake1(&g->kL[j][k], g->L[j][k], EST_Q32, pp, mb);
+                bad |= (uint32_t)est_kmake1(&g->kLh[j][k], g->Lh[j][k], EST_Q32, pp, mb);
             }
         }
         c->r_prnd = pp ? 1u << (pp - 1u) : 0u;
         if (bad)
             return SWING_STATUS_ERANGE; /* not reached: each factor is checked below 0.25 / 1 */
     }
-    c->p = p;
+    g->p = p;
     est->s.magic = SWING_EST_MAGIC;
     return SWING_STATUS_OK;
 }
@@ -554,7 +556,7 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
         !q_rad)
         return SWING_STATUS_EINVAL;
     for (j = 0; j < 2; ++j)
-        if (!est_le(q_rad[j], est->c.q_lim_m))
+        if (!est_le(q_rad[j], est->g.q_lim_m))
             return SWING_STATUS_ERANGE;
     for (j = 0; j < 2; ++j) {
         swing_est_joint *s = &est->s.j[j];
@@ -576,12 +578,12 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-static swing_real est_acc_clip(const swing_est_const *c, swing_real a)
+static swing_real est_acc_clip(const swing_est_cold *g, swing_real a)
 {
     if (a > SWING_R_ZERO)
-        return c->acc_max;
+        return g->acc_max;
     if (a < SWING_R_ZERO)
-        return swing_r_sub_fit(SWING_R_ZERO, c->acc_max);
+        return swing_r_sub_fit(SWING_R_ZERO, g->acc_max);
     return SWING_R_ZERO;
 }
 
@@ -680,12 +682,14 @@ static int est_core(swing_est *est, const uint32_t counts[2], const swing_real q
                     uint32_t ctrl_flags, swing_meas *meas)
 {
     const swing_est_const *c;
+    const swing_est_cold *g;
     const swing_est_k(*L)[3];
     uint32_t bad;
     if (!est || est->s.magic != SWING_EST_RUN || !counts || !meas)
         return SWING_STATUS_EINVAL;
     c = &est->c;
-    L = (ctrl_flags & SWING_CTRL_FLAG_DONE) ? c->kLh : c->kL; /* the hold's own (slower) gains */
+    g = &est->g;
+    L = (ctrl_flags & SWING_CTRL_FLAG_DONE) ? g->kLh : g->kL; /* the hold's own (slower) gains */
     bad = est_joint(c, &est->s.j[0], L[0], counts[0], qdd_cmd_rad_s2[0], &meas->q_rad[0],
                     &meas->qd_rad_s[0]);
     bad |= est_joint(c, &est->s.j[1], L[1], counts[1], qdd_cmd_rad_s2[1], &meas->q_rad[1],
@@ -704,8 +708,8 @@ int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qd
         return SWING_STATUS_EINVAL;
     for (j = 0; j < 2; ++j) {
         a[j] = qdd_cmd_rad_s2[j];
-        if (EST_OUT(a[j], est->c.acc_max_m, est->c.acc_max_m2))
-            a[j] = est_acc_clip(&est->c, a[j]);
+        if (EST_OUT(a[j], est->g.acc_max_m, est->g.acc_max_m2))
+            a[j] = est_acc_clip(&est->g, a[j]);
     }
     return est_core(est, counts, a, ctrl_flags, meas);
 }
@@ -733,7 +737,7 @@ static int est_tick_clipped(swing_est *est, const uint32_t counts[2], const swin
     /* the controller's model of the tick that made last (the one after t_f past it, format
      * v2); its own parameter set's if ctl was never initialised. The clock has moved on since:
      * at the first piece after t_f with r = 0, last was the motion's. */
-    m = ctl->s.cur.model ? ctl->s.cur.model : est->c.p->model;
+    m = ctl->s.cur.model ? ctl->s.cur.model : est->g.p->model;
     if (ctl->s.cur.model && ctl->c.p && ctl->s.seg == ctl->c.n_seg && ctl->s.r == 0u)
         m = ctl->c.p->model;
     d0 = swing_r_sub(last->tau_Nm[0], ctl->s.tau_law[0], &ov);
