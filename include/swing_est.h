@@ -19,8 +19,8 @@
  * encoder_counts). */
 
 /* est->faults bits (latched until swing_est_start / swing_est_init) */
-#define SWING_EST_FAULT_GLITCH 0x1u /* a count jump beyond glitch_counts in one tick, or a count
-                                       glitch_counts away from the prediction */
+#define SWING_EST_FAULT_GLITCH 0x1u /* a count more than glitch_counts away from the
+                                       prediction (at rest: a jump beyond glitch_counts) */
 #define SWING_EST_FAULT_STALE 0x2u  /* a joint's count did not change for stale_ticks ticks after
                                        the estimate moved at >= V (the stale rule on counts) */
 #define SWING_EST_FAULT_RANGE 0x4u  /* the estimate left its proven range (|q| beyond
@@ -127,9 +127,10 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
 
 /* One tick, before swing_ctrl_step: the raw counter readings (only the low counter_bits bits
  * are used), the acceleration the controller commanded on the previous tick (qdd_d + K e, the
- * value swing_ctrl keeps; zero on the first tick) and the previous command's flags (DONE selects
- * the hold gains). Per joint, in counts (c = reading - last reading taken mod 2^bits as a
- * signed number, s = acc_k * qdd_cmd + d, the bias d kept times 2^bias_shift):
+ * value swing_ctrl keeps; zero on the first tick; clipped to +-16384 rad/s^2, NaN taken as 0)
+ * and the previous command's flags (DONE selects the hold gains). Per joint, in counts (c =
+ * reading - last reading taken mod 2^min(bits, 16) as a signed number, s = acc_k * qdd_cmd +
+ * d, the bias d kept times 2^bias_shift):
  *   r  = c - (dq + w + s / 2)            innovation: new count vs the prediction
  *   dq = L1 r - r ,  w += s + L2 r ,  d += L3 r
  *   q  = q0 + rad_per_count (pos + dq) ,  qd = rad_per_count * tick_hz * w
@@ -144,9 +145,12 @@ int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qd
                    uint32_t ctrl_flags, swing_meas *meas);
 
 /* The usual tick, from the controller's state: the acceleration the model gives last tick's
- * applied command, a = ctl->s.qdd_cmd (v = qdd_d + K e) plus M(q)^-1 (last->tau_Nm -
- * ctl->s.tau_law) when the command was clipped or zeroed (M at the q2 estimate), and last's
- * flags, then swing_est_step. ctl or last NULL (the first tick): a = 0, flags 0. Same returns. */
+ * applied command, a = ctl->s.qdd_cmd (v = qdd_d + K e, within swing_ctrl's range proof: not
+ * clipped again) plus, when last->flags has SATURATED or SAFE (swing_ctrl_step sets one of them
+ * on every clipped or zeroed command; last must be its unmodified output) and last->tau_Nm
+ * differs from ctl->s.tau_law, M(q)^-1 (last->tau_Nm - ctl->s.tau_law) (M at the q2 estimate;
+ * out of line), and last's flags, then the tick of swing_est_step. ctl or last NULL (the first
+ * tick): a = 0, flags 0. Same returns. */
 int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *ctl,
                    const swing_cmd *last, swing_meas *meas);
 

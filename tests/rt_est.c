@@ -467,6 +467,48 @@ static void est_wrap_should_count_one_per_step_for_every_counter_width(void)
     }
 }
 
+/* swing_est_step clips the acceleration it is given to +-16384 rad/s^2 (the tick's proven
+ * range; float/double: NaN as 0): a far larger one gives the same estimate as the bound, and
+ * the estimate differs from a = 0 (the clip is not a zeroing). */
+static void est_step_should_clip_the_acceleration(void)
+{
+    static swing_est e1, e2, e3;
+    uint32_t c[2] = {500, 600};
+    swing_real q0[2] = {SWING_R_ZERO, SWING_R_ZERO}, big[2], lim[2], zero[2];
+    swing_meas m1, m2, m3;
+    int j;
+    setup(4096, 16, 1000);
+    big[0] = SWING_R_FROM_DOUBLE(SWING_R_FIXED ? 32000.0 : 1e9);
+    big[1] = SWING_R_FROM_DOUBLE(SWING_R_FIXED ? -32000.0 : -1e9);
+    lim[0] = SWING_R_FROM_DOUBLE(16384.0 - (SWING_R_FIXED ? 1.0 / 65536.0 : 0.0));
+    lim[1] = SWING_R_FROM_DOUBLE(-16384.0 + (SWING_R_FIXED ? 1.0 / 65536.0 : 0.0));
+    zero[0] = zero[1] = SWING_R_ZERO;
+    CHECK_INT(swing_est_init(&e1, &P), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&e2, &P), SWING_STATUS_OK);
+    CHECK_INT(swing_est_init(&e3, &P), SWING_STATUS_OK);
+    CHECK_INT(swing_est_start(&e1, c, q0), SWING_STATUS_OK);
+    CHECK_INT(swing_est_start(&e2, c, q0), SWING_STATUS_OK);
+    CHECK_INT(swing_est_start(&e3, c, q0), SWING_STATUS_OK);
+    CHECK_INT(swing_est_step(&e1, c, big, 0, &m1), SWING_STATUS_OK);
+    CHECK_INT(swing_est_step(&e2, c, lim, 0, &m2), SWING_STATUS_OK);
+    CHECK_INT(swing_est_step(&e3, c, zero, 0, &m3), SWING_STATUS_OK);
+    for (j = 0; j < 2; j++) {
+        CHECK_NEAR(SWING_R_TO_DOUBLE(m1.qd_rad_s[j]), SWING_R_TO_DOUBLE(m2.qd_rad_s[j]),
+                   SWING_R_FIXED ? 1e-3 : 1e-6);
+        CHECK(fabs(SWING_R_TO_DOUBLE(m1.qd_rad_s[j]) - SWING_R_TO_DOUBLE(m3.qd_rad_s[j])) > 1.0);
+    }
+#if !SWING_R_FIXED
+    {
+        swing_real nan2[2];
+        nan2[0] = nan2[1] = (swing_real)NAN;
+        CHECK_INT(swing_est_start(&e1, c, q0), SWING_STATUS_OK);
+        CHECK_INT(swing_est_step(&e1, c, nan2, 0, &m1), SWING_STATUS_OK);
+        for (j = 0; j < 2; j++)
+            CHECK_NEAR(SWING_R_TO_DOUBLE(m1.qd_rad_s[j]), SWING_R_TO_DOUBLE(m3.qd_rad_s[j]), 0.0);
+    }
+#endif
+}
+
 int main(void)
 {
     printf("swing_est, %s build\n", SWING_SCALAR_NAME);
@@ -478,5 +520,6 @@ int main(void)
     RUN(est_frozen_count_should_trip_the_stale_rule);
     RUN(est_tick_should_add_the_clip_acceleration);
     RUN(est_tick_should_use_the_last_commands_model_at_t_f);
+    RUN(est_step_should_clip_the_acceleration);
     return TEST_SUMMARY();
 }
