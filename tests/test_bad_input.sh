@@ -282,5 +282,16 @@ else
     echo "skip torque_bound_unmeetable (cli-only: needs the optimiser)"
 fi
 
+# the parser fuzz dictionary (fuzz/task.dict) names every task key of src/swing_task.c's table,
+# so libFuzzer reaches the newer keys' parsers too
+for k in $(sed -n 's/^    {"\([A-Za-z_0-9]*\)", KIND_.*/\1/p' src/swing_task.c); do
+    if grep -qx "\"$k\"" fuzz/task.dict; then
+        pass=$((pass + 1))
+    else
+        echo "FAIL fuzz/task.dict lacks the task key \"$k\""
+        fail=$((fail + 1))
+    fi
+done
+
 echo "test_bad_input: $rows table rows + generated cases: $pass passed, $fail failed"
 [ $fail -eq 0 ] && [ $rows -ge 30 ]
