@@ -157,8 +157,11 @@ static void jw_task(jw *w, const swing_task *t, const char *path, uint64_t hash,
     jw_nums(w, "tau_sat_Nm", t->tau_sat_Nm, 2);
     jw_num(w, "payload_kg", t->payload_kg);
     jw_bool(w, "release", t->release);
-    if (t->target_set)
+    if (t->target_set) {
         jw_nums(w, "target_m", t->target_xy_m, 2);
+        jw_str(w, "target_objective",
+               t->target_objective == SWING_TARGET_OBJ_MOTION_STOP ? "motion+stop" : "motion");
+    }
     jw_num(w, "watchdog_rad", t->watchdog_rad);
     jw_close(w, '}');
 }
@@ -298,6 +301,7 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
         jw_num(&w, "duration_s", sr->tf_s);
         jw_int(&w, "ticks_per_seg", (long)sr->ticks_per_seg);
         jw_num(&w, "J_N2m2s", sr->J);
+        jw_num(&w, "J_motion_plus_stop_N2m2s", r->J + sr->J); /* what motion+stop minimises */
         jw_nums(&w, "rest_q_rad", qe, 2);
         jw_nums(&w, "tau_bound_Nm", run->stop_task->tau_max_Nm, 2);
         jw_num(&w, "tau_margin_Nm", sr->verify.tau_margin_Nm);
