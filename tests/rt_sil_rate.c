@@ -8,7 +8,10 @@
  * bandwidth sees it). q16: one lsb of position error (2^-16 rad) x Kp 900 x M11 0.35 kg m^2 is
  * 4.8 mN m, 4.8 N m/s at 1 kHz, so the reference's rounding matters: the runtime evaluates the
  * spline at a Q0.32 u and forms 6 (q_d - q) at 1/6 lsb (runtime/swing_arith.h, swing_ctrl.c);
- * with a Q16.16 u and q_d rounded to the lsb the throw's peak per tick was 1.36 x taud_max. */
+ * with a Q16.16 u and q_d rounded to the lsb the throw's peak per tick was 1.36 x taud_max.
+ * What stays is the reading's own quantisation (the SIL rounds the plant's angle to Q16.16):
+ * up to 4.8 N m/s per tick, +0.7 at this run's peak (1.093 x): the per-tick margin in q16 is
+ * 0.15 N m/s on this task, the 10-tick one 1.3 N m/s. */
 #include "sil_harness.h"
 #include "swing_test.h"
 
