@@ -257,20 +257,46 @@ static int nthreads(const swing_opt_opts *o)
     return t > MAX_THREADS ? MAX_THREADS : t;
 }
 
+/* Dense re-delivery (issue 11): should the finish of a converged grid minimum fail (snapping,
+ * per-tick verification, refinement), that minimum is solved again on a torque grid DENSE_MULT
+ * times as dense and finished there, before the next candidate is tried. Random cell
+ * r05-n8-tau+hull: its only minimum, between the 10 points per segment 2-9 % over the bound,
+ * failed every refined solve; on 40 points it delivers. Returns the dense tau_points, or 0 when
+ * the grid cannot grow (SWING_PROBLEM_MAX_PTS with the refinement's headroom). */
+#define DENSE_MULT 4
+static int dense_tau_points(const swing_task *task, int n_ctrl)
+{
+    const int tp = task->tau_points > 0 ? task->tau_points : 10;
+    const int nseg = n_ctrl - 3;
+    int d = DENSE_MULT * tp;
+    if (nseg < 1)
+        return 0;
+    if (d * nseg + 1 + SWING_OPT_EXTRA_PTS > SWING_PROBLEM_MAX_PTS)
+        d = (SWING_PROBLEM_MAX_PTS - SWING_OPT_EXTRA_PTS - 1) / nseg;
+    return d > tp ? d : 0;
+}
+
 static size_t sqp_bytes_max(const swing_task *task)
 {
     static swing_problem pb; /* large; only its sizes are used */
     static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
-    size_t b;
+    size_t b = 0, bd;
+    swing_task td = *task;
+    int pass;
     pthread_mutex_lock(&lock);
-    if (swing_problem_init(&pb, task, 0) != SWING_STATUS_OK) {
-        pthread_mutex_unlock(&lock);
-        return 0;
+    td.tau_points = dense_tau_points(task, task->n_ctrl); /* the dense re-delivery's grid */
+    for (pass = 0; pass < (td.tau_points > 0 ? 2 : 1); pass++) {
+        if (swing_problem_init(&pb, pass ? &td : task, 0) != SWING_STATUS_OK) {
+            pthread_mutex_unlock(&lock);
+            return 0;
+        }
+        pb.npts += SWING_OPT_EXTRA_PTS;
+        if (pb.npts > SWING_PROBLEM_MAX_PTS)
+            pb.npts = SWING_PROBLEM_MAX_PTS;
+        bd = swing_sqp_memsize(&pb);
+        if (bd > b)
+            b = bd;
     }
-    pb.npts += SWING_OPT_EXTRA_PTS;
-    if (pb.npts > SWING_PROBLEM_MAX_PTS)
-        pb.npts = SWING_PROBLEM_MAX_PTS;
-    b = swing_sqp_memsize(&pb);
     pthread_mutex_unlock(&lock);
     return (b + 63) / 64 * 64;
 }
@@ -759,6 +785,41 @@ static void refine_limits(swing_problem *pb, double *x, const swing_task *task,
 }
 
 
+/* The dense re-delivery (DENSE_MULT): x0, a converged minimum of the task's grid whose finish
+ * failed, solved again (free t_f, as the multi-start) with the torque grid dense_tau_points()
+ * per segment, on m->soft[0] (the multi-start is over). On convergence m->pb becomes that
+ * problem, x its minimum, *last its result, and 1 is returned: the caller finishes it (snap,
+ * per-tick verification, refinement). Else 0, nothing changed. */
+static int dense_resolve(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
+                         const double *x0, double *x, swing_sqp_result *last)
+{
+    swing_problem *pd = m->soft[0];
+    swing_task td = *task;
+    double xd[SWING_PROBLEM_MAX_NX];
+    swing_sqp_result r;
+    int np;
+    td.tau_points = dense_tau_points(task, m->pb->n_ctrl);
+    if (td.tau_points <= 0 || swing_problem_init(pd, &td, m->pb->n_ctrl) != SWING_STATUS_OK
+        || pd->nx != m->pre->nx)
+        return 0;
+    np = pd->npts;
+    pd->npts = np + SWING_OPT_EXTRA_PTS <= SWING_PROBLEM_MAX_PTS ? np + SWING_OPT_EXTRA_PTS
+                                                                 : SWING_PROBLEM_MAX_PTS;
+    if (swing_sqp_memsize(pd) > m->sqpw_bytes) /* the workspace was sized for another n_ctrl */
+        return 0;
+    pd->npts = np;
+    memcpy(xd, x0, sizeof(xd));
+    run_solver(pd, xd, o, &r, m->sqpw[0]);
+    if (r.status != SWING_SQP_CONVERGED && r.viol <= RESCUE_VIOL)
+        run_solver(pd, xd, o, &r, m->sqpw[0]); /* once more from where it stopped */
+    if (r.status != SWING_SQP_CONVERGED)
+        return 0;
+    *m->pb = *pd;
+    memcpy(x, xd, sizeof(xd));
+    *last = r;
+    return 1;
+}
+
 /* Merge the converged records [0, nrec) into the pool (best first, distinct by f). */
 static void pool_add(cand_pool *cp, const opt_mem *m, int nrec)
 {
@@ -794,8 +855,8 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
 {
     swing_problem *pb = m->pb;
     int nrec;
-    int k, best, nh = 0, cnext = 0;
-    double x[SWING_PROBLEM_MAX_NX], hx[HOMO_TOP][SWING_PROBLEM_MAX_NX], hf[HOMO_TOP];
+    int k, best, nh = 0, cnext = 0, dense_tried = 0;
+    double x[SWING_PROBLEM_MAX_NX], xbest[SWING_PROBLEM_MAX_NX], hx[HOMO_TOP][SWING_PROBLEM_MAX_NX], hf[HOMO_TOP];
     swing_sqp_result last;
     cand_pool *cp = m->pool;
     const int limited = pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_HULL;
@@ -961,7 +1022,9 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     /* finish the best; should it fail snapping or verification, the next distinct minimum
      * from the pool (problem state restored: snapping fixes t_f, refinement grows the grid) */
     *m->pre = *pb;
+    memcpy(xbest, x, sizeof(xbest));
     for (;;) {
+        const int cand_converged = last.status == SWING_SQP_CONVERGED;
         res->status = last.status;
         res->iters = last.iters;
         res->tf_free_s = pb->tf_free ? x[pb->nx - 1] : pb->tf_fixed_s; /* tf = value: fixed */
@@ -1025,8 +1088,17 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
         }
         /* gridded limits: verify at every tick and densely; refine the grid where violated */
         refine_limits(pb, x, task, o, m, &last, res);
-        if (res->status == SWING_SQP_CONVERGED || !limited || ++cnext >= cp->n
-            || past_deadline(o))
+        if (res->status == SWING_SQP_CONVERGED || !limited || past_deadline(o))
+            break;
+        if (cand_converged && !dense_tried) {
+            dense_tried = 1; /* this candidate once more on the dense grid, then the next */
+            if (dense_resolve(task, o, m, cnext > 0 ? cp->x[cnext] : xbest, x, &last)) {
+                res->stats.n_dense++;
+                continue;
+            }
+        }
+        dense_tried = 0;
+        if (++cnext >= cp->n)
             break;
         *pb = *m->pre;
         memcpy(x, cp->x[cnext], sizeof(double) * (size_t)pb->nx);
@@ -1045,9 +1117,48 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     return SWING_STATUS_OK;
 }
 
+/* Seeding across limit sets (issue 11; random cell r07-n12-tau+hull: the default's best grid
+ * minimum 66.3 against 47.7, a basin no start of the bounded problem reached): a task with both a
+ * hard torque bound and a hull speed bound is first solved with the torque bound only (the whole
+ * default: continuation, multi-start, delivery) in the caller's work, before the caller carves
+ * it; the delivered result joins the bounded task's starts as a seed (seed_from_result), as a
+ * sweep's warm start does. One extra solve per such task. Returns 1 when *lr converged. */
+static int solve_torque_only(const swing_task *task, const swing_opt_opts *opts, void *work,
+                             swing_opt_result *lr)
+{
+    swing_task tl = *task;
+    swing_opt_opts ol = *opts;
+    if (task->tau_mode != SWING_TAU_HARD || task->vel_mode != SWING_VEL_HULL)
+        return 0;
+    tl.vel_mode = SWING_VEL_NONE;
+    ol.progress = 0;
+    if (swing_opt_memsize(&tl, &ol) > swing_opt_memsize(task, opts)
+        || swing_opt_solve(&tl, &ol, work, lr) != SWING_STATUS_OK)
+        return 0;
+    return lr->status == SWING_SQP_CONVERGED && lr->n_ctrl >= SWING_SPLINE_MIN_CTRL;
+}
+
+/* An earlier result r (any n_ctrl) as a start of pb (free t_f): its control points refitted to
+ * pb's n_ctrl and boundary conditions, its t_f clamped to the task's range. */
+static void seed_from_result(const swing_problem *pb, const swing_task *task,
+                             const swing_opt_result *r, double *x)
+{
+    double P[2][SWING_SPLINE_MAX_CTRL], tf = r->tf_s;
+    int j;
+    if (tf < task->tf_min_s)
+        tf = task->tf_min_s;
+    if (tf > task->tf_max_s)
+        tf = task->tf_max_s;
+    for (j = 0; j < 2; j++)
+        swing_spline_refit(r->n_ctrl, r->P[j], pb->n_ctrl, tf, pb->bc[j], P[j]);
+    swing_problem_pack(pb, P, tf, x);
+}
+
 int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *work,
                     swing_opt_result *res)
 {
+    swing_opt_result lres; /* solve_torque_only */
+    int have_l;
     opt_mem m;
     double seeds[NSEEDS][SWING_PROBLEM_MAX_NX];
     double bestP[NSEEDS][2][SWING_SPLINE_MAX_CTRL], besttf[NSEEDS];
@@ -1060,6 +1171,7 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
     if (opts->solver == SWING_OPT_IPOPT)
         return SWING_STATUS_EINVAL;
 #endif
+    have_l = solve_torque_only(task, opts, work, &lres);
     carve(task, opts, work, &m);
     memset(res, 0, sizeof(*res));
     /* continuation: every smaller spline first (k = 5 .. n-1, a quarter of the starts each,
@@ -1107,18 +1219,10 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
             swing_spline_refit(bestn[i], bestP[i][j], n, besttf[i], m.pb->bc[j], P[j]);
         swing_problem_pack(m.pb, P, besttf[i], seeds[ns++]);
     }
-    if (opts->warm && opts->warm->n_ctrl >= SWING_SPLINE_MIN_CTRL && ns < NSEEDS) {
-        /* a sweep's neighbour: continuation along the swept key */
-        double P[2][SWING_SPLINE_MAX_CTRL], tfw = opts->warm->tf_s;
-        int j;
-        if (tfw < task->tf_min_s)
-            tfw = task->tf_min_s;
-        if (tfw > task->tf_max_s)
-            tfw = task->tf_max_s;
-        for (j = 0; j < 2; j++)
-            swing_spline_refit(opts->warm->n_ctrl, opts->warm->P[j], n, tfw, m.pb->bc[j], P[j]);
-        swing_problem_pack(m.pb, P, tfw, seeds[ns++]);
-    }
+    if (opts->warm && opts->warm->n_ctrl >= SWING_SPLINE_MIN_CTRL && ns < NSEEDS)
+        seed_from_result(m.pb, task, opts->warm, seeds[ns++]); /* a sweep's neighbour */
+    if (have_l && ns < NSEEDS)
+        seed_from_result(m.pb, task, &lres, seeds[ns++]);
     st = solve_n(task, opts, &m, seeds, ns, res);
     if (st != SWING_STATUS_OK)
         return st;
