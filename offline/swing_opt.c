@@ -1119,10 +1119,12 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
 
 /* Seeding across limit sets (issue 11; random cell r07-n12-tau+hull: the default's best grid
  * minimum 66.3 against 47.7, a basin no start of the bounded problem reached): a task with both a
- * hard torque bound and a hull speed bound is first solved with the torque bound only (the whole
- * default: continuation, multi-start, delivery) in the caller's work, before the caller carves
- * it; the delivered result joins the bounded task's starts as a seed (seed_from_result), as a
- * sweep's warm start does. One extra solve per such task. Returns 1 when *lr converged. */
+ * hard torque bound and a hull speed bound is first solved with the torque bound only (the
+ * default's multi-start and delivery, without continuation: on the 20 torque + hull random cells
+ * of seed 1 that kept every cell of the full default and cost 25 instead of 32 CPU-s) in the
+ * caller's work, before the caller carves it; the delivered result joins the bounded task's
+ * starts as a seed (seed_from_result), as a sweep's warm start does. One extra solve per such
+ * task. Returns 1 when *lr converged. */
 static int solve_torque_only(const swing_task *task, const swing_opt_opts *opts, void *work,
                              swing_opt_result *lr)
 {
@@ -1132,6 +1134,7 @@ static int solve_torque_only(const swing_task *task, const swing_opt_opts *opts,
         return 0;
     tl.vel_mode = SWING_VEL_NONE;
     ol.progress = 0;
+    ol.continuation = 0; /* a seed only; the bounded solve runs its own continuation */
     if (swing_opt_memsize(&tl, &ol) > swing_opt_memsize(task, opts)
         || swing_opt_solve(&tl, &ol, work, lr) != SWING_STATUS_OK)
         return 0;
