@@ -71,8 +71,9 @@ typedef struct swing_est_const {
 /* Derived at init, the rest: the gains (reached through one pointer per tick) and what init
  * and the clip correction use. */
 typedef struct swing_est_cold {
-    swing_est_k kL[2][3];     /* per joint: 1 - L1, L2 2^vel_shift, L3 2^bias_shift */
-    swing_est_k kLh[2][3];    /* the hold's, the same */
+    swing_est_k kL[2][4];     /* per joint: 1 - L1, L2 2^vel_shift, L3 2^bias_shift,
+                                 rad per count (1 - L1) (float/double: L1 - 1 in both) */
+    swing_est_k kLh[2][4];    /* the hold's, the same */
     uint32_t glitch;          /* glitch_counts */
     swing_rmag acc_max_m;     /* swing_est_step clips accelerations beyond this */
     swing_rmag acc_max_m2;

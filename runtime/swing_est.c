@@ -130,6 +130,11 @@ static int est_kmake1(swing_est_k *k, swing_real x, uint32_t s, uint32_t p, uint
     return est_kmake_p(k, x, s, p, mb, NULL);
 }
 #define EST_L1K(l1) (SWING_R_ONE - (l1)) /* 1 - L1 in Q16.16 (0 < L1 <= 1) */
+/* init: rpc (1 - L1) in Q0.32 (rpc < 2^30 in Q0.32, 1 - L1 < 2^16 in Q16.16: exact to 1 lsb) */
+static swing_real est_lq(swing_real rpc, swing_real l1)
+{
+    return (int32_t)(((uint64_t)(uint32_t)rpc * (uint32_t)(SWING_R_ONE - l1)) >> 16);
+}
 #define EST_KQD(v, n) (v) /* q16: the shift is est_kmake's s */
 /* |x| >= V (the stale rule): q16 stores V - 1 and 2 (V - 1) for the one unsigned compare */
 #define EST_GE_V(x, c) ((uint32_t)(x) + (c)->stale_v_m > (c)->stale_v_m2)
@@ -262,6 +267,10 @@ static int est_kmake(swing_est_k *k, swing_real v, uint32_t s, uint32_t *ln)
     return 0;
 }
 #define EST_L1K(l1) ((l1) - SWING_R_ONE)
+static swing_real est_lq(swing_real rpc, swing_real l1)
+{
+    return rpc * (l1 - SWING_R_ONE);
+}
 static uint32_t est_pre_shift(swing_real g, uint32_t *mb)
 {
     (void)g;
@@ -535,6 +544,9 @@ int swing_est_init(swing_est *est, const swing_params *p)
         for (j = 0; j < 2; ++j) {
             bad |= (uint32_t)est_kmake1(&g->kL[j][0], EST_L1K(g->L[j][0]), EST_Q16, pp, mb);
             bad |= (uint32_t)est_kmake1(&g->kLh[j][0], EST_L1K(g->Lh[j][0]), EST_Q16, pp, mb);
+            bad |= (uint32_t)est_kmake1(&g->kL[j][3], est_lq(c->rpc, g->L[j][0]), EST_Q32, pp, mb);
+            bad |= (uint32_t)est_kmake1(&g->kLh[j][3], est_lq(c->rpc, g->Lh[j][0]), EST_Q32, pp,
+                                        mb);
             for (k = 1; k < 3; ++k) {
                 bad |= (uint32_t)est_kmake1(&g->kL[j][k], g->L[j][k], EST_Q32, pp, mb);
                 bad |= (uint32_t)est_kmake1(&g->kLh[j][k], g->Lh[j][k], EST_Q32, pp, mb);
@@ -630,18 +642,21 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
     s->w = w;
     s->d = d;
     *qd = est_kmul_ln(w, &c->kqd, c->qd_ln);
-    dqk = est_kmul1(est_pre(dq, c->r_pre, c->r_prnd), &c->krpc); /* rad per count dq */
+    dqk = est_kmul1_neg(rp, &L[3]); /* rad per count dq = rpc (L1 - 1) r */
     if (dc != 0) {
         /* the count moved: the count position (|pos| <= pos_max: one unsigned compare), its
          * angle and the stale rule's reset */
         int32_t pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
-        swing_real qa = est_qa(s, c, dc, pos);
+        swing_real qa;
+        if ((uint32_t)pos + c->pos_max > c->pos_max2)
+            return SWING_EST_FAULT_RANGE; /* before the angle: the q16 proof's |pos| bound */
+        qa = est_qa(s, c, dc, pos);
         s->pos = pos;
         s->qa = qa;
         s->still_n = 0;
         s->still_w = w;
         *q = swing_r_add_fit(qa, dqk);
-        return (uint32_t)pos + c->pos_max > c->pos_max2 ? SWING_EST_FAULT_RANGE : 0u;
+        return 0u;
     }
     *q = swing_r_add_fit(s->qa, dqk);
     {
@@ -683,7 +698,7 @@ static int est_core(swing_est *est, const uint32_t counts[2], const swing_real q
 {
     const swing_est_const *c;
     const swing_est_cold *g;
-    const swing_est_k(*L)[3];
+    const swing_est_k(*L)[4];
     uint32_t bad;
     if (!est || est->s.magic != SWING_EST_RUN || !counts || !meas)
         return SWING_STATUS_EINVAL;
