@@ -1121,10 +1121,10 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
  * minimum 66.3 against 47.7, a basin no start of the bounded problem reached): a task with both a
  * hard torque bound and a hull speed bound is first solved with the torque bound only (the
  * default's multi-start and delivery, without continuation: on the 20 torque + hull random cells
- * of seed 1 that kept every cell of the full default and cost 25 instead of 32 CPU-s) in the
- * caller's work, before the caller carves it; the delivered result joins the bounded task's
- * starts as a seed (seed_from_result), as a sweep's warm start does. One extra solve per such
- * task. Returns 1 when *lr converged. */
+ * of seed 1 that reached the same J as with the full default, 19.3 against 23.1 CPU-s side by
+ * side) in the caller's work, before the caller carves it; the delivered result joins the
+ * bounded task's starts as a seed (seed_from_result), as a sweep's warm start does. One extra
+ * solve per such task. Returns 1 when *lr converged. */
 static int solve_torque_only(const swing_task *task, const swing_opt_opts *opts, void *work,
                              swing_opt_result *lr)
 {

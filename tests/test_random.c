@@ -152,11 +152,47 @@ static void default_should_deliver_when_the_best_minimum_fails_verification(void
            c->name, r.J, r.J_free, r.stats.n_fallback + 1, r.verify.tau_margin_Nm);
 }
 
+/* Cell 17 (r05-n8-tau+hull, n = 8): the default finds one grid minimum, whose torque between the
+ * 10 points per segment is over the bound and whose refined solves fail, and no other minimum to
+ * fall back to; re-solved on the 4x denser torque grid (dense_resolve) it must deliver, at the
+ * reference, with the same bytes at 1 and 2 threads. */
+#define DENSE_CELL 17
+static void default_should_redeliver_a_failed_minimum_on_a_denser_grid(void)
+{
+    const rc_cell *c;
+    swing_task t;
+    swing_opt_opts o;
+    static swing_opt_result r, r1;
+    void *w;
+    if (set.ncells <= DENSE_CELL)
+        return;
+    c = &set.c[DENSE_CELL];
+    rc_task(set.seed, c, &t);
+    swing_opt_defaults(&t, &o);
+    o.threads = 2;
+    w = malloc(swing_opt_memsize(&t, &o));
+    CHECK(w != 0);
+    if (!w)
+        return;
+    CHECK_INT(swing_opt_solve(&t, &o, w, &r), SWING_STATUS_OK);
+    o.threads = 1;
+    CHECK_INT(swing_opt_solve(&t, &o, w, &r1), SWING_STATUS_OK);
+    free(w);
+    CHECK_INT(r.status, SWING_SQP_CONVERGED);
+    CHECK(r.stats.n_dense >= 1);
+    CHECK(r.verify.tau_margin_Nm >= 0.0);
+    CHECK(c->have_ref && r.J <= c->J_ref * (1.0 + DEFAULT_REL_TOL));
+    CHECK(memcmp(r.P, r1.P, sizeof(r.P)) == 0 && r.tf_s == r1.tf_s);
+    printf("  %-18s delivered J %.6g (free %.6g, %d dense re-deliveries), reference %.6g\n",
+           c->name, r.J, r.J_free, r.stats.n_dense, c->J_ref);
+}
+
 int main(void)
 {
     RUN(reference_points_should_be_real);
     RUN(delivery_path_should_make_a_grid_minimum_deliverable);
     RUN(default_should_reach_the_reference_on_small_cells);
     RUN(default_should_deliver_when_the_best_minimum_fails_verification);
+    RUN(default_should_redeliver_a_failed_minimum_on_a_denser_grid);
     return TEST_SUMMARY();
 }
