@@ -735,6 +735,8 @@ static int top_distinct(const opt_mem *m, int nrec, int K, double top[][SWING_PR
 #define REG_MIN_STARTS 8 /* the torque-regularised round needs starts >= 2 x this */
 #define KICK_TOP 4   /* basin hopping: the best distinct minima of the multi-start ... */
 #define KICK_EACH 8  /* ... each kicked this many times and re-solved */
+#define XFORM_TOP 8  /* the best distinct minima given the NXFORM transformed copies (8 against
+                        4 on the seed-1 random bench: r05-n8-free 1.134 -> 1.000, +6 % CPU) */
 
 /* Verify the gridded limits at every tick and densely; where violated, refine the grid (then
  * tighten the bound) and re-solve, up to 8 rounds. */
@@ -952,22 +954,23 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     cp->n = 0;
     pool_add(cp, m, nrec);
     res->stats.J_before_kicks = res->stats.J_best;
-    if (rec_ok(&m->rec[best]) && o->starts >= 16 && !past_deadline(o)) {
+    if (rec_ok(&m->rec[best]) && o->starts >= KICK_TOP * KICK_EACH && !past_deadline(o)) {
         /* basin hopping around the best distinct minima: cheap, from good points, and it finds
-         * neighbouring better minima the random starts missed; the transformed copies also in
-         * the continuation's smaller rounds (their optima seed the next n: r07-n12-free reached
-         * its reference only so) */
-        double top[KICK_TOP][SWING_PROBLEM_MAX_NX], topf[KICK_TOP];
+         * neighbouring better minima the random starts missed. Not in the continuation's
+         * smaller rounds: the transformed copies there (fecb03e) changed the seeds of the next
+         * n and made tasks/throw_target.task worse (J 1.1483 -> 1.2872) */
+        double top[XFORM_TOP][SWING_PROBLEM_MAX_NX], topf[XFORM_TOP];
         swing_opt_stats st2;
-        const int nt = top_distinct(m, nrec, KICK_TOP, top, topf);
-        const int ke = o->starts >= KICK_TOP * KICK_EACH ? KICK_EACH : 0;
-        const int nk = nt * (ke + NXFORM);
+        const int ntx = top_distinct(m, nrec, XFORM_TOP, top, topf);
+        const int nt = ntx < KICK_TOP ? ntx : KICK_TOP;
+        const int ke = KICK_EACH;
+        const int nk = nt * ke + ntx * NXFORM;
         int b2;
         for (k = 0; k < nt * ke; k++) {
             kick_point(pb, task, top[k / ke], o->seed, k, m->rec[k].x);
             m->rec[k].seeded = 1;
         }
-        for (k = 0; k < nt * NXFORM; k++) {
+        for (k = 0; k < ntx * NXFORM; k++) {
             xform_point(pb, top[k / NXFORM], k % NXFORM, m->rec[nt * ke + k].x);
             m->rec[nt * ke + k].seeded = 1;
         }
