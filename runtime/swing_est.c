@@ -112,12 +112,14 @@ static int est_kmake(swing_est_k *k, swing_real x, uint32_t s, uint32_t *ln)
     return est_kmake_p(k, x, s, 16u, 16u, ln);
 }
 /* init: the innovation products' pre-shift p for |x| <= g (Q16.16: the least with g 2^-p + 1
- * <= 2^15, at most 8: a resolution of 1/256 count or finer) and their mantissa bits mb (<= 15,
- * the most with (g 2^-p + 1) (2^mb - 1) <= 2^30: the product plus its rounding term fits) */
+ * <= 2^15, at most 4: a resolution of 1/4096 count or finer; with at most 8, 1/256 count, the q16
+ * hold of 65536 counts at 10 kHz drifted to 1.39 counts) and their mantissa bits mb (<= 15, the
+ * most with (g 2^-p + 1) (2^mb - 1) <= 2^30: the product plus its rounding term fits; 11 bits
+ * at glitch_counts 68) */
 static uint32_t est_pre_shift(swing_real g, uint32_t *mb)
 {
     uint32_t p = 0, xm;
-    while (p < 8u && ((uint32_t)g >> p) + 1u > 32768u)
+    while (p < 4u && ((uint32_t)g >> p) + 1u > 32768u)
         ++p;
     xm = ((uint32_t)g >> p) + 1u;
     *mb = 15u;
