@@ -145,29 +145,36 @@ static int blame_rtgate(swing_task_error *err, const swing_task *t, const swing_
     int n = h->n_ctrl, i = w->idx;
     switch (w->field) {
     case SWING_RTGATE_F_STORE:
-        if (i >= 0 && i < 2 * n) {
+    case SWING_RTGATE_F_BOUND: {
+        /* STORE: not representable; BOUND: beyond the float / double init bound B */
+        const char *no = w->field == SWING_RTGATE_F_BOUND ? "refuses" : "cannot store";
+        if (i < 0)
+            return blame(err, t, 0, "the %s runtime %s a value of the format v2 sections: %s",
+                         sn, no, w->what);
+        if (i < 2 * n) {
             int j = i / n;
             const char *k = (t->target_set || fabs(t->q0[j]) >= fabs(t->qf[j])) ? "q0" : "qf";
-            return blame(err, t, k, "theta%d = %g rad: the %s runtime cannot store it (%s)",
-                         j + 1, j ? h->ctrl[1][0] : h->ctrl[0][0], sn, w->what);
+            return blame(err, t, k, "theta%d = %g rad: the %s runtime %s it (%s)",
+                         j + 1, j ? h->ctrl[1][0] : h->ctrl[0][0], sn, no, w->what);
         }
         if (i == 2 * n)
-            return blame(err, t, "tf_max", "the %s runtime cannot store t_f: %s", sn, w->what);
+            return blame(err, t, "tf_max", "the %s runtime %s t_f: %s", sn, no, w->what);
         i -= 2 * n + 1;
         if (i >= 0 && i < 7)
-            return blame(err, t, model_key(t, i), "model constant %s: the %s runtime cannot "
-                         "store it: %s", model_what[i], sn, w->what);
+            return blame(err, t, model_key(t, i), "model constant %s: the %s runtime %s it: %s",
+                         model_what[i], sn, no, w->what);
         i -= 7;
         if (i >= 0 && i < 8)
             return blame(err, t, later_key(t, keys_lqr, 2), "the LQR gain of lqr_q, lqr_r: the "
-                         "%s runtime cannot store it: %s", sn, w->what);
+                         "%s runtime %s it: %s", sn, no, w->what);
         i -= 8;
         if (i == 0 || i == 1)
-            return blame(err, t, tau_key(t), "the %s runtime cannot store the torque clip: %s",
-                         sn, w->what);
+            return blame(err, t, tau_key(t), "the %s runtime %s the torque clip: %s", sn, no,
+                         w->what);
         if (i == 2)
-            return blame(err, t, "watchdog", "the %s runtime cannot store it: %s", sn, w->what);
-        return blame(err, t, 0, "the %s runtime cannot store a sensor bound: %s", sn, w->what);
+            return blame(err, t, "watchdog", "the %s runtime %s it: %s", sn, no, w->what);
+        return blame(err, t, 0, "the %s runtime %s a sensor bound: %s", sn, no, w->what);
+    }
     case SWING_RTGATE_F_LIMIT:
         if (i == 0 || i == 1)
             return blame(err, t, tau_key(t), "joint %d: %s (%s storage)", i + 1, w->what, sn);

@@ -29,6 +29,8 @@ typedef enum swing_rtgate_field {
     SWING_RTGATE_F_GAIN,      /* the tick-range proof fails because of K: accepted with K = 0 */
     SWING_RTGATE_F_RANGE,     /* the tick-range proof fails (model, limits, measurement bounds) */
     SWING_RTGATE_F_EST,       /* swing_est_init refuses the estimator section (SEC_EST) */
+    SWING_RTGATE_F_BOUND,     /* float, double: a stored value beyond the init bound B
+                                 (SWING_R_STORE_MAX: 2^20 float, 2^30 double): idx as STORE */
     SWING_RTGATE_F_OTHER
 } swing_rtgate_field;
 

@@ -192,6 +192,16 @@ static inline swing_u swing_u_at(uint32_t r, swing_uinv inv)
 /* ---- tick arithmetic: the caller has proved the result fits (swing_ctrl_init's range check),
  * so nothing saturates and nothing is counted. Plain float/double operations here. */
 #define SWING_R_TICK_MAX SWING_R_LIT(1e30) /* largest magnitude init lets a tick value reach */
+/* Float and double run no range-proof program: swing_ctrl_init refuses a set with a stored
+ * model constant, gain, control point or sensor bound beyond SWING_R_STORE_MAX (2^20 float,
+ * 2^30 double), which keeps every tick value far below the type's overflow (the argument is at
+ * swing_ctrl_bounded, swing_ctrl.c; docs/runtime.md, "q16 sheet"). */
+#define SWING_R_RANGE_PROOF 0
+#if defined(SWING_SCALAR_DOUBLE)
+#define SWING_R_STORE_MAX 1073741824.0 /* 2^30 */
+#else
+#define SWING_R_STORE_MAX 1048576.0f /* 2^20 */
+#endif
 static inline swing_real swing_r_add_fit(swing_real a, swing_real b)
 {
     return a + b;
@@ -469,6 +479,8 @@ static inline swing_u swing_u_at(uint32_t r, swing_uinv inv)
  * results are bit-identical to the saturating helpers above. Sums wrap as uint32_t (never
  * reached, but no signed-overflow UB either). */
 #define SWING_R_TICK_MAX ((int32_t)(16384 * 65536 - 1))
+#define SWING_R_RANGE_PROOF 1 /* q16: swing_ctrl_init proves every tick value's range */
+#define SWING_R_STORE_MAX (SWING_R_TICK_MAX / 8) /* q16: the proof's bound on a control point */
 static inline swing_real swing_r_add_fit(swing_real a, swing_real b)
 {
     return (int32_t)((uint32_t)a + (uint32_t)b);

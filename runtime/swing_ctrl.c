@@ -506,6 +506,43 @@ static swing_real swing_ctrl_breg(const swing_pval *m, const swing_pval *pv, con
     return x < SWING_CTRL_B_IN ? swing_r_abs(pv[x]) : rg[x - SWING_CTRL_B_IN];
 }
 
+/* Float and double (SWING_R_RANGE_PROOF 0): instead of the program, every stored model
+ * constant (both models), gain, control point (the motion's and the stop's) and the sensor
+ * bounds Qm, W are refused beyond B = SWING_R_STORE_MAX (2^20 float, 2^30 double); t_f, the
+ * stop's duration (checked against the clock), tau_max and err_max are not bounded (the tick
+ * only compares with them: E_q = min(Q + Qm, err_max) <= Q + Qm). Soundness, with hz <= 1e5,
+ * N >= 1 ticks per segment (B >= 1):
+ *   spline forms (swing_ctrl_form_bound): |a| <= 8B, |b|, |cd| <= 4B, k1 = hz / 2N <= 5e4,
+ *   k2 = (hz / N)^2 <= 1e10: Q <= |base| + a + 10 b + 3 cd <= 61B, QD <= 20B k1 <= 1e6 B,
+ *   QDD <= 12B k2 <= 1.2e11 B (the stop's forms the same);
+ *   braking tail: |v| <= 2B hz / 2N <= B hz, T = nt / hz with nt <= 65535 and nt >= hz / 64,
+ *   so |2 v T| <= 1.4e5 B, Q <= 2e6 B, QD <= 4 |2vT| 32 <= 1.8e7 B, QDD <= 2 |2vT| 4096 <= 1.2e9 B;
+ *   errors: |6 (q_d - q)| <= 6 (Q + Qm) <= 1.3e7 B, E_q <= Q + Qm, E_qd <= QD + W <= 2e7 B;
+ *   |v_i| <= QDD + B (2 E_q + 2 E_qd) <= 1.2e11 B + 4.4e7 B^2 = V;
+ *   |tau| <= |g1| + |g2| + M11 V + M12 V + |beta| W 3W + |b| W <= 5 B V + 4 B^3;
+ * and every partial sum below these (all terms bounded the same way). Float, B = 2^20: V <=
+ * 4.9e19, |tau| <= 2.6e26; double, B = 2^30: V <= 5.1e25, |tau| <= 2.8e35: far below FLT_MAX
+ * 3.4e38 / DBL_MAX, so no tick value overflows (no inf, hence no NaN), and V stays below
+ * SWING_R_TICK_MAX = 1e30 (swing_est's acceleration input). Returns 1 if all are within B. */
+static int swing_ctrl_within(const swing_pval *v, uint32_t n)
+{
+    uint32_t i;
+    for (i = 0; i < n; ++i)
+        if (!(swing_r_abs(v[i]) <= SWING_R_STORE_MAX))
+            return 0;
+    return 1;
+}
+
+static int swing_ctrl_bounded(const swing_params *p)
+{
+    const swing_pval *pv = swing_ctrl_pv(p);
+    return swing_ctrl_within(p->traj, 2u * p->n_ctrl) &&
+           swing_ctrl_within(swing_ctrl_stop_pts(p), 2u * p->stop.n_ctrl) && /* 0 if absent */
+           swing_ctrl_within(pv, SWING_CTRL_PV_LIMITS) &&         /* model[7], K[2][4] */
+           swing_ctrl_within(pv + SWING_CTRL_NPV - 2u, 2u) &&     /* Qm, W */
+           swing_ctrl_within(p->stop.model, 7u);                  /* 0 if absent */
+}
+
 static int swing_ctrl_range_ok(const swing_ctrl_const *c)
 {
     const swing_params *p = c->p;
@@ -514,6 +551,8 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
     const swing_pval *pv = swing_ctrl_pv(p);
     uint32_t s;
     int i, sp;
+    if (!SWING_R_RANGE_PROOF) /* float, double: the bound B instead of the program */
+        return swing_ctrl_bounded(p);
     bd[0] = bd[1] = bd[2] = SWING_R_ZERO;
     /* the main spline (sp = 0), then the stop's or the braking tail (sp = 1): every control
      * point |P| <= TICK_MAX / 8 (so the segment sums are exact), every form's bounds into bd */
@@ -530,7 +569,7 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
             n = p->stop.n_ctrl;
         }
         for (s = 0; s < 2u * n; ++s)
-            if (!(swing_r_abs(P[s]) <= SWING_R_TICK_MAX / 8))
+            if (!(swing_r_abs(P[s]) <= SWING_R_STORE_MAX)) /* TICK_MAX / 8 */
                 return 0;
         for (s = 0; s + 3u < n; ++s)
             for (i = 0; i < 2; ++i) {

@@ -172,6 +172,78 @@ static void ctrl_should_refuse_params_beyond_tick_range(void)
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_R_FIXED ? SWING_STATUS_ERANGE : SWING_STATUS_OK);
 }
 
+/* Float and double (no range-proof program): init refuses a stored model constant, gain,
+ * control point or sensor bound beyond B = SWING_R_STORE_MAX, not tau_max / err_max; and a set
+ * with every bounded value at +-B, the shortest segments and extreme readings computes finite
+ * values on every tick (the soundness argument at swing_ctrl_bounded). q16: its range proof. */
+static void ctrl_should_refuse_values_beyond_the_float_bound(void)
+{
+    static rt_fixture f;
+    static swing_ctrl ctl;
+    const double B = (double)SWING_R_STORE_MAX;
+    uint32_t i, k, n;
+    int j, t;
+    if (SWING_R_RANGE_PROOF)
+        return;
+    for (i = 0; i < 6u; ++i)
+        for (t = 0; t < 2; ++t) {
+            swing_pval big = SWING_R_FROM_DOUBLE(t ? -2.0 * B : 2.0 * B);
+            rt_fixture_shoulder(&f, 20.0);
+            switch (i) {
+            case 0: f.traj[1] = big; break;            /* a control point of joint 1 */
+            case 1: f.traj[f.p.n_ctrl + 4u] = big; break; /* one of joint 2 */
+            case 2: f.p.model[0] = big; break;         /* alpha */
+            case 3: f.p.model[4] = big; break;         /* g2 */
+            case 4: f.p.K[1][2] = big; break;          /* a gain */
+            default: f.p.meas_qd_max_rad_s = big; break; /* W */
+            }
+            rt_fixture_seal(&f);
+            CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_ERANGE);
+        }
+    /* tau_max and err_max are compared only: not bounded */
+    rt_fixture_shoulder(&f, 20.0);
+    f.p.tau_max_Nm[0] = f.p.err_max_rad = SWING_R_FROM_DOUBLE(1e30);
+    rt_fixture_seal(&f);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
+    /* everything at the bound: points +-B, alpha = B, delta = B / 2, beta = B / 4, the rest B,
+     * one tick per segment at 100 kHz (the largest 1/h, 1/h^2) */
+    rt_fixture_shoulder(&f, 20.0);
+    n = f.p.n_ctrl;
+    for (i = 0; i < 2u * n; ++i)
+        f.traj[i] = SWING_R_FROM_DOUBLE((i % 3u) ? B : -B);
+    f.p.tick_hz = SWING_CTRL_MAX_TICK_HZ;
+    f.p.ticks_per_seg = 1u;
+    f.traj[2u * n] = SWING_R_FROM_DOUBLE((double)(n - 3u) / (double)SWING_CTRL_MAX_TICK_HZ);
+    f.p.model[0] = SWING_R_FROM_DOUBLE(B);
+    f.p.model[1] = SWING_R_FROM_DOUBLE(-B / 4);
+    f.p.model[2] = SWING_R_FROM_DOUBLE(B / 2);
+    for (i = 3u; i < 7u; ++i)
+        f.p.model[i] = SWING_R_FROM_DOUBLE(B);
+    for (j = 0; j < 2; ++j)
+        for (k = 0; k < 4u; ++k)
+            f.p.K[j][k] = SWING_R_FROM_DOUBLE(k % 2u ? -B : B);
+    f.p.meas_qd_max_rad_s = SWING_R_FROM_DOUBLE(B);
+    f.p.meas_q_max_rad = SWING_R_FROM_DOUBLE(B < (double)SWING_R_SINCOS_MAX ? B : (double)SWING_R_SINCOS_MAX);
+    f.p.err_max_rad = SWING_R_FROM_DOUBLE(1e30);
+    rt_fixture_seal(&f);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
+    for (k = 0; k < 40u; ++k) {
+        double qm = SWING_R_TO_DOUBLE(f.p.meas_q_max_rad);
+        swing_meas m;
+        swing_cmd cmd;
+        for (j = 0; j < 2; ++j) {
+            m.q_rad[j] = SWING_R_FROM_DOUBLE(((k >> j) & 1u) ? qm : -qm);
+            m.qd_rad_s[j] = SWING_R_FROM_DOUBLE(((k >> (j + 2)) & 1u) ? B : -B);
+        }
+        (void)swing_ctrl_step(&ctl, &m, &cmd);
+        for (j = 0; j < 2; ++j) {
+            CHECK(swing_r_isfinite(ctl.s.tau_law[j]) && swing_r_isfinite(ctl.s.qdd_cmd[j]));
+            CHECK(fabs(D(ctl.s.qdd_cmd[j])) < 1e30);
+            CHECK(swing_r_isfinite(cmd.tau_Nm[j]));
+        }
+    }
+}
+
 static void ctrl_reference_should_match_double_spline(void)
 {
     static rt_fixture f;
@@ -746,6 +818,7 @@ int main(void)
     RUN(ctrl_should_reject_nonfinite_param);
     RUN(ctrl_should_reject_out_of_range_sizes);
     RUN(ctrl_should_refuse_params_beyond_tick_range);
+    RUN(ctrl_should_refuse_values_beyond_the_float_bound);
     RUN(ctrl_reference_should_match_double_spline);
     RUN(ctrl_torque_should_match_double_inverse_dynamics);
     RUN(ctrl_torque_should_match_check_values);

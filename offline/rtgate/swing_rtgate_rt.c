@@ -284,6 +284,40 @@ int SWING_RTGATE_ENTRY(const swing_header_input *in, swing_rtgate_why *why)
                        SWING_R_TO_DOUBLE(de) * SWING_R_TO_DOUBLE(de) +
                            SWING_R_TO_DOUBLE(be) * SWING_R_TO_DOUBLE(be));
     }
+    /* float, double: every stored model constant, gain, control point and sensor bound
+     * within B (swing_ctrl_bounded, instead of q16's range proof), as stored */
+    if (!SWING_R_RANGE_PROOF) {
+        const double B = (double)SWING_R_STORE_MAX;
+        const swing_pval *sp = s.traj + 2 * in->n_ctrl + 1;
+        int ns = (s.p.sections & SWING_PARAMS_SEC_STOP) ? (int)s.p.stop.n_ctrl : 0;
+        for (i = 0; i < nv; i++) {
+            /* the value list: ctrl (2n), t_f, model 7, K 8, tau_max 2, err_max, Qm, W */
+            int lim = i - (2 * in->n_ctrl + 16);
+            if (i == 2 * in->n_ctrl || lim == 0 || lim == 1 || lim == 2)
+                continue; /* t_f, tau_max, err_max: not bounded */
+            if (!(swing_r_abs(pv_of(v[i])) <= SWING_R_STORE_MAX)) {
+                value_name(in->n_ctrl, i, name, sizeof name);
+                if (why) {
+                    why->status = st;
+                    why->field = SWING_RTGATE_F_BOUND;
+                    why->idx = i;
+                    snprintf(why->what, sizeof why->what, "%s = %g is beyond the %s runtime's "
+                             "bound B = %.0f (2^%d) on every stored model constant, gain, control "
+                             "point and sensor bound (swing_ctrl_init)", name, v[i],
+                             SWING_SCALAR_NAME, B, B > 2e6 ? 30 : 20);
+                }
+                return st;
+            }
+        }
+        for (i = 0; i < 2 * ns + 8; i++) {
+            swing_real x = i < 2 * ns ? sp[i] : i == 2 * ns ? SWING_R_ZERO
+                                                            : s.p.stop.model[i - 2 * ns - 1];
+            if (!(swing_r_abs(x) <= SWING_R_STORE_MAX))
+                return say(why, st, SWING_RTGATE_F_BOUND, -1, "a value of the planned stop (its "
+                           "control points, the model after t_f) = %g is beyond the runtime's "
+                           "bound B = %.0f (swing_ctrl_init)", SWING_R_TO_DOUBLE(x), B);
+        }
+    }
     /* 1/h and 1/h^2 of the segment */
     {
         uint32_t ov = 0, hz = s.p.tick_hz, N = s.p.ticks_per_seg;
