@@ -506,18 +506,24 @@ int swing_est_init(swing_est *est, const swing_params *p)
                                              SWING_R_LIT(0.5)), 65535u);
         c->stale_ticks = w < 2u ? 2u : w;
     }
-    /* q16 range proof: every value a tick computes, from the checks the tick makes (|c| <= G,
-     * |r| <= G, |w| <= w_max, |d| <= d_max, |qdd_cmd| <= acc_max, |pos| <= pos_max, |q0| <=
+    /* q16 range proof: every value a tick computes, from the checks the tick makes (|r| <= G,
+     * |w| <= w_max, |d| <= d_max, |pos| <= pos_max: each checked before the state takes it, so
+     * the state stays in range also after a fault), the inputs' bounds (|qdd_cmd| <= acc_max =
+     * 16384: swing_ctrl's own proof for swing_est_tick, the clip for swing_est_step; |q0| <=
      * meas_q_max) and 0 < L1 <= 1, |L2|, |L3| <= 1 (so |dq| <= |r| <= G and |L r| <= G):
      * (d_max here: the bound of the acceleration, D = d_max 2^bias_shift of the kept bias)
      *   s = acc_k qdd + d 2^-shift       <= S = 2 d_max
      *   D + L3' r                        <= D + G
-     *   r = c - dq - w - s / 2           partial sums <= 2 G + w_max + S
+     *   r = c - dq - (2 w + s) / 2       partial sums <= 2 G + w_max + S (c itself may be up to
+     *                                    2^15 counts: a difference beyond the int32 wraps to
+     *                                    a magnitude > 2^30 and fails |r| <= G)
      *   w + s + L2 r                     <= w_max + S + G
-     *   q = q0 + rpc pos + rpc dq        <= 3 meas_q_max + rpc G   (rad)
-     * each <= 16384 (half the Q16.16 range, as swing_ctrl's proof); the products' inputs are
-     * within est_mulk's |a| <= 16384 by the same bounds. Float/double: the same checks, which
-     * only a nonsense set fails. */
+     *   q = qa + rpc dq, qa = q0 + rpc pos   <= 3 meas_q_max + rpc G   (rad)
+     * each <= 16384 (half the Q16.16 range, as swing_ctrl's proof). The products: est_kmul's
+     * input |x| <= 16384 (qdd_cmd, w), est_kmul1's pre-shifted innovation and mantissa chosen
+     * here so that product and rounding term stay <= 2^31, est_qa's c rpc with |c| <= 2 G +
+     * w_max + S <= 16384 counts after the r test. Float/double: the same checks, which only a
+     * nonsense set fails. */
     /* S: the unscaled s bound (acc_k and d_max are kept scaled) */
     s = swing_r_badd(est_unscale_up(est_mulk(g->acc_max, g->acc_k), c->vel_shift),
                      est_unscale_up(d_max, g->bias_shift));
