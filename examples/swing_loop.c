@@ -175,7 +175,7 @@ static void control_loop(swing_ctrl *ctl, swing_est *est, run_log *log, uint32_t
             log->saturated++;
             board_write_torque(cmd.tau_Nm);
             break;
-        case SWING_STATUS_DONE:        /* past t_f: braking tail, then holding the end posture */
+        case SWING_STATUS_DONE:        /* past t_f: the planned stop (if any), then holding its end */
             log->done++;
             board_write_torque(cmd.tau_Nm);
             if (++done_ticks >= HOLD_AFTER_DONE_TICKS)

@@ -26,7 +26,7 @@ typedef struct swing_meas {
 
 /* cmd.flags bits (several may be set) */
 #define SWING_CTRL_FLAG_SATURATED 0x1u /* a torque was clipped to +-tau_max_Nm this tick */
-#define SWING_CTRL_FLAG_DONE 0x2u      /* t >= t_f: planned stop or braking tail, then hold */
+#define SWING_CTRL_FLAG_DONE 0x2u      /* t >= t_f: planned stop (if any), then hold */
 #define SWING_CTRL_FLAG_SAFE 0x4u      /* a latched fault: the safe command was issued */
 #define SWING_CTRL_FLAG_FIXOV 0x8u     /* q16: a fixed-point value saturated this tick (never,
                                           by init's range proof; see diag.fixov_count) */
@@ -64,7 +64,7 @@ typedef struct swing_ctrl_diag {
  *   qdd = (a u + b) k2
  * Spline segment s (report eq. 1.20, 1.21) from its control points P0..P3 = P[s..s+3]:
  * base = P1, b = P0 - 2 P1 + P2, a = P3 - P0 + 3 (P1 - P2), cd = P2 - P0, k1 = 1 / (2 h),
- * k2 = 1 / h^2 (integer sums of the points: exact in q16). Braking tail: see swing_ctrl.c. */
+ * k2 = 1 / h^2 (integer sums of the points: exact in q16). */
 typedef struct swing_ctrl_form {
     swing_real base; /* rad */
     swing_real a;    /* rad */
@@ -72,7 +72,7 @@ typedef struct swing_ctrl_form {
     swing_real cd;   /* rad */
 } swing_ctrl_form;
 
-/* The piece the clock is in: a spline segment, the braking tail or the final hold. Formed when
+/* The piece the clock is in: a spline segment, a stop segment or the final hold. Formed when
  * the clock enters it (a few sums, no products), so a tick only evaluates it. */
 typedef struct swing_ctrl_piece {
     uint32_t len;            /* ticks in the piece; 0: the final hold (the clock stops) */
@@ -89,12 +89,12 @@ typedef struct swing_ctrl_const {
                                 control points are read from p->traj */
     uint16_t n_ctrl;         /* control points per joint */
     uint32_t n_seg;          /* spline segments = n_ctrl - 3; segments n_seg .. n_seg + n_after
-                                - 1 come after t_f (the stop's or the braking tail) */
+                                - 1 come after t_f (the stop's), then the hold */
     uint16_t n_after;        /* pieces after t_f: stop.n_ctrl - 3 with SWING_PARAMS_SEC_STOP,
-                                else 1 (the braking tail) */
+                                else 0 (the hold from t_f on) */
     uint32_t seg_ticks;      /* N = ticks_per_seg */
     uint32_t tail_ticks;     /* length T of each piece after t_f [ticks]: stop.ticks_per_seg,
-                                or the braking tail's 1..SWING_CTRL_MAX_SEG_TICKS */
+                                1 without a stop (no such piece) */
     swing_uinv seg_uinv;     /* u = r / N */
     swing_uinv tail_uinv;    /* u = r / T */
     swing_real k1[2];        /* [spline, after t_f]: 1 / (2 h), 1 / (2 T) [1/s] */
@@ -108,9 +108,7 @@ typedef struct swing_ctrl_const {
     uint16_t brake_ticks;    /* after ETRACKING: brake this long, then safe torque off (0.5 s) */
     swing_real kq6[2][2];    /* K[i][j] / 6 for the position gains j = 0, 1 (rounded): the tick
                                 multiplies them by 6 (q_d - q) [1/s^2] */
-    swing_real hold_q_rad[2]; /* where the motion ends: the stop's last point, or the tail's
-                                 end q(t_f) + qd(t_f) T / 3 */
-    swing_ctrl_form tail[2];  /* the braking tail per joint (without a stop) */
+    swing_real hold_q_rad[2]; /* where the motion ends: the stop's last point, or q(t_f) */
 } swing_ctrl_const;
 
 /* Persists across ticks. */
@@ -143,9 +141,10 @@ typedef struct swing_ctrl {
  * (larger values hash only that many points). */
 uint32_t swing_params_checksum(const swing_params *p);
 
-/* Validate p and derive everything the tick needs (segment polynomials, braking tail).
+/* Validate p and derive everything the tick needs (segment polynomials, the hold).
  * Returns SWING_STATUS_OK, or (ctl is then unusable: step returns SWING_STATUS_EINVAL)
- *   EINVAL    ctl, p or p->traj is NULL
+ *   EINVAL    ctl, p or p->traj is NULL; or no SWING_PARAMS_SEC_STOP and the motion does
+ *             not end at rest (qd(t_f) != 0: its last three points' first and last differ)
  *   EFORMAT   p->format != SWING_PARAMS_FORMAT, or a sections bit this runtime does not know
  *   ERANGE    n_ctrl outside [SWING_PARAMS_MIN_CTRL, SWING_CTRL_MAX_CTRL], tick_hz outside
  *             [1, SWING_CTRL_MAX_TICK_HZ], ticks_per_seg outside [1, SWING_CTRL_MAX_SEG_TICKS],
@@ -175,7 +174,7 @@ int swing_ctrl_reset(swing_ctrl *ctl);
  * Returns (also in cmd->status):
  *   OK         tracking, no clipping
  *   SATURATED  tracking, a torque was clipped (diag.sat_ticks counts these ticks)
- *   DONE       t >= t_f: following the braking tail, then holding (see below)
+ *   DONE       t >= t_f: following the planned stop, then holding (see below)
  *   EFAULT     latched: a measurement was NaN/inf or beyond meas_q_max_rad / meas_qd_max_rad_s
  *   ETRACKING  latched: |q_d - q| > err_max_rad on some joint
  *   EINVAL     NULL argument or ctl not initialised (cmd, if given, gets zero torque)
@@ -197,19 +196,15 @@ int swing_ctrl_reset(swing_ctrl *ctl);
  * (p->stop, its points after the main ones in p->traj) that starts at the main spline's state
  * at t_f and ends at rest, evaluated like the main spline on the integer clock; from t_f on the
  * law (tracking and brake) uses stop.model, the model after the payload's release; after the
- * stop, hold its end. Without SWING_PARAMS_SEC_STOP: a braking tail,
- * qd_d(t) = v_j (1 - (t - t_f)/T)^2 from v_j = qd_d(t_f), one T for both joints,
- * T = max_j 4 |v_j| M_jj,max / tau_max_j (the deceleration 2|v_j|/T then takes at most half the
- * torque budget at the largest inertia) but at least 1/64 s, so q_d and qd_d are continuous at
- * t_f and reach rest with zero acceleration; then hold q_d = the tail's end, q(t_f) + v T / 3.
- * qdd_d steps at t_f from qdd(t_f) to -2 v / T. For a rest-to-rest task v = 0 and this is
- * "hold the final posture" (qdd_d steps to 0). Whether the hold posture is reachable within
+ * stop, hold its end. Without SWING_PARAMS_SEC_STOP the motion ends at rest (init refuses it
+ * otherwise) and from t_f on the reference holds q(t_f): qd_d = qdd_d = 0 ("hold the final
+ * posture": qdd_d steps from qdd(t_f) to 0). Whether the hold posture is reachable within
  * tau_max is the task's business: the command is clipped, the watchdog guards the rest
  * (docs/runtime.md has the throw task's figures). */
 int swing_ctrl_step(swing_ctrl *ctl, const swing_meas *meas, swing_cmd *cmd);
 
 /* Length of the planned motion in ticks: from tick 0 to the first tick of the final hold (the
- * spline to t_f, then the planned stop or the braking tail). The reference is constant from
+ * spline to t_f, then the planned stop if there is one). The reference is constant from
  * this tick on. 0 when ctl is NULL or not initialised. */
 uint32_t swing_ctrl_motion_ticks(const swing_ctrl *ctl);
 

@@ -7,10 +7,12 @@ Checksums (swing_params.h): FNV-1a 32 over the double, float and q16 storage of 
 import math, struct, sys
 
 N_CTRL, HZ, SEG = 8, 1000, 200            # t_f = 1 s
-TICKS = 1400                              # motion 1000 ticks, braking tail/hold, then a fault
+TICKS = 1400                              # motion 1000 ticks, hold, then a fault
 FAULT_TICK = 1350
-pts1 = [-0.35, -0.02, 0.18, 0.62, 1.05, 1.38, 1.571, 1.76]
-pts2 = [0.10, 0.0, -0.12, 0.25, 0.41, 0.30, 0.31, 0.45]
+# at rest at t_f (last point = third last: qd(t_f) = 0): without a planned stop the runtime
+# takes only such a motion, and holds q(t_f) from t_f on
+pts1 = [-0.35, -0.02, 0.18, 0.62, 1.05, 1.38, 1.571, 1.38]
+pts2 = [0.10, 0.0, -0.12, 0.25, 0.41, 0.30, 0.31, 0.30]
 tf = SEG * (N_CTRL - 3) / HZ
 model = [0.2075, 0.0625, 0.04125, 0.375 * 9.81, 0.125 * 9.81, 0.1, 0.1]
 K = [[400.0, 0.0, 40.0, 0.0], [0.0, 400.0, 0.0, 40.0]]

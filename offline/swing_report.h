@@ -11,7 +11,7 @@
 #include "swing_task.h"
 
 #define SWING_REPORT_SIL_HOLD_S 1.0   /* closed loop keeps running this long after the planned
-                                         stop (or the tail): the arm at rest */
+                                         stop (or t_f): the arm at rest */
 #define SWING_REPORT_RK4_SUBSTEPS 4   /* plant RK4 steps per control tick */
 
 /* One sample of the optimised trajectory. tau is the inverse-dynamics torque along it (eq. A.6):
@@ -105,8 +105,8 @@ typedef struct swing_report_sweep_row {
 int swing_report_traj(const swing_task *task, const swing_opt_result *res, int n,
                       swing_report_traj_pt *pts);
 
-/* Number of ticks the closed-loop run of hin takes: t_f, the braking tail, then
- * SWING_REPORT_SIL_HOLD_S of hold (with a planned stop: t_f, the stop, then the hold). Returns OK, or the swing_ctrl_init status (the parameter
+/* Number of ticks the closed-loop run of hin takes: t_f (then the planned stop, if
+ * any), then SWING_REPORT_SIL_HOLD_S of hold. Returns OK, or the swing_ctrl_init status (the parameter
  * set is not accepted by the runtime). */
 int swing_report_sil_len(const swing_header_input *hin, int *n_out);
 

@@ -259,7 +259,7 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
         jw_nums(&w, "final_err_rad", s->final_err_rad, 2);
         jw_nums(&w, "final_qd_rad_s", s->final_qd_rad_s, 2);
         jw_str(&w, "after_tf", s->stop_ticks > 0 ? "planned stop, then hold"
-                                                  : "braking tail, then hold");
+                                                  : "hold q(t_f)");
         jw_int(&w, "stop_ticks", s->stop_ticks);
         jw_num(&w, "rest_after_s", s->rest_after_s);
         jw_bool(&w, "at_rest", fabs(s->final_qd_rad_s[0]) < SWING_REPORT_REST_QD
@@ -295,6 +295,10 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
         jw_open(&w, "stop", '{');
         jw_str(&w, "status", swing_sqp_status_str(sr->status));
         jw_bool(&w, "ok", run->stop_ok);
+        jw_str(&w, "limits", run->stop_task->tau_mode == SWING_TAU_NONE
+                                 ? "none (stop_optional: no stop within the torque and speed "
+                                   "limits; the least-effort stop without them)"
+                                 : "the task's torque and speed limits");
         jw_str(&w, "model", run->task->release && run->task->payload_kg > 0
                                 ? "arm without the payload" : "the motion's");
         jw_int(&w, "n_ctrl", sr->n_ctrl);

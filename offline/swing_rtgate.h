@@ -23,7 +23,7 @@ typedef enum swing_rtgate_field {
                                  3 meas_q_max, 4 meas_qd_max */
     SWING_RTGATE_F_MASS,      /* the mass matrix is not positive definite in this storage, or
                                  alpha delta beyond the tick range */
-    SWING_RTGATE_F_DERIVED,   /* a derived constant (1/h, 1/h^2, the braking tail) overflows */
+    SWING_RTGATE_F_DERIVED,   /* a derived constant (1/h, 1/h^2, the stop's) overflows */
     SWING_RTGATE_F_TRAJ,      /* the reference (control points and their derivatives) is
                                  beyond the tick range: init accepts it with a flat reference */
     SWING_RTGATE_F_GAIN,      /* the tick-range proof fails because of K: accepted with K = 0 */

@@ -156,6 +156,28 @@ int swing_stop_plan(const swing_task *task, const swing_opt_result *main_res,
     return tried ? SWING_STATUS_OK : rc;
 }
 
+int swing_stop_plan_free(const swing_task *task, const swing_opt_result *main_res,
+                         const swing_opt_opts *opts, swing_task *st, swing_opt_result *res)
+{
+    swing_opt_opts so = *opts;
+    double rel[6];
+    void *work;
+    int rc;
+    so.continuation = 0;
+    so.progress = 0;
+    so.warm = 0;
+    swing_stop_release_state(main_res, rel);
+    swing_stop_task(task, rel, st);
+    st->tau_mode = SWING_TAU_NONE; /* no torque bound; tau_max_Nm kept for the report */
+    st->vel_mode = SWING_VEL_NONE; /* no speed bound */
+    work = malloc(swing_opt_memsize(st, &so));
+    if (!work)
+        return SWING_STATUS_ENOMEM;
+    rc = swing_opt_solve(st, &so, work, res);
+    free(work);
+    return rc;
+}
+
 double swing_throw_check(const swing_model *mdl, const double z[4], double y_floor, double dt_s,
                          double *t_out, double tip_out[4])
 {

@@ -44,6 +44,15 @@ int swing_stop_plan(const swing_task *task, const swing_opt_result *main_res,
                     const swing_opt_opts *opts, swing_task *st, swing_opt_result *res,
                     int *ok_out, int *tried_out);
 
+/* The least-effort stop WITHOUT the torque and speed limits (tau_mode, vel_mode none; the
+ * duration bounds and stop_q_min..max kept): for stop_optional = yes when swing_stop_plan found
+ * none within the limits, so the header still ends at rest (the runtime refuses a header whose
+ * motion does not end at rest without a stop). A minimum-effort spline problem without
+ * inequalities other than the duration and end-posture bounds: it always has a solution.
+ * stop_n_ctrl points (0: 8). Returns swing_opt_solve's status (ENOMEM). */
+int swing_stop_plan_free(const swing_task *task, const swing_opt_result *main_res,
+                         const swing_opt_opts *opts, swing_task *st, swing_opt_result *res);
+
 /* The stop as the format-v2 stop section wants it (swing_params_stop; docs/runtime.md,
  * "Parameter format v2"): n_ctrl,
  * ticks_per_seg, the model after t_f (alpha, beta, delta, g1, g2, b1, b2 of stop_task->model),

@@ -501,7 +501,7 @@ static int plan_stop(const char *task_path, const swing_task *task, const swing_
                         "N m, duration %g..%g s%s)%s\n", task->name, st->tau_max_Nm[0],
                 st->tau_max_Nm[1], st->tf_min_s, st->tf_max_s,
                 task->stop_q_box ? ", end posture in stop_q_min..stop_q_max" : "",
-                task->stop_optional ? "; stop_optional = yes: going on without it" : "");
+                task->stop_optional ? "; stop_optional = yes: planning the stop without the limits" : "");
     return 0;
 }
 
@@ -665,8 +665,8 @@ static int judge_loop(const loop_run *lr, const swing_header_input *hin, double 
             return -1;
         }
         snprintf(note, ncap, "note: the closed-loop run latched '%s' at t = %.4g s, after t_f = "
-                 "%.4g s; the header has no planned stop, so the runtime's braking tail decides "
-                 "what happens after t_f (not judged: README, \"Failures\")",
+                 "%.4g s; the header has no planned stop (rest-to-rest: the runtime holds q(t_f)); "
+                 "a fault there is not judged (README, \"Failures\")",
                  swing_status_str(lr->pts[s->fault_tick].status), s->fault_tick * dt,
                  s->tf_ticks * dt);
     }
@@ -1143,7 +1143,7 @@ int main(int argc, char **argv)
     unsigned long seed = 0;
     int have_seed = 0, continuation = 1, i, st, ok, rc, sweep = 0, j, fail = 0;
     double time_limit = -1.0, deadline = 0.0;
-    int have_stop = 0, stop_ok_all = 0;
+    int have_stop = 0, stop_ok_all = 0, refused = 0;
     swing_sweep_spec kspec;
     char *sweep_text = 0;
     cli c;
@@ -1450,7 +1450,35 @@ int main(int argc, char **argv)
             fail = 1;
         }
         /* a stop within the limits goes into the header (format v2, SWING_PARAMS_SEC_STOP);
-         * with stop_optional and none, the header has none: the runtime's braking tail */
+         * with stop_optional and none, the least-effort stop without the torque and speed
+         * limits (it always exists; also for --force, which writes the header whatever
+         * fails): the header never ends in motion without a stop (the runtime refuses that);
+         * the closed-loop check below still decides the exit */
+        if (!stop_ok && (task.stop_optional || c.force)) {
+            rc = swing_stop_plan_free(&task, &res, &opts, &stop_task, &stop_res);
+            if (rc == SWING_STATUS_ENOMEM) {
+                fprintf(stderr, "swingopt: out of memory\n");
+                return EXIT_INTERNAL;
+            }
+            if (rc != SWING_STATUS_OK || stop_res.status != SWING_SQP_CONVERGED) {
+                fprintf(stderr, "swingopt: %s: even the stop without the torque "
+                        "and speed limits was not solved (%s): no header without a stop for a "
+                        "motion that does not end at rest\n", task.stop_optional
+                        ? "stop_optional = yes" : "--force", rc != SWING_STATUS_OK
+                        ? swing_status_str(rc) : swing_sqp_status_str(stop_res.status));
+                fail = 1;
+            } else {
+                fprintf(stderr, "swingopt: %s: the header carries the least-effort "
+                        "stop WITHOUT the torque and speed limits (J = %.6g N^2 m^2 s over %.4g s, "
+                        "torque peaks %.4g, %.4g N m against the bound %.4g, %.4g, speed peaks "
+                        "%.4g, %.4g rad/s): the closed-loop check decides\n",
+                        task.stop_optional ? "stop_optional = yes" : "--force", stop_res.J,
+                        stop_res.tf_s, stop_res.verify.tau_peak_Nm[0],
+                        stop_res.verify.tau_peak_Nm[1], task.tau_max_Nm[0], task.tau_max_Nm[1],
+                        stop_res.verify.qd_peak_rad_s[0], stop_res.verify.qd_peak_rad_s[1]);
+                stop_ok = 1; /* into the header below; the JSON's stop.ok stays false */
+            }
+        }
         if (stop_ok && set_stop(&hin, &stop_task, &stop_res) != 0)
             fail = 1;
     }
@@ -1475,6 +1503,7 @@ int main(int argc, char **argv)
                     "parameter set: %s\n", swing_rtgate_name(s), swing_status_str(w.status),
                     w.what);
             fail = 1;
+            refused = 1;
         }
     }
     /* the tool's own closed loop (double runtime + plant) */
@@ -1519,6 +1548,13 @@ int main(int argc, char **argv)
     if (fail && !c.force) {
         fprintf(stderr, "swingopt: %s: no header written; --force writes the best point anyway\n",
                 c.header_stdout ? "standard output" : c.header_path);
+        return EXIT_SOLVER;
+    }
+    /* a set some runtime build refuses (issue 10) is never written, not even with --force */
+    if (refused) {
+        fprintf(stderr, "swingopt: %s: no header written: a runtime build refuses it (not even "
+                "--force writes such a header)\n", c.header_stdout ? "standard output"
+                : c.header_path);
         return EXIT_SOLVER;
     }
     /* the writer's last check (issue 12): a stop that does not continue the motion at t_f is

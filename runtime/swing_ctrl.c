@@ -1,5 +1,5 @@
 /* swing_ctrl.c - the runtime controller (swing_ctrl.h): init-time derivation of the segment
- * polynomials, the planned stop or the braking tail, and the per-tick computed torque + LQR law.
+ * polynomials, the planned stop or the hold at t_f, and the per-tick computed torque + LQR law.
  * No malloc, no stdio, bounded loops only; type-dependent arithmetic via swing_arith.h. */
 #include <stddef.h>
 #include "swing_ctrl.h"
@@ -142,7 +142,7 @@ static const swing_pval *swing_ctrl_model_after(const swing_params *p)
 }
 
 /* The piece for segment seg (< n_seg spline; then n_after pieces after t_f: the stop's
- * segments or the braking tail; beyond: the final hold). */
+ * segments, none without a stop; beyond: the final hold). */
 static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_ctrl_piece *pc)
 {
     const swing_params *p = c->p;
@@ -171,13 +171,9 @@ static void swing_ctrl_piece_at(const swing_ctrl_const *c, uint32_t seg, swing_c
         swing_ctrl_form_at(&pc->form[1], P + stride);
         return;
     }
-    for (j = 0; j < 2; ++j) {
-        if (pc->len) {
-            pc->form[j] = c->tail[j];
-        } else {
-            pc->form[j].base = c->hold_q_rad[j];
-            pc->form[j].a = pc->form[j].b = pc->form[j].cd = SWING_R_ZERO;
-        }
+    for (j = 0; j < 2; ++j) { /* the hold */
+        pc->form[j].base = c->hold_q_rad[j];
+        pc->form[j].a = pc->form[j].b = pc->form[j].cd = SWING_R_ZERO;
     }
 }
 
@@ -327,51 +323,23 @@ static void swing_ctrl_rates(swing_ctrl_const *c, int slot, uint32_t N, uint32_t
     c->k2[slot] = swing_r_muldiv(kh, hz, N, ov);
 }
 
-/* Braking tail (see swing_ctrl.h): per joint, q = q_f + v T (u - u^2 + u^3 / 3), u = tau / T,
- * as a form (its constant term is b, see swing_ctrl_form): base = q_f + v T / 3 (rounded: the
- * q16 tail is off by <= 0.5 lsb), a = cd = 2 v T, b = -2 v T, k1 = 1 / (2T), k2 = 1 / T^2
- * (qd = v (1 - u)^2, qdd = -2 v (1 - u) / T); the hold point is the tail at u = 1. */
-static void swing_ctrl_make_tail(swing_ctrl_const *c, uint32_t *ov)
+/* Without a stop section: the motion must end at rest (qd(t_f) = (P3 - P1) / 2h = 0 exactly,
+ * P1..P3 its last three points; 0 otherwise: a header sure to fault, refused), and the hold is
+ * q(t_f) = P1 + (P3 + 4 P2 - 5 P1) / 6 in closed form (the last segment's form at u = 1, bit
+ * for bit; exact sums: the points are <= 2048 by the range proof, or refused). Then qd_d =
+ * qdd_d = 0 from t_f on (the feed-forward steps by M qdd_d(t_f-)). */
+static int swing_ctrl_hold_at_tf(swing_ctrl_const *c)
 {
-    const swing_params *p = c->p;
-    uint32_t hz = p->tick_hz, nt = (hz + 63u) / 64u; /* T >= 1/64 s: 1/T^2 <= 4096 fits q16 */
     int j;
     for (j = 0; j < 2; ++j) {
-        swing_ctrl_form *tl = &c->tail[j];
-        /* M_jj,max: alpha + 2 |beta| for joint 1, delta for joint 2 */
-        swing_real mjj = j ? p->model[2] : swing_r_badd(p->model[0], swing_r_badd(
-                                               swing_r_abs(p->model[1]), swing_r_abs(p->model[1])));
-        /* at t_f, the last segment's u = 1 in closed form from its last three points P1..P3
-         * (the form's values there, bit for bit): q = P1 + (P3 + 4 P2 - 5 P1) / 6, v = qd =
-         * (P3 - P1) k1 (exact sums: the points are <= 2048 by the range proof, or refused) */
-        const swing_pval *P = p->traj + (uint32_t)j * c->n_ctrl + c->n_ctrl - 3u;
-        swing_real v = swing_r_mul_fit(swing_r_sub_fit(P[2], P[0]), c->k1[0]), t_s;
-        uint32_t n;
-        tl->base = swing_r_add_fit(P[0], swing_r_div6_fit(swing_r_add_fit(
-                       swing_r_sub_fit(P[2], swing_r_scale_fit(P[0], 5)), swing_r_scale_fit(P[1], 4))));
-        tl->a = v; /* v = qd(t_f) until T is known */
-        t_s = swing_r_div(swing_r_muldiv(swing_r_bmul(swing_r_abs(v), mjj), 4u, 1u, ov),
-                          p->tau_max_Nm[j], ov);
-        n = swing_r_ceil_u32(swing_r_muldiv(t_s, hz, 1u, ov), SWING_CTRL_MAX_SEG_TICKS);
-        if (n > nt)
-            nt = n;
+        const swing_pval *P = c->p->traj + (uint32_t)j * c->n_ctrl + c->n_ctrl - 3u;
+        if (P[2] != P[0])
+            return 0;
+        c->hold_q_rad[j] = swing_r_add_fit(P[0], swing_r_div6_fit(swing_r_add_fit(
+                               swing_r_sub_fit(P[2], swing_r_scale_fit(P[0], 5)),
+                               swing_r_scale_fit(P[1], 4))));
     }
-    c->tail_ticks = nt;
-    c->tail_uinv = swing_uinv_make(nt);
-    swing_ctrl_rates(c, 1, nt, ov); /* 1 / (2T), 1 / T^2 */
-    for (j = 0; j < 2; ++j) {
-        swing_ctrl_form *tl = &c->tail[j];
-        swing_real vt2 = swing_r_muldiv(tl->a, 2u * nt, hz, ov); /* 2 v T */
-        /* q_f + 2 v T / 6 cannot wrap in a set the range proof accepts (|q_f| <= 2048 +
-         * rounding there, |2 v T / 6| <= 5462): a wrapped sum belongs to a refused set */
-        tl->base = swing_r_add_fit(tl->base, swing_r_muldiv(vt2, 1u, 6u, ov));
-        tl->a = vt2;
-        tl->b = swing_r_sub_fit(SWING_R_ZERO, vt2); /* |vt2| <= INT32_MAX */
-        tl->cd = vt2;
-        /* the hold point is exactly where the tail evaluates at u = 1: there S = a + 4 b + 3 cd
-         * = 0, so it is base */
-        c->hold_q_rad[j] = tl->base;
-    }
+    return 1;
 }
 
 /* Largest |x| of a form's q, qd, qdd over u in [0, 1] into bd[0..2] (triangle inequality on
@@ -514,14 +482,12 @@ static swing_real swing_ctrl_breg(const swing_pval *m, const swing_pval *pv, con
  * N >= 1 ticks per segment (B >= 1):
  *   spline forms (swing_ctrl_form_bound): |a| <= 8B, |b|, |cd| <= 4B, k1 = hz / 2N <= 5e4,
  *   k2 = (hz / N)^2 <= 1e10: Q <= |base| + a + 10 b + 3 cd <= 61B, QD <= 20B k1 <= 1e6 B,
- *   QDD <= 12B k2 <= 1.2e11 B (the stop's forms the same);
- *   braking tail: |v| <= 2B hz / 2N <= B hz, T = nt / hz with nt <= 65535 and nt >= hz / 64,
- *   so |2 v T| <= 1.4e5 B, Q <= 2e6 B, QD <= 4 |2vT| 32 <= 1.8e7 B, QDD <= 2 |2vT| 4096 <= 1.2e9 B;
- *   errors: |6 (q_d - q)| <= 6 (Q + Qm) <= 1.3e7 B, E_q <= Q + Qm, E_qd <= QD + W <= 2e7 B;
- *   |v_i| <= QDD + B (2 E_q + 2 E_qd) <= 1.2e11 B + 4.4e7 B^2 = V;
+ *   QDD <= 12B k2 <= 1.2e11 B (the stop's forms the same; the hold: |q(t_f)| <= 2B, 0, 0);
+ *   errors: |6 (q_d - q)| <= 6 (Q + Qm) <= 372 B, E_q <= Q + Qm, E_qd <= QD + W <= 1.1e6 B;
+ *   |v_i| <= QDD + B (2 E_q + 2 E_qd) <= 1.2e11 B + 2.3e6 B^2 = V;
  *   |tau| <= |g1| + |g2| + M11 V + M12 V + |beta| W 3W + |b| W <= 5 B V + 4 B^3;
  * and every partial sum below these (all terms bounded the same way). Float, B = 2^20: V <=
- * 4.9e19, |tau| <= 2.6e26; double, B = 2^30: V <= 5.1e25, |tau| <= 2.8e35: far below FLT_MAX
+ * 2.7e18, |tau| <= 1.5e25; double, B = 2^30: V <= 2.7e24, |tau| <= 1.5e34: far below FLT_MAX
  * 3.4e38 / DBL_MAX, so no tick value overflows (no inf, hence no NaN), and V stays below
  * SWING_R_TICK_MAX = 1e30 (swing_est's acceleration input). Returns 1 if all are within B. */
 static int swing_ctrl_within(const swing_pval *v, uint32_t n)
@@ -554,17 +520,14 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
     if (!SWING_R_RANGE_PROOF) /* float, double: the bound B instead of the program */
         return swing_ctrl_bounded(p);
     bd[0] = bd[1] = bd[2] = SWING_R_ZERO;
-    /* the main spline (sp = 0), then the stop's or the braking tail (sp = 1): every control
-     * point |P| <= TICK_MAX / 8 (so the segment sums are exact), every form's bounds into bd */
+    /* the main spline (sp = 0), then the stop's (sp = 1): every control point |P| <= TICK_MAX
+     * / 8 (so the segment sums are exact), every form's bounds into bd */
     for (sp = 0; sp < 2; ++sp) {
         const swing_pval *P = p->traj;
         uint32_t n = c->n_ctrl;
         if (sp) {
-            if (!(p->sections & SWING_PARAMS_SEC_STOP)) {
-                for (i = 0; i < 2; ++i)
-                    swing_ctrl_form_bound(&c->tail[i], c->k1[1], c->k2[1], bd);
-                break;
-            }
+            if (!(p->sections & SWING_PARAMS_SEC_STOP))
+                break; /* the hold at q(t_f) only (below) */
             P = swing_ctrl_stop_pts(p);
             n = p->stop.n_ctrl;
         }
@@ -734,8 +697,13 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
         c->hold_q_rad[0] = P[ns - 1u];
         c->hold_q_rad[1] = P[2u * ns - 1u];
     } else {
-        c->n_after = 1u;
-        swing_ctrl_make_tail(c, &ov);
+        /* no stop: the hold at q(t_f) from t_f on (no piece after t_f), if at rest there */
+        c->n_after = 0u;
+        c->tail_ticks = 1u; /* unused: the clock enters the hold at t_f */
+        c->tail_uinv = swing_uinv_make(1u);
+        c->k1[1] = c->k2[1] = SWING_R_ZERO;
+        if (!swing_ctrl_hold_at_tf(c))
+            return SWING_STATUS_EINVAL; /* ends in motion without a stop: sure to fault */
     }
     if (ov || !swing_ctrl_range_ok(c))
         return SWING_STATUS_ERANGE; /* a derived value or a tick value beyond the q16 range */

@@ -596,7 +596,7 @@ static void render_sections(const swing_header_input *in, const char *up, sink *
     int j, k;
     putf(s, "    %uu, /* sections:%s%s%s */\n", in->sections,
          stop ? " SWING_PARAMS_SEC_STOP" : "", est ? " SWING_PARAMS_SEC_EST" : "",
-         (stop || est) ? "" : " none (after t_f: the runtime's braking tail, then hold)");
+         (stop || est) ? "" : " none (at rest at t_f: the runtime holds q(t_f))");
     if (stop) {
         PUTS(s, "    /* stop: the planned stop after t_f and the model after t_f (alpha, beta, "
                "delta, g1, g2, b1, b2) */\n");

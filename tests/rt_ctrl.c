@@ -68,7 +68,10 @@ static void ctrl_should_accept_valid_params(void)
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
     CHECK_INT(ctl.c.n_seg, 5);
     CHECK_INT(ctl.d.ticks, 0);
+    /* a motion that does not end at rest needs a planned stop: without one it is sure to fault */
     rt_fixture_throw(&f, 3.5);
+    CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_EINVAL);
+    rt_fixture_add_stop(&f);
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
 }
 
@@ -211,6 +214,8 @@ static void ctrl_should_refuse_values_beyond_the_float_bound(void)
     n = f.p.n_ctrl;
     for (i = 0; i < 2u * n; ++i)
         f.traj[i] = SWING_R_FROM_DOUBLE((i % 3u) ? B : -B);
+    for (j = 0; j < 2; ++j) /* at rest at t_f (no stop section) */
+        f.traj[(uint32_t)j * n + n - 1u] = f.traj[(uint32_t)j * n + n - 3u];
     f.p.tick_hz = SWING_CTRL_MAX_TICK_HZ;
     f.p.ticks_per_seg = 1u;
     f.traj[2u * n] = SWING_R_FROM_DOUBLE((double)(n - 3u) / (double)SWING_CTRL_MAX_TICK_HZ);
@@ -254,8 +259,10 @@ static void ctrl_reference_should_match_double_spline(void)
     for (pass = 0; pass < 2; ++pass) {
         if (pass == 0)
             rt_fixture_shoulder(&f, 20.0);
-        else
+        else {
             rt_fixture_throw(&f, 3.5);
+            rt_fixture_add_stop(&f);
+        }
         CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
         kend = f.p.ticks_per_seg * (f.p.n_ctrl - 3u);
         for (k = 0; k < kend; k += 7u) {
@@ -294,8 +301,10 @@ static void ctrl_torque_should_match_double_inverse_dynamics(void)
     for (pass = 0; pass < 2; ++pass) {
         if (pass == 0)
             rt_fixture_shoulder(&f, 1000.0);
-        else
+        else {
             rt_fixture_throw(&f, 1000.0);
+            rt_fixture_add_stop(&f);
+        }
         CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
         kend = f.p.ticks_per_seg * (f.p.n_ctrl - 3u);
         for (k = 0; k < kend; ++k) {
@@ -704,8 +713,9 @@ static int closed_loop(const rt_fixture *f, swing_ctrl *ctl, uint32_t ticks, dou
     return st;
 }
 
-/* Throw: q_d, qd_d continuous at t_f; the tail ends at rest. Closed loop (double plant) with a
- * torque budget the cubic throw and the hold posture fit in (8 N m: the arm comes to rest at the hold point,
+/* Throw with a planned stop (rt_fixture_add_stop; without one init refuses it): q_d, qd_d
+ * continuous at t_f; the stop ends at rest. Closed loop (double plant) with a torque budget the
+ * cubic throw, the stop and the hold posture fit in (20 N m: the arm comes to rest at the hold point,
  * status DONE) and with the task's 3.5 N m (gravity at the hold posture needs more: the arm
  * sags, the watchdog latches, the brake law runs brake_ticks, then safe torque off; nothing
  * exceeds the limit). */
@@ -717,7 +727,8 @@ static void ctrl_should_brake_throw_to_rest_after_tf(void)
     double rq[2], rqd[2], rqdd[2], x[4], peak;
     uint32_t kf;
     int j, st;
-    rt_fixture_throw(&f, 8.0);
+    rt_fixture_throw(&f, 20.0); /* the fixture's stop (not optimised) needs more than 8 N m */
+    rt_fixture_add_stop(&f);
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
     kf = f.p.ticks_per_seg * (f.p.n_ctrl - 3u);
     swing_ctrl_reference(&ctl, kf - 1u, q0, qd0, NULL);
@@ -728,18 +739,18 @@ static void ctrl_should_brake_throw_to_rest_after_tf(void)
         CHECK_NEAR(D(qd1[j]), rqd[j], TOL_REF_QD);
         CHECK_NEAR(D(qd1[j]), D(qd0[j]), 0.05); /* one tick of acceleration */
     }
-    CHECK_INT(swing_ctrl_reference(&ctl, kf + ctl.c.tail_ticks, qh, qdh, NULL),
+    CHECK_INT(swing_ctrl_reference(&ctl, kf + ctl.c.n_after * ctl.c.tail_ticks, qh, qdh, NULL),
               SWING_STATUS_DONE);
     CHECK(qdh[0] == SWING_R_ZERO && qdh[1] == SWING_R_ZERO);
-    /* the motion length query: t_f plus the tail; the reference is constant from there on */
-    CHECK_INT(swing_ctrl_motion_ticks(&ctl), kf + ctl.c.tail_ticks);
+    /* the motion length query: t_f plus the stop; the reference is constant from there on */
+    CHECK_INT(swing_ctrl_motion_ticks(&ctl), kf + ctl.c.n_after * ctl.c.tail_ticks);
     CHECK_INT(swing_ctrl_motion_ticks(NULL), 0);
-    swing_ctrl_reference(&ctl, swing_ctrl_motion_ticks(&ctl) - 1u, q0, qd0, NULL);
-    CHECK(qd0[0] != SWING_R_ZERO || qd0[1] != SWING_R_ZERO); /* still braking one tick before */
-    st = closed_loop(&f, &ctl, kf + ctl.c.tail_ticks + 2000u, x, &peak);
-    printf("  [%s] throw, tau_max 8: tail %u ticks, hold q_d = [%.3f %.3f], end q = [%.3f %.3f] "
+    swing_ctrl_reference(&ctl, swing_ctrl_motion_ticks(&ctl) - ctl.c.tail_ticks, q0, qd0, NULL);
+    CHECK(qd0[0] != SWING_R_ZERO || qd0[1] != SWING_R_ZERO); /* still braking in the last piece */
+    st = closed_loop(&f, &ctl, swing_ctrl_motion_ticks(&ctl) + 2000u, x, &peak);
+    printf("  [%s] throw, tau_max 20: stop %u ticks, hold q_d = [%.3f %.3f], end q = [%.3f %.3f] "
            "qd = [%.2g %.2g], status %d, peak |tau|/tau_max %.2f, watchdog peak %.3f rad\n",
-           SWING_SCALAR_NAME, (unsigned)ctl.c.tail_ticks, D(qh[0]), D(qh[1]), x[0], x[1], x[2],
+           SWING_SCALAR_NAME, (unsigned)(swing_ctrl_motion_ticks(&ctl) - kf), D(qh[0]), D(qh[1]), x[0], x[1], x[2],
            x[3], st, peak, D(ctl.d.err_peak_rad));
     CHECK_INT(st, SWING_STATUS_DONE);
     CHECK(fabs(x[0] - D(qh[0])) < 0.01 && fabs(x[1] - D(qh[1])) < 0.01);
@@ -747,11 +758,12 @@ static void ctrl_should_brake_throw_to_rest_after_tf(void)
     CHECK(peak <= 1.0);
 
     rt_fixture_throw(&f, 3.5);
+    rt_fixture_add_stop(&f);
     CHECK_INT(swing_ctrl_init(&ctl, &f.p), SWING_STATUS_OK);
-    st = closed_loop(&f, &ctl, kf + ctl.c.tail_ticks + 4000u, x, &peak);
-    printf("  [%s] throw, tau_max 3.5: tail %u ticks, end q = [%.3f %.3f] qd = [%.2g %.2g], "
+    st = closed_loop(&f, &ctl, swing_ctrl_motion_ticks(&ctl) + 4000u, x, &peak);
+    printf("  [%s] throw, tau_max 3.5: stop %u ticks, end q = [%.3f %.3f] qd = [%.2g %.2g], "
            "status %d (faults 0x%x at tick %u), peak |tau|/tau_max %.2f\n",
-           SWING_SCALAR_NAME, (unsigned)ctl.c.tail_ticks, x[0], x[1], x[2], x[3], st,
+           SWING_SCALAR_NAME, (unsigned)(swing_ctrl_motion_ticks(&ctl) - kf), x[0], x[1], x[2], x[3], st,
            (unsigned)ctl.d.faults, (unsigned)ctl.d.fault_tick, peak);
     CHECK(peak <= 1.0);
     /* the brake law ran for brake_ticks after the watchdog, then safe torque off: the arm
@@ -788,11 +800,9 @@ static void ctrl_clock_should_not_drift_over_1e7_ticks(void)
     memset(&m, 0, sizeof(m));
     for (k = 0; k < 10000000u; ++k) {
         uint32_t seg = k / N, r = k % N;
-        if (seg >= ctl.c.n_seg) {
-            r = k - kend;
-            seg = r < ctl.c.tail_ticks ? ctl.c.n_seg : ctl.c.n_seg + 1u;
-            if (seg > ctl.c.n_seg)
-                r = 0;
+        if (seg >= ctl.c.n_seg) { /* at rest at t_f, no stop: the hold from t_f on */
+            seg = ctl.c.n_seg;
+            r = 0;
         }
         bad += (ctl.s.seg != seg || ctl.s.r != r);
         if (k == kend - 1u) {
@@ -807,7 +817,7 @@ static void ctrl_clock_should_not_drift_over_1e7_ticks(void)
     }
     CHECK_INT(bad, 0);
     CHECK_INT(ctl.d.ticks, 10000000);
-    CHECK_INT(ctl.s.seg, ctl.c.n_seg + 1u);
+    CHECK_INT(ctl.s.seg, ctl.c.n_seg);
 }
 
 int main(void)

@@ -106,4 +106,36 @@ static void rt_ref_double(const rt_fixture *f, uint32_t k, double q[2], double q
         swing_spline_eval((int)n, f->traj_d + (uint32_t)j * n, tf, t, &q[j], &qd[j], &qdd[j]);
 }
 
+/* A planned stop after t_f (format v2 section, the motion's model): 8 points per joint, 100
+ * ticks per segment (0.5 s at 1 kHz), starting at the spline's q, qd, qdd at t_f (uniform cubic
+ * B-spline: q = (P0 + 4 P1 + P2) / 6, qd = (P2 - P0) / 2h, qdd = (P0 - 2 P1 + P2) / h^2) and
+ * resting at q(t_f) + qd(t_f) T / 3 (where a braking tail of the same length would rest). A
+ * motion that does not end at rest needs one: init refuses it without. */
+static inline void rt_fixture_add_stop(rt_fixture *f)
+{
+    const uint32_t ns = 8u, seg = 100u, n = f->p.n_ctrl;
+    double h = (double)seg / (double)f->p.tick_hz, T = h * (double)(ns - 3u);
+    double rq[2], rqd[2], rqdd[2];
+    swing_pval *P = f->traj + 2u * n + 1u;
+    uint32_t i, j;
+    rt_ref_double(f, f->p.ticks_per_seg * (n - 3u), rq, rqd, rqdd);
+    for (j = 0; j < 2u; ++j) {
+        double p1 = rq[j] - h * h * rqdd[j] / 6.0, mid = 3.0 * rq[j] - 2.0 * p1;
+        double S[3], end = rq[j] + rqd[j] * T / 3.0;
+        S[0] = mid - h * rqd[j];
+        S[1] = p1;
+        S[2] = mid + h * rqd[j];
+        for (i = 0; i < ns; ++i)
+            P[j * ns + i] = SWING_R_FROM_DOUBLE(i < 3u ? S[i] : i + 3u >= ns ? end
+                                                : S[2] + (end - S[2]) * (double)(i - 2u) / 3.0);
+    }
+    P[2u * ns] = SWING_R_FROM_DOUBLE(T);
+    for (i = 0; i < 7u; ++i)
+        f->p.stop.model[i] = f->p.model[i];
+    f->p.sections |= SWING_PARAMS_SEC_STOP;
+    f->p.stop.n_ctrl = ns;
+    f->p.stop.ticks_per_seg = seg;
+    rt_fixture_seal(f);
+}
+
 #endif

@@ -123,6 +123,11 @@ static void or_random(or_rng *r, or_set *s)
         }
         for (k = 0; k < 7; ++k)
             s->after[k] = s->model[k] * (k < 3 ? 0.5 + or_u(r) : k < 5 ? 2.0 * or_u(r) : 1.0);
+    } else {
+        /* without a stop the motion must end at rest (init refuses it otherwise): qd(t_f) =
+         * (P[n-1] - P[n-3]) / 2h = 0; the hold is q(t_f) */
+        for (j = 0; j < 2; ++j)
+            s->pts[j][s->n_ctrl - 1u] = s->pts[j][s->n_ctrl - 3u];
     }
 }
 

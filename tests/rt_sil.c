@@ -127,8 +127,8 @@ static void sil_nominal_should_reach_final_state_with_optimal_effort(void)
 }
 
 /* Rest-to-rest (shoulder): after t_f the runtime holds the final posture: 1 s later the arm
- * is still there to 1e-3 rad and at rest, no fault. (The throw's braking tail needs more
- * torque than 3.5 N m to hold its end posture: docs/runtime.md; not a SIL target.) */
+ * is still there to 1e-3 rad and at rest, no fault. (The throw's planned stop and its hold:
+ * tests/rt_stop.c, tests/rt_sil_throw.c.) */
 static void sil_shoulder_should_hold_final_posture_after_tf(void)
 {
     const sil_case *c = &cases[0][1];

@@ -180,10 +180,10 @@ static void enc_run(const sil_case *c, const enc_scn *s, enc_out *o)
         o->init_st = swing_ctrl_init(&ctl, pp);
     if (o->init_st != SWING_STATUS_OK)
         return;
-    /* a set with the planned stop runs through it (swing_ctrl_motion_ticks: the whole planned
-     * motion) and holds after it; one without (the case's sets: the runtime's braking tail,
-     * which a throw cannot follow within tau_max) holds from t_f */
-    if ((pp->sections & SWING_PARAMS_SEC_STOP) && swing_ctrl_motion_ticks(&ctl) > N)
+    /* a header with the planned stop runs through it (swing_ctrl_motion_ticks: the whole
+     * planned motion) and holds after it; the case's sets (the throw's carries the header's
+     * stop: a motion not at rest at t_f needs one) are judged to t_f, then their hold ticks */
+    if (s->hdr && (pp->sections & SWING_PARAMS_SEC_STOP) && swing_ctrl_motion_ticks(&ctl) > N)
         M = swing_ctrl_motion_ticks(&ctl);
     o->stop_ticks = M - N;
     if (o->est_init_st == SWING_STATUS_OK)

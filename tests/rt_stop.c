@@ -119,14 +119,12 @@ static void stop_should_continue_the_release_state_at_tf(void)
     printf("  [%s] at t_f: qdd main %.3f %.3f, stop %.3f %.3f rad/s^2 (release %.3f %.3f)\n",
            SWING_SCALAR_NAME, D(qdd0[0]), D(qdd0[1]), D(qdd[0]), D(qdd[1]), sc.rel[2][0],
            sc.rel[2][1]);
-    /* without the stop section the braking tail steps qdd at t_f (the heuristic it replaces) */
+    /* without the stop section this motion (not at rest at t_f) is refused: sure to fault */
     sc.f.p.sections = 0;
     sc.f.p.stop.n_ctrl = sc.f.p.stop.ticks_per_seg = 0;
     memset(sc.f.p.stop.model, 0, sizeof sc.f.p.stop.model);
     rt_fixture_seal(&sc.f);
-    CHECK_INT(swing_ctrl_init(&tail, &sc.f.p), SWING_STATUS_OK);
-    swing_ctrl_reference(&tail, kf, q, qd, qdd);
-    CHECK(fabs(D(qdd[0]) - sc.rel[2][0]) > 1.0 || fabs(D(qdd[1]) - sc.rel[2][1]) > 1.0);
+    CHECK_INT(swing_ctrl_init(&tail, &sc.f.p), SWING_STATUS_EINVAL);
 }
 
 static void stop_should_end_at_rest_and_hold(void)

@@ -701,6 +701,22 @@ static inline int sil_case_from_header(sil_case *c, const char *path, const swin
                                  c->res.tf_s);
     c->n_ticks = p->ticks_per_seg * (n - 3u);
     c->dt_s = 1.0 / (double)p->tick_hz;
+    if (p->sections & SWING_PARAMS_SEC_STOP) {
+        /* the header's planned stop (as stored), so sil_params_make writes it again: a motion
+         * that does not end at rest is refused without one */
+        const uint32_t ns = p->stop.n_ctrl;
+        double rel[6];
+        swing_stop_release_state(&c->res, rel);
+        swing_stop_task(&c->task, rel, &c->stop_task); /* the model after t_f, tick_hz */
+        c->stop_res.n_ctrl = (int)ns;
+        for (j = 0; j < 2; j++)
+            for (i = 0; i < ns; i++)
+                c->stop_res.P[j][i] = SWING_R_TO_DOUBLE(p->traj[2u * n + 1u + (uint32_t)j * ns + i]);
+        c->stop_res.ticks_per_seg = p->stop.ticks_per_seg;
+        c->stop_res.tf_s = (double)p->stop.ticks_per_seg * (double)(ns - 3u) / (double)p->tick_hz;
+        c->stop_res.status = SWING_SQP_CONVERGED;
+        c->have_stop = 1;
+    }
     return 0;
 }
 

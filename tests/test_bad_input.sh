@@ -131,6 +131,10 @@ if [ $STANDIN -eq 0 ]; then
     short=$tmp/short_motion.task
     printf 'q0 = 0 0 0 0\nqf = pi/2 0 0 0\nn_ctrl = 5\nstarts = 2\ntf_min = 0.1\ntf_max = 0.1\ntf_guess = 0.1\n' >"$short"
     check q16_refuses_after_solve "$short" 4 "the q16 runtime (swing_ctrl_init: value out of range) refuses this parameter set: the reference"
+    # --force writes a set that failed a check, never one a runtime build refuses
+    xargs="--force"
+    check q16_refuses_even_with_force "$short" 4 "a runtime build refuses it (not even --force writes such a header)"
+    xargs=
     # --storage float: the q16 refusal is not asked for; the header then #errors in q16
     xargs="--storage float"
     check storage_float_accepts "$DIR/gate_lqr_q_1e8.task" 0 ""
@@ -240,7 +244,24 @@ if [ $STANDIN -eq 0 ]; then
     check stop_unmeetable "$stp" 4 "no planned stop within the limits"
     cp "$stp" "$tmp/stop_optional.task"
     printf 'stop_optional = yes\n' >>"$tmp/stop_optional.task"
-    check stop_optional "$tmp/stop_optional.task" 0 "stop_optional = yes: going on without it"
+    # stop_optional: the header would carry the least-effort stop without the limits; this one
+    # clips after t_f in the tool's closed loop, which judges it like any planned stop: exit 4
+    check stop_optional "$tmp/stop_optional.task" 4 "the header carries the least-effort stop WITHOUT the torque and speed limits"
+    # --force without stop_optional: the header written (exit 4) carries that stop too, so every
+    # runtime build takes it (one without a stop would end in motion: refused, never written)
+    cp "$golden" "$hdr"
+    $TIMEOUT "$TOOL" "$stp" -o "$hdr" -q --force >"$tmp/log" 2>&1
+    got=$?
+    if [ "$got" -eq 4 ] && ! cmp -s "$golden" "$hdr" && grep -q 'SWING_PARAMS_SEC_STOP' "$hdr" &&
+        grep -F -q -- "--force: the header carries the least-effort stop WITHOUT" "$tmp/log"; then
+        pass=$((pass + 1))
+        echo "ok   stop_unmeetable_force            exit 4: header written, with the stop without the limits"
+    else
+        fail=$((fail + 1))
+        echo "FAIL stop_unmeetable_force: exit $got (want 4, a header with SWING_PARAMS_SEC_STOP)"
+        sed -n '1,5s/^/     | /p' "$tmp/log"
+    fi
+    rm -f "$out"/* "$out"/.[!.]* 2>/dev/null
     # the throw's stop planned to the full 3.5 N m ends in a hold at the clip: the tool's closed
     # loop after t_f (judged with a planned stop in the header) clips there, exit 4
     grep -v '^tau_mode' tasks/throw.task >"$tmp/stop_full_share.task"

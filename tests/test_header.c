@@ -593,6 +593,9 @@ static void est_section_should_render_and_init(void)
     }
     CHECK_INT(k, n);
     CHECK_INT(bad, 0);
+    /* the runtime takes a motion without a stop only if it ends at rest (qd(t_f) = 0) */
+    in.ctrl[0][7] = in.ctrl[0][5];
+    in.ctrl[1][7] = in.ctrl[1][5];
     CHECK_INT(swing_pset_build(&in, traj, &p), SWING_STATUS_OK);
     CHECK_INT(swing_ctrl_init(&ctl, &p), SWING_STATUS_OK);
     CHECK_INT(swing_est_init(&est, &p), SWING_STATUS_OK);
