@@ -615,6 +615,7 @@ static swing_real est_acc_clip(const swing_est_cold *g, swing_real a)
 #define EST_RESTRICT
 #endif
 
+#if SWING_R_FIXED
 /* One joint's tick (swing_est_step): the equations of swing_est.h. Returns SWING_EST_FAULT_*
  * bits; on a fault the joint's state is left part-updated (the fault latches, start resets).
  * The order of the work is the cost's: everything a moving joint needs inline, the count
@@ -680,6 +681,70 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
         return (n >= c->stale_ticks && EST_GE_V(s->still_w, c)) ? SWING_EST_FAULT_STALE : 0u;
     }
 }
+#else
+/* One joint's tick, float / double: the equations of swing_est.h with the checks this number
+ * type needs for the same safety behaviour as q16's: the glitch test (which also catches every
+ * NaN / inf) and the stale rule. q16's range checks of w, d and pos are not made; they are the
+ * q16 proof's (every sum within Q16.16), and a float or double has nothing there to overflow:
+ *  - non-finite: a NaN / inf in dq, w, d (a state) or in a reaches r on this tick (r = c - dq -
+ *    (w + s / 2), s = acc_k a + d; inf - inf is NaN), and the one compare of r's key with
+ *    glitch_counts' fails for NaN and inf (swing_r_mag orders them above every finite number);
+ *    the state takes nothing before that test. After it |r| <= G and |c| < 2^15, so |dq + w +
+ *    s / 2| < 2^15 + G: w + s and every new state are finite sums of finite terms (an
+ *    overflow of w + s would need |s| beyond the largest finite number).
+ *  - |w| > w_max (q16: RANGE) is |qd| > meas_qd_max_rad_s (qd = rpc f w, w_max = meas_qd_max /
+ *    (rpc f)): swing_ctrl_step refuses that reading itself (EFAULT, zero torque). A bias d
+ *    beyond the largest command acts only through the next prediction: on w (the same check)
+ *    and on r (GLITCH).
+ *  - |pos| > pos_max (q16: RANGE, 2 meas_q_max in counts): the angle q = q0 + rpc (pos + dq),
+ *    |q0| <= meas_q_max, leaves meas_q_max_rad before pos reaches pos_max, and swing_ctrl_step
+ *    refuses that reading. pos itself (uint32 arithmetic, |c| < 2^15 per tick) wraps only after
+ *    2^31 counts, (float) pos is exact to 2^24.
+ * So the float / double builds never set SWING_EST_FAULT_RANGE; GLITCH and STALE are as q16's. */
+SWING_EST_TICK uint32_t est_joint(swing_est_joint *EST_RESTRICT s,
+                                  const swing_est_k *EST_RESTRICT L, uint32_t count, swing_real a,
+                                  uint32_t shift, swing_real kacc, swing_rmag g, swing_real kqd,
+                                  swing_real rpc, uint32_t wst, swing_rmag v,
+                                  swing_real *EST_RESTRICT q, swing_real *EST_RESTRICT qd)
+{
+    int32_t dc = (int32_t)((count - s->last) << shift) >> shift;
+    swing_real sa = a * kacc + s->d;
+    swing_real r = ((swing_real)dc - s->dq) - (s->w + sa * SWING_R_LIT(0.5));
+    swing_real w, dq;
+    if (!(swing_r_mag(r) <= g))
+        return SWING_EST_FAULT_GLITCH; /* also NaN / inf */
+    s->last = count;
+    w = (s->w + sa) + r * L[1].k;
+    dq = r * L[0].k;
+    s->dq = dq;
+    s->w = w;
+    s->d = s->d + r * L[2].k;
+    *qd = w * kqd;
+    if (dc != 0) {
+        int32_t pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
+        swing_real qa = s->q0 + (swing_real)pos * rpc;
+        s->pos = pos;
+        s->qa = qa;
+        s->still_n = 0;
+        s->still_w = w;
+        *q = qa + dq * rpc;
+        return 0u;
+    }
+    *q = s->qa + dq * rpc;
+    {
+        /* the stale rule as q16's (the order of the tests is the cost's) */
+        uint32_t n = s->still_n;
+        if (swing_r_mag(w) >= v)
+            s->still_w = w;
+        if (n < wst) {
+            s->still_n = ++n;
+            if (n < wst)
+                return 0u;
+        }
+        return swing_r_mag(s->still_w) >= v ? SWING_EST_FAULT_STALE : 0u;
+    }
+}
+#endif
 
 /* a latched fault: the position is no longer known, a reading swing_ctrl_step refuses
  * (EFAULT, and zero torque since q is not sane). Out of line. */
@@ -698,11 +763,18 @@ static int est_fail(swing_est *est, uint32_t bad, swing_meas *meas)
  * makes sure of and the controller's own range proof gives swing_est_tick's ctl->s.qdd_cmd
  * (swing_ctrl_init: every value its tick computes <= SWING_R_TICK_MAX). Out of line: both
  * entries tail-call it. */
+#if SWING_R_FIXED
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
 static int est_core(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
                     uint32_t ctrl_flags, swing_meas *meas)
+#else
+/* float / double: also inlined into swing_est_tick's usual path (est_core below for the rest) */
+SWING_EST_TICK int est_run(swing_est *est, const uint32_t counts[2],
+                           const swing_real qdd_cmd_rad_s2[2], uint32_t ctrl_flags,
+                           swing_meas *meas)
+#endif
 {
     const swing_est_const *c;
     const swing_est_cold *g;
@@ -713,14 +785,37 @@ static int est_core(swing_est *est, const uint32_t counts[2], const swing_real q
     c = &est->c;
     g = &est->g;
     L = (ctrl_flags & SWING_CTRL_FLAG_DONE) ? g->kLh : g->kL; /* the hold's own (slower) gains */
+#if SWING_R_FIXED
     bad = est_joint(c, &est->s.j[0], L[0], counts[0], qdd_cmd_rad_s2[0], &meas->q_rad[0],
                     &meas->qd_rad_s[0]);
     bad |= est_joint(c, &est->s.j[1], L[1], counts[1], qdd_cmd_rad_s2[1], &meas->q_rad[1],
                      &meas->qd_rad_s[1]);
+#else
+    {
+        /* the constants once for both joints */
+        uint32_t shift = c->shift, wst = c->stale_ticks;
+        swing_real kacc = c->kacc.k, kqd = c->kqd.k, rpc = c->rpc;
+        swing_rmag gm = c->r_max_m, v = c->stale_v_m;
+        bad = est_joint(&est->s.j[0], L[0], counts[0], qdd_cmd_rad_s2[0], shift, kacc, gm, kqd,
+                        rpc, wst, v, &meas->q_rad[0], &meas->qd_rad_s[0]);
+        bad |= est_joint(&est->s.j[1], L[1], counts[1], qdd_cmd_rad_s2[1], shift, kacc, gm, kqd,
+                         rpc, wst, v, &meas->q_rad[1], &meas->qd_rad_s[1]);
+    }
+#endif
     if (bad | est->s.faults)
         return est_fail(est, bad, meas);
     return SWING_STATUS_OK;
 }
+#if !SWING_R_FIXED
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int est_core(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
+                    uint32_t ctrl_flags, swing_meas *meas)
+{
+    return est_run(est, counts, qdd_cmd_rad_s2, ctrl_flags, meas);
+}
+#endif
 
 int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qdd_cmd_rad_s2[2],
                    uint32_t ctrl_flags, swing_meas *meas)
@@ -799,5 +894,9 @@ int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *c
      * on a clip, SAFE on every zeroed command) */
     if (last->flags & (SWING_CTRL_FLAG_SATURATED | SWING_CTRL_FLAG_SAFE))
         return est_tick_clipped(est, counts, ctl, last, meas);
+#if SWING_R_FIXED
     return est_core(est, counts, ctl->s.qdd_cmd, last->flags, meas);
+#else
+    return est_run(est, counts, ctl->s.qdd_cmd, last->flags, meas); /* inline: the usual tick */
+#endif
 }
