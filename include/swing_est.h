@@ -23,8 +23,10 @@
                                        prediction (at rest: a jump beyond glitch_counts) */
 #define SWING_EST_FAULT_STALE 0x2u  /* a joint's count did not change for stale_ticks ticks after
                                        the estimate moved at >= V (the stale rule on counts) */
-#define SWING_EST_FAULT_RANGE 0x4u  /* the estimate left its proven range (|q| beyond
-                                       meas_q_max_rad, |qd| beyond meas_qd_max_rad_s) */
+#define SWING_EST_FAULT_RANGE 0x4u  /* q16: the estimate left its proven range (|q| beyond
+                                       meas_q_max_rad, |qd| beyond meas_qd_max_rad_s); float
+                                       and double leave that reading to swing_ctrl_step's
+                                       own checks (swing_est.c, the float est_joint) */
 
 /* A constant factor of the tick (swing_est.c est_kmul). float/double: k is the factor (n, rnd
  * are 0). q16: k is a 16-bit mantissa m (in [2^15, 2^16) unless the factor is that small) and

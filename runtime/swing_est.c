@@ -522,8 +522,8 @@ int swing_est_init(swing_est *est, const swing_params *p)
      * each <= 16384 (half the Q16.16 range, as swing_ctrl's proof). The products: est_kmul's
      * input |x| <= 16384 (qdd_cmd, w), est_kmul1's pre-shifted innovation and mantissa chosen
      * here so that product and rounding term stay <= 2^31, est_qa's c rpc with |c| <= 2 G +
-     * w_max + S <= 16384 counts after the r test. Float/double: the same checks, which only a
-     * nonsense set fails. */
+     * w_max + S <= 16384 counts after the r test. Float/double: init refuses the same sets; the
+     * tick makes only the checks its est_joint lists. */
     /* S: the unscaled s bound (acc_k and d_max are kept scaled) */
     s = swing_r_badd(est_unscale_up(est_mulk(g->acc_max, g->acc_k), c->vel_shift),
                      est_unscale_up(d_max, g->bias_shift));
@@ -683,24 +683,23 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
 }
 #else
 /* One joint's tick, float / double: the equations of swing_est.h with the checks this number
- * type needs for the same safety behaviour as q16's: the glitch test (which also catches every
- * NaN / inf) and the stale rule. q16's range checks of w, d and pos are not made; they are the
- * q16 proof's (every sum within Q16.16), and a float or double has nothing there to overflow:
- *  - non-finite: a NaN / inf in dq, w, d (a state) or in a reaches r on this tick (r = c - dq -
- *    (w + s / 2), s = acc_k a + d; inf - inf is NaN), and the one compare of r's key with
- *    glitch_counts' fails for NaN and inf (swing_r_mag orders them above every finite number);
- *    the state takes nothing before that test. After it |r| <= G and |c| < 2^15, so |dq + w +
- *    s / 2| < 2^15 + G: w + s and every new state are finite sums of finite terms (an
- *    overflow of w + s would need |s| beyond the largest finite number).
+ * type needs for q16's safety behaviour: the glitch test (which also catches every NaN / inf)
+ * and the stale rule. q16's checks of |w|, |d| and |pos| are not made: they keep q16's sums
+ * within Q16.16 (its range proof), and float / double have nothing there to overflow:
+ *  - non-finite: a NaN / inf in a state (dq, w, d) or in a reaches r on this tick (r = c - dq -
+ *    (w + s / 2), s = acc_k a + d; inf - inf is NaN), and the compare of r's key with
+ *    glitch_counts' fails for NaN and inf (swing_r_mag orders them above every finite value);
+ *    the state takes nothing before it. After it |r| <= G and |c| <= 2^15, so |dq + w + s / 2|
+ *    <= 2^15 + G, and the new states are sums of finite terms (w + s overflows only if |s / 2|
+ *    alone is beyond the largest finite value).
  *  - |w| > w_max (q16: RANGE) is |qd| > meas_qd_max_rad_s (qd = rpc f w, w_max = meas_qd_max /
- *    (rpc f)): swing_ctrl_step refuses that reading itself (EFAULT, zero torque). A bias d
- *    beyond the largest command acts only through the next prediction: on w (the same check)
- *    and on r (GLITCH).
- *  - |pos| > pos_max (q16: RANGE, 2 meas_q_max in counts): the angle q = q0 + rpc (pos + dq),
- *    |q0| <= meas_q_max, leaves meas_q_max_rad before pos reaches pos_max, and swing_ctrl_step
- *    refuses that reading. pos itself (uint32 arithmetic, |c| < 2^15 per tick) wraps only after
- *    2^31 counts, (float) pos is exact to 2^24.
- * So the float / double builds never set SWING_EST_FAULT_RANGE; GLITCH and STALE are as q16's. */
+ *    (rpc f)), a reading swing_ctrl_step refuses itself (EFAULT, zero torque). The bias d acts
+ *    only through the prediction: on the next w (that check) and on r (GLITCH).
+ *  - |pos| > pos_max (q16: RANGE, pos_max = 2 meas_q_max / rpc): |q| = |q0 + rpc (pos + dq)|
+ *    is beyond meas_q_max_rad (|q0| <= meas_q_max, |dq| < G) before |pos| exceeds pos_max + G,
+ *    a reading swing_ctrl_step refuses. pos (uint32 arithmetic, |c| <= 2^15 a tick) wraps only
+ *    at 2^31 counts; (float) pos is exact to 2^24.
+ * So float / double never set SWING_EST_FAULT_RANGE; GLITCH and STALE are q16's. */
 SWING_EST_TICK uint32_t est_joint(swing_est_joint *EST_RESTRICT s,
                                   const swing_est_k *EST_RESTRICT L, uint32_t count, swing_real a,
                                   uint32_t shift, swing_real kacc, swing_rmag g, swing_real kqd,
