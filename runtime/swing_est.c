@@ -699,7 +699,8 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
  *    is beyond meas_q_max_rad (|q0| <= meas_q_max, |dq| < G) before |pos| exceeds pos_max + G,
  *    a reading swing_ctrl_step refuses. pos (uint32 arithmetic, |c| <= 2^15 a tick) wraps only
  *    at 2^31 counts; (float) pos is exact to 2^24.
- * So float / double never set SWING_EST_FAULT_RANGE; GLITCH and STALE are q16's. */
+ * So float / double never set SWING_EST_FAULT_RANGE; GLITCH and STALE are q16's. The arithmetic
+ * is the shared tick's, operation for operation (the same output bits). */
 SWING_EST_TICK uint32_t est_joint(swing_est_joint *EST_RESTRICT s,
                                   const swing_est_k *EST_RESTRICT L, uint32_t count, swing_real a,
                                   uint32_t shift, swing_real kacc, swing_rmag g, swing_real kqd,
@@ -709,16 +710,16 @@ SWING_EST_TICK uint32_t est_joint(swing_est_joint *EST_RESTRICT s,
     int32_t dc = (int32_t)((count - s->last) << shift) >> shift;
     swing_real sa = a * kacc + s->d;
     swing_real r = ((swing_real)dc - s->dq) - (s->w + sa * SWING_R_LIT(0.5));
-    swing_real w, dq;
+    swing_real w, dqk;
     if (!(swing_r_mag(r) <= g))
         return SWING_EST_FAULT_GLITCH; /* also NaN / inf */
     s->last = count;
     w = (s->w + sa) + r * L[1].k;
-    dq = r * L[0].k;
-    s->dq = dq;
+    s->dq = r * L[0].k;
     s->w = w;
     s->d = s->d + r * L[2].k;
     *qd = w * kqd;
+    dqk = r * L[3].k; /* rad per count dq: rpc (L1 - 1) r */
     if (dc != 0) {
         int32_t pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
         swing_real qa = s->q0 + (swing_real)pos * rpc;
@@ -726,10 +727,10 @@ SWING_EST_TICK uint32_t est_joint(swing_est_joint *EST_RESTRICT s,
         s->qa = qa;
         s->still_n = 0;
         s->still_w = w;
-        *q = qa + dq * rpc;
+        *q = qa + dqk;
         return 0u;
     }
-    *q = s->qa + dq * rpc;
+    *q = s->qa + dqk;
     {
         /* the stale rule as q16's (the order of the tests is the cost's) */
         uint32_t n = s->still_n;
