@@ -296,8 +296,8 @@ int swing_report_write_json(const char *path, const swing_report_run *run, char 
         jw_str(&w, "status", swing_sqp_status_str(sr->status));
         jw_bool(&w, "ok", run->stop_ok);
         jw_str(&w, "limits", run->stop_task->tau_mode == SWING_TAU_NONE
-                                 ? "none (stop_optional: no stop within the torque and speed "
-                                   "limits; the least-effort stop without them)"
+                                 ? "none (no stop within the task's limits: the least-effort "
+                                   "stop without the torque, torque-rate and speed limits)"
                                  : "the task's torque and speed limits");
         jw_str(&w, "model", run->task->release && run->task->payload_kg > 0
                                 ? "arm without the payload" : "the motion's");

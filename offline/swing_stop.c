@@ -170,6 +170,7 @@ int swing_stop_plan_free(const swing_task *task, const swing_opt_result *main_re
     swing_stop_task(task, rel, st);
     st->tau_mode = SWING_TAU_NONE; /* no torque bound; tau_max_Nm kept for the report */
     st->vel_mode = SWING_VEL_NONE; /* no speed bound */
+    st->taud_max_Nm_s[0] = st->taud_max_Nm_s[1] = 0.0; /* no torque-rate bound */
     work = malloc(swing_opt_memsize(st, &so));
     if (!work)
         return SWING_STATUS_ENOMEM;

@@ -44,7 +44,7 @@ int swing_stop_plan(const swing_task *task, const swing_opt_result *main_res,
                     const swing_opt_opts *opts, swing_task *st, swing_opt_result *res,
                     int *ok_out, int *tried_out);
 
-/* The least-effort stop WITHOUT the torque and speed limits (tau_mode, vel_mode none; the
+/* The least-effort stop WITHOUT the torque, torque-rate and speed limits (none of them; the
  * duration bounds and stop_q_min..max kept): for stop_optional = yes when swing_stop_plan found
  * none within the limits, so the header still ends at rest (the runtime refuses a header whose
  * motion does not end at rest without a stop). A minimum-effort spline problem without

@@ -1469,7 +1469,7 @@ int main(int argc, char **argv)
                 fail = 1;
             } else {
                 fprintf(stderr, "swingopt: %s: the header carries the least-effort "
-                        "stop WITHOUT the torque and speed limits (J = %.6g N^2 m^2 s over %.4g s, "
+                        "stop WITHOUT the torque, torque-rate and speed limits (J = %.6g N^2 m^2 s over %.4g s, "
                         "torque peaks %.4g, %.4g N m against the bound %.4g, %.4g, speed peaks "
                         "%.4g, %.4g rad/s): the closed-loop check decides\n",
                         task.stop_optional ? "stop_optional = yes" : "--force", stop_res.J,

@@ -36,6 +36,19 @@ static int solve_task(sil_case *c, const swing_task *t)
     free(work);
     if (st != SWING_STATUS_OK || c->res.status != SWING_SQP_CONVERGED)
         return -1;
+    if (swing_task_needs_stop(&c->task)) {
+        /* a motion not at rest at t_f needs its planned stop (the runtime refuses it without).
+         * The throw has none within 3.5 N m and 20 N m/s (the stop is rate-bounded too), so
+         * the one swingopt writes with stop_optional = yes: without the limits. The rates
+         * below are measured up to t_f. */
+        int ok = 0;
+        st = swing_stop_plan(&c->task, &c->res, &opts, &c->stop_task, &c->stop_res, &ok, 0);
+        if (st == SWING_STATUS_OK && !ok)
+            st = swing_stop_plan_free(&c->task, &c->res, &opts, &c->stop_task, &c->stop_res);
+        if (st != SWING_STATUS_OK || c->stop_res.status != SWING_SQP_CONVERGED)
+            return -1;
+        c->have_stop = 1;
+    }
     c->n_ticks = c->res.ticks_per_seg * (uint32_t)(c->res.n_ctrl - 3);
     c->dt_s = 1.0 / c->task.tick_hz;
     return 0;
@@ -90,6 +103,7 @@ static void commanded_rate_should_stay_within_bound(void)
            fmax(o.rate_peak_Nm_s[0], o.rate_peak_Nm_s[1]) / TAUD, o.rate10_peak_Nm_s[0],
            o.rate10_peak_Nm_s[1], fmax(o.rate10_peak_Nm_s[0], o.rate10_peak_Nm_s[1]) / TAUD,
            (unsigned)o.faults);
+    CHECK_INT(o.init_status, SWING_STATUS_OK); /* the runtime took the set: a real run */
     CHECK(c.res.verify.taud_margin_Nm_s >= 0.0);
     CHECK(c.res.verify.taud_margin_Nm_s < 0.05 * TAUD); /* the bound binds */
     CHECK_INT(o.faults, 0);
@@ -121,6 +135,7 @@ static void smooth_end_steps_should_be_small(void)
     t.taud_max_Nm_s[0] = t.taud_max_Nm_s[1] = TAUD;
     CHECK(solve_task(&c, &t) == 0);
     run_nominal(&c, &o);
+    CHECK_INT(o.init_status, SWING_STATUS_OK);
     steps(&c, &o, st);
     printf("  shoulder, smooth_ends both, taud_max %g, %s, 1 kHz: step at t = 0 %.3g N m, at "
            "t_f %.3g N m (bound taud_max/tick_hz = %.3g); peak rate per tick %.4f %.4f, over "
@@ -137,6 +152,7 @@ static void smooth_end_steps_should_be_small(void)
     t.tau_sat_Nm[0] = t.tau_sat_Nm[1] = 10.0;
     CHECK(solve_task(&c, &t) == 0);
     run_nominal(&c, &o);
+    CHECK_INT(o.init_status, SWING_STATUS_OK);
     steps(&c, &o, st);
     printf("  shoulder, smooth_ends both, no rate bound, %s, 1 kHz: step at t = 0 %.3g N m, at "
            "t_f %.3g N m (1 %% of 10 N m = 0.1)\n", SWING_SCALAR_NAME, st[0], st[1]);
@@ -146,6 +162,7 @@ static void smooth_end_steps_should_be_small(void)
     t.smooth_ends = 0;
     CHECK(solve_task(&c, &t) == 0);
     run_nominal(&c, &o);
+    CHECK_INT(o.init_status, SWING_STATUS_OK);
     steps(&c, &o, st);
     printf("  shoulder, smooth_ends none, %s, 1 kHz: step at t = 0 %.3g N m, at t_f %.3g N m\n",
            SWING_SCALAR_NAME, st[0], st[1]);

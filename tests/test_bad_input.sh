@@ -242,11 +242,13 @@ if [ $STANDIN -eq 0 ]; then
     stp=$tmp/stop_unmeetable.task
     printf 'q0 = 3*pi/4 0 0 0\nqf = 3*pi/8 -pi/8 -3 -6\nn_ctrl = 7\ntau_max = 3.5 3.5\nstarts = 4\nstop_tf_max = 0.3\n' >"$stp"
     check stop_unmeetable "$stp" 4 "no planned stop within the limits"
+    # ... and the gate says why no runtime takes the set without a stop
+    check stop_unmeetable_gate "$stp" 4 "and the set has no planned stop: sure to fault"
     cp "$stp" "$tmp/stop_optional.task"
     printf 'stop_optional = yes\n' >>"$tmp/stop_optional.task"
     # stop_optional: the header would carry the least-effort stop without the limits; this one
     # clips after t_f in the tool's closed loop, which judges it like any planned stop: exit 4
-    check stop_optional "$tmp/stop_optional.task" 4 "the header carries the least-effort stop WITHOUT the torque and speed limits"
+    check stop_optional "$tmp/stop_optional.task" 4 "the header carries the least-effort stop WITHOUT the torque, torque-rate and speed limits"
     # --force without stop_optional: the header written (exit 4) carries that stop too, so every
     # runtime build takes it (one without a stop would end in motion: refused, never written)
     cp "$golden" "$hdr"
