@@ -28,7 +28,8 @@
  * est_mulk(a, k)  a * k for a constant 0 <= k < 0.25 stored with 32 fractional bits in q16
  *                 (Q0.32 in the int32: rad per count and dt^2 / rad per count are far below
  *                 the Q16.16 step); |a| <= 16384
- * est_angle(n, k) the angle of count position n (|n k| <= 16384 rad), k = rad per count
+ * est_qa(...)     the angle of count position pos (|pos rpc| <= 16384 rad), rpc = rad per
+ *                 count (q16: kept exactly in two words, see below)
  * est_half(x)     x / 2 (q16: rounded down; init only)
  * EST_SHR(x, rnd, n)  a state kept times 2^n back to its own scale: q16 (x + rnd) >> n with
  *                 rnd = 2^(n-1) (0 for n = 0), rounded to nearest, ties up; float/double keep
@@ -157,20 +158,10 @@ static void est_v_bound(swing_est_const *c)
 #define EST_Q16 16u
 /* |x| beyond m as the unsigned compare of x + m with 2 m = m2 (m < 2^30) */
 #define EST_OUT(x, m, m2) ((uint32_t)(x) + (m) > (m2))
-/* n k / 2^16 with k in Q0.32: the product swing_r_mul_fit forms (bit for bit), exact where it
- * fits; inlined */
-EST_INLINE swing_real est_angle(int32_t n, swing_real k)
-{
-    int32_t nh = n >> 16, kh = k >> 16;
-    uint32_t nl = (uint32_t)n & 0xFFFFu, kl = (uint32_t)k & 0xFFFFu;
-    uint32_t r = ((uint32_t)(nh * kh) << 16) + (uint32_t)(nh * (int32_t)kl) +
-                 (uint32_t)((int32_t)nl * kh) + ((nl * kl + 0x8000u) >> 16);
-    return (int32_t)r;
-}
 /* The count's angle after a change dc, kept exactly: Q = pos rpc (rpc in Q0.32) as qa_hi =
  * q0 + floor(Q / 2^16), qa_lo = Q mod 2^16, updated with dc rpc = dc rpc_hi 2^16 + dc rpc_lo
- * (|dc| <= G: both products within 2^29); returns q0 + est_angle(pos, rpc), bit for bit, for
- * two products instead of four. */
+ * (|dc| <= G: both products within 2^29); returns q0 + pos rpc / 2^16 rounded to nearest, bit
+ * for bit the four-product swing_r_mul_fit(pos, rpc), for two products. */
 EST_INLINE swing_real est_qa(swing_est_joint *s, const swing_est_const *c, int32_t dc,
                              int32_t pos)
 {
@@ -236,10 +227,6 @@ EST_INLINE swing_real est_count(int32_t c)
 {
     return (swing_real)c;
 }
-EST_INLINE swing_real est_kmul(swing_real x, const swing_est_k *k)
-{
-    return x * k->k;
-}
 EST_INLINE swing_real est_pre(swing_real x, uint32_t p, uint32_t prnd)
 {
     (void)p;
@@ -249,15 +236,6 @@ EST_INLINE swing_real est_pre(swing_real x, uint32_t p, uint32_t prnd)
 EST_INLINE swing_real est_kmul1(swing_real xp, const swing_est_k *k)
 {
     return xp * k->k;
-}
-EST_INLINE swing_real est_kmul1_neg(swing_real xp, const swing_est_k *k)
-{
-    return xp * k->k; /* k holds L1 - 1 */
-}
-EST_INLINE swing_real est_kmul_ln(swing_real x, const swing_est_k *k, uint32_t ln)
-{
-    (void)ln;
-    return x * k->k;
 }
 static int est_kmake(swing_est_k *k, swing_real v, uint32_t s, uint32_t *ln)
 {
@@ -299,16 +277,6 @@ static void est_v_bound(swing_est_const *c)
 #define EST_KQD(v, n) (v) /* n = 0 */
 #define EST_Q16 0u
 #define EST_OUT(x, m, m2) (!(swing_r_mag(x) <= (m)))
-EST_INLINE swing_real est_angle(int32_t n, swing_real k)
-{
-    return (swing_real)n * k;
-}
-EST_INLINE swing_real est_qa(swing_est_joint *s, const swing_est_const *c, int32_t dc,
-                             int32_t pos)
-{
-    (void)dc;
-    return s->q0 + est_angle(pos, c->rpc);
-}
 static swing_real est_rpc(uint32_t n)
 {
     return SWING_R_LIT(6.283185307179586) / (swing_real)n;
