@@ -673,6 +673,29 @@ static void kick_point(const swing_problem *pb, const swing_task *task, const do
     swing_problem_pack(pb, P, tf, x);
 }
 
+/* A local kick of a good point: one free control point (joint and index drawn) moved by
+ * +-0.5..2 rad, t_f kept. The sine kicks move the whole motion a little; a neighbouring minimum
+ * that differs in one part of the motion (random cell r07-n12-free: one control point of joint 2
+ * 2.3 rad away) is reached by moving that part alone. */
+static void local_kick(const swing_problem *pb, const double *xb, unsigned long seed, int k,
+                       double *x)
+{
+    uint64_t s = (uint64_t)seed * 0xD6E8FEB86659FD93ull + 0x10CA1ull + (uint64_t)(unsigned)k;
+    const int nf = pb->nfree[0] + pb->nfree[1];
+    int i;
+    double a;
+    memcpy(x, xb, sizeof(double) * (size_t)pb->nx);
+    if (nf < 1)
+        return;
+    i = (int)(uniform01(&s) * nf);
+    if (i >= nf)
+        i = nf - 1;
+    a = 0.5 + 1.5 * uniform01(&s);
+    if (uniform01(&s) < 0.5)
+        a = -a;
+    x[i < pb->nfree[0] ? pb->xoff[0] + i : pb->xoff[1] + i - pb->nfree[0]] += a;
+}
+
 /* Transformed copies of a good point, kind 0..NXFORM-1 (the kicks stay within 0.6 rad of it):
  * 0-2: its deviation from the cubic fit (same t_f) reflected, 2 C - P, on joint 1, joint 2 or
  * both (the swing taken the other way); 3: the motion run backwards between the same ends,
@@ -737,6 +760,17 @@ static int top_distinct(const opt_mem *m, int nrec, int K, double top[][SWING_PR
 #define KICK_EACH 8  /* ... each kicked this many times and re-solved */
 #define XFORM_TOP 8  /* the best distinct minima given the NXFORM transformed copies (8 against
                         4 on the seed-1 random bench: r05-n8-free 1.134 -> 1.000, +6 % CPU) */
+/* Exploration after the round (explore_more, the full-size n only), issue 11. Its work is
+ * counted (rec_cost: iterations, not a clock, so the answer is the same on any machine, load
+ * and thread count) from the round's first start on; it goes on while that count is below
+ * EXPLORE_COST x opts.starts (~1.5x a free n = 12 task's round; a bounded n = 12 round is past
+ * it already): a cheap task gets more search, a dear one none. */
+#define EXPLORE_COST 60.0
+#define EXPLORE_MULT 4   /* at most this many x opts.starts random starts in all */
+#define INFEAS_MULT 2    /* nothing converged (bounded): random starts up to this x opts.starts */
+#define HOP_ROUNDS 3     /* further hop rounds from the pool, each while the last one improved */
+#define LOCAL_EACH 16    /* local kicks (one control point) of each of the ... */
+#define LOCAL_TOP 2      /* ... best distinct minima, in the further hop rounds */
 
 /* Verify the gridded limits at every tick and densely; where violated, refine the grid (then
  * tighten the bound) and re-solve, up to 8 rounds. */
@@ -851,13 +885,159 @@ static void pool_add(cand_pool *cp, const opt_mem *m, int nrec)
     }
 }
 
+/* One basin-hopping round around the distinct minima top[0..ntx) (best first): KICK_EACH sine
+ * kicks of each of the best KICK_TOP, the NXFORM transformed copies of all, local kicks of the
+ * best few; records [0, *nk) of m, run; returns the best record. salt: which round (the kicks
+ * of later rounds are other draws). */
+static int hop_round(const swing_problem *pb, const swing_task *task, const swing_opt_opts *o,
+                     opt_mem *m, double top[][SWING_PROBLEM_MAX_NX], int ntx, int salt, int *nk)
+{
+    swing_opt_stats st2;
+    const int nt = ntx < KICK_TOP ? ntx : KICK_TOP;
+    const int ke = KICK_EACH;
+    const int nl = salt > 0 ? LOCAL_EACH : 0, nlt = ntx < LOCAL_TOP ? ntx : LOCAL_TOP;
+    int k;
+    *nk = nt * ke + ntx * NXFORM + nl * nlt;
+    for (k = 0; k < nt * ke; k++) {
+        kick_point(pb, task, top[k / ke], o->seed, k + 4096 * salt, m->rec[k].x);
+        m->rec[k].seeded = 1;
+    }
+    for (k = 0; k < ntx * NXFORM; k++) {
+        xform_point(pb, top[k / NXFORM], k % NXFORM, m->rec[nt * ke + k].x);
+        m->rec[nt * ke + k].seeded = 1;
+    }
+    for (k = 0; k < nl * nlt; k++) {
+        local_kick(pb, top[k / nl], o->seed, k + 4096 * salt, m->rec[nt * ke + ntx * NXFORM + k].x);
+        m->rec[nt * ke + ntx * NXFORM + k].seeded = 1;
+    }
+    return multistart(pb, task, o, m, *nk, &st2);
+}
+
+/* The work of records [lo, hi): SQP iterations plus QP iterations / 32 (the QP of a bounded
+ * problem makes its iterations dearer; the measured per-unit times of free and bounded n = 12
+ * random cells agree to ~10 %). A count, not a clock: the same on any machine and thread count. */
+static double rec_cost(const opt_mem *m, int lo, int hi)
+{
+    double c = 0.0;
+    int k;
+    for (k = lo; k < hi; k++)
+        c += m->rec[k].r.iters + m->rec[k].r.qp_iters / 32.0;
+    return c;
+}
+
+/* Take the best of records [0, n) when lower than *last by more than ADAPT_REL (the same minimum
+ * found again keeps the earlier point); returns 1 if taken. */
+static int take_better(const opt_mem *m, int b, double *x, swing_sqp_result *last)
+{
+    const start_rec *r = &m->rec[b];
+    if (!rec_ok(r))
+        return 0;
+    if (last->status == SWING_SQP_CONVERGED
+        && !(r->r.f < last->f - ADAPT_REL * (1.0 + fabs(last->f))))
+        return 0;
+    memcpy(x, r->x, sizeof(r->x));
+    *last = r->r;
+    return 1;
+}
+
+/* Exploration after the round (issue 11; the misses of the seed-1 random bench: r11-n12-free
+ * stopped at 64 starts with a worse minimum re-found 6 times, the better basin took ~170 starts;
+ * r07-n12-free's better minimum is one joint-2 control point 2.3 rad away from the found one;
+ * r19-n12-tau+hull: 0 of 109 starts converged, 4 of 384 do). x / *last: the best so far, taken
+ * over only when a record is lower by more than ADAPT_REL (a re-found minimum keeps its point);
+ * kr: random starts run; cost: rec_cost of the round so far.
+ * (a) bounded and nothing converged: random starts go on up to INFEAS_MULT x opts.starts before
+ *     the task is called infeasible; a point found so is hopped around (b) past the budget.
+ * (b) hop rounds from the pool (its best distinct minima): sine kicks, transformed copies and
+ *     LOCAL_EACH local kicks (one control point) of each of the best LOCAL_TOP, up to HOP_ROUNDS
+ *     while each improves;
+ * (c) random starts in ADAPT_BATCH batches, up to EXPLORE_MULT x opts.starts in all;
+ * (d) if (c) improved: (b) again.
+ * (b)-(d) only while cost < EXPLORE_COST x opts.starts. Returns 0 if still nothing converged. */
+static int explore_more(const swing_problem *pb, const swing_task *task, const swing_opt_opts *o,
+                        opt_mem *m, int kr, double cost, double *x, swing_sqp_result *last,
+                        swing_opt_result *res)
+{
+    swing_opt_stats st;
+    cand_pool *cp = m->pool;
+    const double budget = EXPLORE_COST * o->starts;
+    const int limited = pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_HULL;
+    const int kr_max = EXPLORE_MULT * o->starts;
+    int k, b, nk, salt = 1, phase, improved, rescued = 0;
+    /* random start index: kr below o->starts as the round, above it past the regularised round's
+     * indices [o->starts, o->starts + o->starts / 2) */
+#define EXT_INDEX(i) ((i) < o->starts ? (i) : (i) + o->starts / 2)
+    /* (a) a bounded task where nothing converged: more random starts before "infeasible" */
+    while (limited && last->status != SWING_SQP_CONVERGED && kr < INFEAS_MULT * o->starts
+           && !past_deadline(o)) {
+        for (k = 0; k < ADAPT_BATCH; k++, kr++) {
+            swing_opt_start_point(pb, task, o->seed, EXT_INDEX(kr), m->rec[k].x);
+            m->rec[k].seeded = 0;
+        }
+        b = multistart(pb, task, o, m, ADAPT_BATCH, &st);
+        pool_add(cp, m, ADAPT_BATCH);
+        cost += rec_cost(m, 0, ADAPT_BATCH);
+        res->stats.random_starts += ADAPT_BATCH;
+        res->stats.starts += ADAPT_BATCH;
+        if (take_better(m, b, x, last)) {
+            res->stats.J_best = last->effort;
+            rescued = 1;
+        }
+    }
+    if (last->status != SWING_SQP_CONVERGED)
+        return 0;
+    /* (b) hop from the pool, (c) random starts, (d) hop again if (c) found a better minimum:
+     * while the solve is cheap (cost below the budget) */
+    for (phase = 0; phase < 3; phase++) {
+        int rounds = 0;
+        improved = 0;
+        if (phase == 1) {
+            while (cost < budget && kr < kr_max && !past_deadline(o)) {
+                for (k = 0; k < ADAPT_BATCH; k++, kr++) {
+                    swing_opt_start_point(pb, task, o->seed, EXT_INDEX(kr), m->rec[k].x);
+                    m->rec[k].seeded = 0;
+                }
+                b = multistart(pb, task, o, m, ADAPT_BATCH, &st);
+                pool_add(cp, m, ADAPT_BATCH);
+                cost += rec_cost(m, 0, ADAPT_BATCH);
+                res->stats.random_starts += ADAPT_BATCH;
+                res->stats.starts += ADAPT_BATCH;
+                if (take_better(m, b, x, last)) {
+                    improved = 1;
+                    res->stats.J_best = last->effort;
+                }
+            }
+            if (!improved)
+                break;
+            continue;
+        }
+        /* the first feasible point of a round where nothing else converged: hopped around even
+         * past the budget (no other start explored its neighbourhood) */
+        while ((cost < budget || (rescued && phase == 0)) && rounds < HOP_ROUNDS
+               && !past_deadline(o)) {
+            b = hop_round(pb, task, o, m, cp->x, cp->n, salt++, &nk);
+            pool_add(cp, m, nk);
+            cost += rec_cost(m, 0, nk);
+            res->stats.n_kicks += nk;
+            rounds++;
+            if (!take_better(m, b, x, last))
+                break;
+            res->stats.J_best = last->effort;
+        }
+    }
+#undef EXT_INDEX
+    return 1;
+}
+
 /* Solve one n_ctrl (problem already set up in m->pb, free t_f); extra seeds in seeds[0..ns). */
 static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
-                   double seeds[][SWING_PROBLEM_MAX_NX], int ns, swing_opt_result *res)
+                   double seeds[][SWING_PROBLEM_MAX_NX], int ns, int full, swing_opt_result *res)
 {
     swing_problem *pb = m->pb;
     int nrec;
     int k, best, nh = 0, cnext = 0, dense_tried = 0;
+    double cost;
+    int kr_end = 0;
     double x[SWING_PROBLEM_MAX_NX], xbest[SWING_PROBLEM_MAX_NX], hx[HOMO_TOP][SWING_PROBLEM_MAX_NX], hf[HOMO_TOP];
     swing_sqp_result last;
     cand_pool *cp = m->pool;
@@ -915,6 +1095,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
                 break;
             batch = ADAPT_BATCH;
         }
+        kr_end = kr;
     }
     {
         /* rescue: a start that stopped just short of the tolerances (violation a few 1e-8, or
@@ -953,6 +1134,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     last = m->rec[best].r;
     cp->n = 0;
     pool_add(cp, m, nrec);
+    cost = rec_cost(m, 0, nrec);
     res->stats.J_before_kicks = res->stats.J_best;
     if (rec_ok(&m->rec[best]) && o->starts >= KICK_TOP * KICK_EACH && !past_deadline(o)) {
         /* basin hopping around the best distinct minima: cheap, from good points, and it finds
@@ -960,22 +1142,11 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
          * smaller rounds: the transformed copies there (fecb03e) changed the seeds of the next
          * n and made tasks/throw_target.task worse (J 1.1483 -> 1.2872) */
         double top[XFORM_TOP][SWING_PROBLEM_MAX_NX], topf[XFORM_TOP];
-        swing_opt_stats st2;
         const int ntx = top_distinct(m, nrec, XFORM_TOP, top, topf);
-        const int nt = ntx < KICK_TOP ? ntx : KICK_TOP;
-        const int ke = KICK_EACH;
-        const int nk = nt * ke + ntx * NXFORM;
-        int b2;
-        for (k = 0; k < nt * ke; k++) {
-            kick_point(pb, task, top[k / ke], o->seed, k, m->rec[k].x);
-            m->rec[k].seeded = 1;
-        }
-        for (k = 0; k < ntx * NXFORM; k++) {
-            xform_point(pb, top[k / NXFORM], k % NXFORM, m->rec[nt * ke + k].x);
-            m->rec[nt * ke + k].seeded = 1;
-        }
-        b2 = multistart(pb, task, o, m, nk, &st2);
+        int nk;
+        const int b2 = hop_round(pb, task, o, m, top, ntx, 0, &nk);
         pool_add(cp, m, nk);
+        cost += rec_cost(m, 0, nk);
         res->stats.n_kicks = nk;
         if (rec_ok(&m->rec[b2]) && m->rec[b2].r.f < last.f) {
             memcpy(x, m->rec[b2].x, sizeof(x));
@@ -1014,6 +1185,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             }
             b3 = multistart(pb, task, o, m, nreg, &st3);
             pool_add(cp, m, nreg);
+            cost += rec_cost(m, 0, nreg);
             res->stats.n_regularised = nreg;
             if (rec_ok(&m->rec[b3]) && m->rec[b3].r.f < last.f) {
                 memcpy(x, m->rec[b3].x, sizeof(x));
@@ -1022,6 +1194,8 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             }
         }
     }
+    if (full && o->starts >= KICK_TOP * KICK_EACH)
+        explore_more(pb, task, o, m, kr_end, cost, x, &last, res);
     /* finish the best; should it fail snapping or verification, the next distinct minimum
      * from the pool (problem state restored: snapping fixes t_f, refinement grows the grid) */
     *m->pre = *pb;
@@ -1205,7 +1379,7 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
                         swing_spline_refit(bestn[i], bestP[i][j], k, besttf[i], m.pb->bc[j], P[j]);
                     swing_problem_pack(m.pb, P, besttf[i], seeds[ns++]);
                 }
-            st = solve_n(&tk, &o2, &m, seeds, ns, &sub);
+            st = solve_n(&tk, &o2, &m, seeds, ns, 0, &sub);
             if (st != SWING_STATUS_OK)
                 return st;
             if (sub.status == SWING_SQP_CONVERGED) {
@@ -1229,7 +1403,7 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
         seed_from_result(m.pb, task, opts->warm, seeds[ns++]); /* a sweep's neighbour */
     if (have_l && ns < NSEEDS)
         seed_from_result(m.pb, task, &lres, seeds[ns++]);
-    st = solve_n(task, opts, &m, seeds, ns, res);
+    st = solve_n(task, opts, &m, seeds, ns, 1, res);
     if (st != SWING_STATUS_OK)
         return st;
     res->n_ctrl = n;
@@ -1269,7 +1443,7 @@ int swing_opt_deliver_from(const swing_task *task, const swing_opt_opts *opts, c
     if (swing_problem_init(m.pb, task, task->n_ctrl) != SWING_STATUS_OK)
         return SWING_STATUS_EINVAL;
     memcpy(seeds[0], x0, sizeof(double) * (size_t)m.pb->nx);
-    st = solve_n(task, &o, &m, seeds, 1, res);
+    st = solve_n(task, &o, &m, seeds, 1, 0, res);
     if (st != SWING_STATUS_OK)
         return st;
     res->n_ctrl = task->n_ctrl;

@@ -187,6 +187,41 @@ static void default_should_redeliver_a_failed_minimum_on_a_denser_grid(void)
            c->name, r.J, r.J_free, r.stats.n_dense, c->J_ref);
 }
 
+/* Cell 21 (r07-n12-free, n = 12): the round and its kicks end 2.2 % above the reference, whose
+ * motion differs in one joint-2 control point (2.3 rad); the exploration after the round (its
+ * hop rounds' local kicks, within the work budget of a cheap task) must reach the reference, with
+ * the same bytes at 1 and 2 threads (the budget counts iterations, not time). */
+#define EXPLORE_CELL 21
+static void default_should_explore_a_cheap_task_to_its_reference(void)
+{
+    const rc_cell *c;
+    swing_task t;
+    swing_opt_opts o;
+    static swing_opt_result r, r1;
+    void *w;
+    if (set.ncells <= EXPLORE_CELL || !set.c[EXPLORE_CELL].have_ref)
+        return;
+    c = &set.c[EXPLORE_CELL];
+    rc_task(set.seed, c, &t);
+    swing_opt_defaults(&t, &o);
+    o.threads = 2;
+    w = malloc(swing_opt_memsize(&t, &o));
+    CHECK(w != 0);
+    if (!w)
+        return;
+    CHECK_INT(swing_opt_solve(&t, &o, w, &r), SWING_STATUS_OK);
+    o.threads = 1;
+    CHECK_INT(swing_opt_solve(&t, &o, w, &r1), SWING_STATUS_OK);
+    free(w);
+    CHECK_INT(r.status, SWING_SQP_CONVERGED);
+    CHECK(r.J <= c->J_ref * (1.0 + DEFAULT_REL_TOL));
+    CHECK(memcmp(r.P, r1.P, sizeof(r.P)) == 0 && r.tf_s == r1.tf_s);
+    CHECK_INT(r.stats.starts, r1.stats.starts);
+    CHECK_INT(r.stats.n_kicks, r1.stats.n_kicks);
+    printf("  %-18s delivered J %.6g, reference %.6g (%d random starts, %d kicks), %.2f s\n",
+           c->name, r.J, c->J_ref, r.stats.random_starts, r.stats.n_kicks, r.time_s);
+}
+
 int main(void)
 {
     RUN(reference_points_should_be_real);
@@ -194,5 +229,6 @@ int main(void)
     RUN(default_should_reach_the_reference_on_small_cells);
     RUN(default_should_deliver_when_the_best_minimum_fails_verification);
     RUN(default_should_redeliver_a_failed_minimum_on_a_denser_grid);
+    RUN(default_should_explore_a_cheap_task_to_its_reference);
     return TEST_SUMMARY();
 }
