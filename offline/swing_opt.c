@@ -246,6 +246,7 @@ typedef struct opt_mem {
     swing_problem *pre;       /* the torque-regularised pre-phase problem (read-only, shared);
                                  while a result is finished: the problem before it */
     struct cand_pool *pool;   /* delivery fallback candidates (solve_n) */
+    swing_problem *snap, *keep; /* the finish: the snapped problem, the first refinement's */
     start_rec *rec;           /* starts + extra seeds */
     char *sqpw[MAX_THREADS];
     size_t sqpw_bytes;
@@ -264,6 +265,7 @@ static int nthreads(const swing_opt_opts *o)
  * failed every refined solve; on 40 points it delivers. Returns the dense tau_points, or 0 when
  * the grid cannot grow (SWING_PROBLEM_MAX_PTS with the refinement's headroom). */
 #define DENSE_MULT 4
+#define REFINE_LOSS 0.01 /* refinement dearer than this (relative J): refined again, soft first */
 static int dense_tau_points(const swing_task *task, int n_ctrl)
 {
     const int tp = task->tau_points > 0 ? task->tau_points : 10;
@@ -308,7 +310,7 @@ size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts)
     const size_t pbb = (sizeof(swing_problem) + 63) / 64 * 64;
     const size_t recb = (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS + NEXTRA) + 63) / 64 * 64;
     const size_t poolb = (sizeof(struct cand_pool) + 63) / 64 * 64;
-    return 2 * pbb + poolb + recb + (size_t)nthreads(opts) * (pbb + sqp_bytes_max(task));
+    return 4 * pbb + poolb + recb + (size_t)nthreads(opts) * (pbb + sqp_bytes_max(task));
 }
 
 static void carve(const swing_task *task, const swing_opt_opts *opts, void *work, opt_mem *m)
@@ -321,6 +323,10 @@ static void carve(const swing_task *task, const swing_opt_opts *opts, void *work
     p += (sizeof(swing_problem) + 63) / 64 * 64;
     m->pool = (struct cand_pool *)p;
     p += (sizeof(struct cand_pool) + 63) / 64 * 64;
+    m->snap = (swing_problem *)p;
+    p += (sizeof(swing_problem) + 63) / 64 * 64;
+    m->keep = (swing_problem *)p;
+    p += (sizeof(swing_problem) + 63) / 64 * 64;
     m->rec = (start_rec *)p;
     p += (sizeof(start_rec) * (size_t)(opts->starts + NSEEDS + NEXTRA) + 63) / 64 * 64;
     m->sqpw_bytes = sqp_bytes_max(task);
@@ -775,7 +781,7 @@ static int top_distinct(const opt_mem *m, int nrec, int K, double top[][SWING_PR
 /* Verify the gridded limits at every tick and densely; where violated, refine the grid (then
  * tighten the bound) and re-solve, up to 8 rounds. */
 static void refine_limits(swing_problem *pb, double *x, const swing_task *task,
-                          const swing_opt_opts *o, opt_mem *m, swing_sqp_result *lastp,
+                          const swing_opt_opts *o, opt_mem *m, int soft, swing_sqp_result *lastp,
                           swing_opt_result *res)
 {
     swing_sqp_result last = *lastp;
@@ -801,6 +807,16 @@ static void refine_limits(swing_problem *pb, double *x, const swing_task *task,
             if (taud_bad && (round >= 4 || swing_problem_refine_taud(pb, x, task->tick_hz,
                                                                      SWING_OPT_VERIFY_PER_SEG) == 0))
                 pb->taud_shrink_Nm_s += 1.5 * -res->verify.taud_margin_Nm_s;
+            if (soft && pb->tau_mode == SWING_TAU_HARD) {
+                /* the soft penalty first, as a start does (solve_start): from a point the new
+                 * grid points find violated, the hard SQP's first steps can leave the basin */
+                swing_opt_opts op;
+                pre_opts(o, &op);
+                *m->soft[0] = *pb;
+                m->soft[0]->tau_mode = SWING_TAU_SOFT;
+                m->soft[0]->tau_weight = SOFT_WEIGHT;
+                run_solver(m->soft[0], x, &op, &last, m->sqpw[0]);
+            }
             run_solver(pb, x, o, &last, m->sqpw[0]);
             if (last.status != SWING_SQP_CONVERGED && last.viol <= RESCUE_VIOL)
                 run_solver(pb, x, o, &last, m->sqpw[0]); /* once more from where it stopped */
@@ -1036,6 +1052,8 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     swing_problem *pb = m->pb;
     int nrec;
     int k, best, nh = 0, cnext = 0, dense_tried = 0;
+    double xsnap[SWING_PROBLEM_MAX_NX];
+    swing_sqp_result lsnap;
     double cost;
     int kr_end = 0;
     double x[SWING_PROBLEM_MAX_NX], xbest[SWING_PROBLEM_MAX_NX], hx[HOMO_TOP][SWING_PROBLEM_MAX_NX], hf[HOMO_TOP];
@@ -1217,7 +1235,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
         if (swing_problem_objective_kind(pb) == SWING_OBJ_TIME && res->status == SWING_SQP_CONVERGED) {
             /* minimum time drives the bounds active at every grid point: hold them between the
              * points (refined grid) before t_f is rounded up to the tick grid */
-            refine_limits(pb, x, task, o, m, &last, res);
+            refine_limits(pb, x, task, o, m, 0, &last, res);
             res->tf_free_s = x[pb->nx - 1];
         }
         if (o->snap_tf) {
@@ -1264,7 +1282,40 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             res->status = last.status;
         }
         /* gridded limits: verify at every tick and densely; refine the grid where violated */
-        refine_limits(pb, x, task, o, m, &last, res);
+        {
+            const double J_snap = last.effort;
+            const int snap_ok = res->status == SWING_SQP_CONVERGED;
+            if (snap_ok && limited) { /* the snapped point, for a second refinement below */
+                *m->snap = *pb;
+                memcpy(xsnap, x, sizeof(xsnap));
+                lsnap = last;
+            }
+            refine_limits(pb, x, task, o, m, 0, &last, res);
+            if (snap_ok && limited && res->status == SWING_SQP_CONVERGED && res->refine_rounds > 0
+                && last.effort > J_snap * (1.0 + REFINE_LOSS)) {
+                /* the refinement cost more than REFINE_LOSS: refined again from the snapped
+                 * point with a soft phase before each hard solve; the lower delivered J stays */
+                swing_opt_result rk; /* the first refinement's result */
+                double xk[SWING_PROBLEM_MAX_NX];
+                const swing_sqp_result lk = last;
+                *m->keep = *pb;
+                memcpy(xk, x, sizeof(xk));
+                rk = *res;
+                *pb = *m->snap;
+                memcpy(x, xsnap, sizeof(xsnap));
+                last = lsnap;
+                refine_limits(pb, x, task, o, m, 1, &last, res);
+                res->stats.n_resoft++;
+                if (!(res->status == SWING_SQP_CONVERGED && last.effort < lk.effort)) {
+                    const swing_opt_stats sk = res->stats;
+                    *pb = *m->keep;
+                    memcpy(x, xk, sizeof(xk));
+                    last = lk;
+                    *res = rk;
+                    res->stats.n_resoft = sk.n_resoft;
+                }
+            }
+        }
         if (res->status == SWING_SQP_CONVERGED || !limited || past_deadline(o))
             break;
         if (cand_converged && !dense_tried) {

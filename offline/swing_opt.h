@@ -54,6 +54,7 @@ typedef struct swing_opt_stats {
     int n_rescued;               /* near-feasible unconverged ends re-solved (rescue) */
     int n_fallback;              /* 0, or which next-best minimum was delivered instead */
     int n_dense;                 /* finishes re-tried on the dense torque grid (DENSE_MULT) */
+    int n_resoft;                /* refinements re-done with a soft phase first (REFINE_LOSS) */
     int refound;                 /* how many starts of the round ended in the best minimum */
 } swing_opt_stats;
 
