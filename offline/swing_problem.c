@@ -713,6 +713,8 @@ static void tau_hess(double S[6][6], const double T[6], double dz[6][MAXL], int 
     double Sd[6][MAXL];
     int a, c, l, m;
     const int lo[2] = {tff, j1}, hi[2] = {j1, L};
+    if (L < 1 || L > MAXL || j1 < tff || j1 > L)
+        return; /* not a local layout (the callers' is always one): Sd covers [0, L) */
     for (a = 0; a < 6; a++) {
         for (l = 0; l < L; l++)
             Sd[a][l] = 0.0;

@@ -513,12 +513,14 @@ static int swing_ctrl_range_ok(const swing_ctrl_const *c)
 {
     const swing_params *p = c->p;
     /* registers from SWING_CTRL_B_IN on; the first three (Q, QD, QDD) collect the forms' bounds */
-    swing_real rg[SWING_CTRL_BR_N - SWING_CTRL_B_IN], *bd = rg;
-    const swing_pval *pv = swing_ctrl_pv(p);
+    swing_real rg[SWING_CTRL_BR_N - SWING_CTRL_B_IN], *bd;
+    const swing_pval *pv;
     uint32_t s;
     int i, sp;
     if (!SWING_R_RANGE_PROOF) /* float, double: the bound B instead of the program */
         return swing_ctrl_bounded(p);
+    bd = rg;
+    pv = swing_ctrl_pv(p);
     bd[0] = bd[1] = bd[2] = SWING_R_ZERO;
     /* the main spline (sp = 0), then the stop's (sp = 1): every control point |P| <= TICK_MAX
      * / 8 (so the segment sums are exact), every form's bounds into bd */
