@@ -61,3 +61,16 @@ repro:
 	done
 
 ci-extra: sanitize clang-test valgrind static repro
+
+# make test's quick clang pass over the firmware code (the full clang suite is clang-test, in
+# CI): runtime/*.c built with clang -Werror in every scalar type, so a warning only clang gives
+# (e.g. an unused static inline function) fails make test, not only CI
+.PHONY: clang-runtime
+clang-runtime:
+	@if command -v clang >/dev/null 2>&1; then \
+	    for s in DOUBLE FLOAT Q16; do for f in $(RT_C); do \
+	        clang $(WARN) -O2 -Iinclude -Iruntime -DSWING_SCALAR_$$s -c $$f -o /dev/null \
+	            || { echo "clang-runtime: $$f ($$s) fails"; exit 1; }; done; done && \
+	    echo "clang-runtime: runtime/*.c clean with clang -Werror (double, float, q16)"; \
+	else echo "skipped: clang not found"; fi
+TEST_EXTRA += clang-runtime
