@@ -26,6 +26,15 @@ bench-random-ref: $(BENCH_RND)
 
 BENCH_EXTRA += bench-random
 
+# "make bench-random-holdout": the same bench on seed 3, a held-out set nobody tuned on (made
+# after 306720d's budget constant was chosen on seed 1): references by 4x the default's starts
+# with every seeding and Ipopt's polish, cells and bounds in bench/random_ref_seed3.txt (its
+# header names the command and commit)
+.PHONY: bench-random-holdout
+bench-random-holdout: $(BENCH_RND)
+	./$(BENCH_RND) --ref bench/random_ref_seed3.txt -o $(B)/bench_random_seed3.md $(RANDOM_ARGS)
+BENCH_EXTRA += bench-random-holdout
+
 # "make bench-sweep": J(n) for the shoulder task at n_ctrl 6..32 next to a fine reference
 # (the n = 32 optimum refined exactly to 61 points and re-optimised by both backends).
 .PHONY: bench-sweep
