@@ -956,6 +956,32 @@ static int take_better(const opt_mem *m, int b, double *x, swing_sqp_result *las
     return 1;
 }
 
+/* One batch of ADAPT_BATCH random starts of the exploration (explore_more), start indices from
+ * *kr on: below o->starts as the round's, above it past the regularised round's indices
+ * [o->starts, o->starts + o->starts / 2). Solved, pooled, its work added to *cost, counted in
+ * res->stats; x / *last take its best when lower (take_better). Returns 1 if they did. */
+static int random_batch(const swing_problem *pb, const swing_task *task, const swing_opt_opts *o,
+                        opt_mem *m, int *kr, double *cost, double *x, swing_sqp_result *last,
+                        swing_opt_result *res)
+{
+    swing_opt_stats st;
+    int k, b;
+    for (k = 0; k < ADAPT_BATCH; k++, (*kr)++) {
+        const int i = *kr < o->starts ? *kr : *kr + o->starts / 2;
+        swing_opt_start_point(pb, task, o->seed, i, m->rec[k].x);
+        m->rec[k].seeded = 0;
+    }
+    b = multistart(pb, task, o, m, ADAPT_BATCH, &st);
+    pool_add(m->pool, m, ADAPT_BATCH);
+    *cost += rec_cost(m, 0, ADAPT_BATCH);
+    res->stats.random_starts += ADAPT_BATCH;
+    res->stats.starts += ADAPT_BATCH;
+    if (!take_better(m, b, x, last))
+        return 0;
+    res->stats.J_best = last->effort;
+    return 1;
+}
+
 /* Exploration after the round (issue 11; the misses of the seed-1 random bench: r11-n12-free
  * stopped at 64 starts with a worse minimum re-found 6 times, the better basin took ~170 starts;
  * r07-n12-free's better minimum is one joint-2 control point 2.3 rad away from the found one;
@@ -974,31 +1000,16 @@ static int explore_more(const swing_problem *pb, const swing_task *task, const s
                         opt_mem *m, int kr, double cost, double *x, swing_sqp_result *last,
                         swing_opt_result *res)
 {
-    swing_opt_stats st;
     cand_pool *cp = m->pool;
     const double budget = EXPLORE_COST * o->starts;
     const int limited = pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_HULL;
     const int kr_max = EXPLORE_MULT * o->starts;
-    int k, b, nk, salt = 1, phase, improved, rescued = 0;
-    /* random start index: kr below o->starts as the round, above it past the regularised round's
-     * indices [o->starts, o->starts + o->starts / 2) */
-#define EXT_INDEX(i) ((i) < o->starts ? (i) : (i) + o->starts / 2)
+    int b, nk, salt = 1, phase, improved, rescued = 0;
     /* (a) a bounded task where nothing converged: more random starts before "infeasible" */
     while (limited && last->status != SWING_SQP_CONVERGED && kr < INFEAS_MULT * o->starts
            && !past_deadline(o)) {
-        for (k = 0; k < ADAPT_BATCH; k++, kr++) {
-            swing_opt_start_point(pb, task, o->seed, EXT_INDEX(kr), m->rec[k].x);
-            m->rec[k].seeded = 0;
-        }
-        b = multistart(pb, task, o, m, ADAPT_BATCH, &st);
-        pool_add(cp, m, ADAPT_BATCH);
-        cost += rec_cost(m, 0, ADAPT_BATCH);
-        res->stats.random_starts += ADAPT_BATCH;
-        res->stats.starts += ADAPT_BATCH;
-        if (take_better(m, b, x, last)) {
-            res->stats.J_best = last->effort;
+        if (random_batch(pb, task, o, m, &kr, &cost, x, last, res))
             rescued = 1;
-        }
     }
     if (last->status != SWING_SQP_CONVERGED)
         return 0;
@@ -1009,19 +1020,8 @@ static int explore_more(const swing_problem *pb, const swing_task *task, const s
         improved = 0;
         if (phase == 1) {
             while (cost < budget && kr < kr_max && !past_deadline(o)) {
-                for (k = 0; k < ADAPT_BATCH; k++, kr++) {
-                    swing_opt_start_point(pb, task, o->seed, EXT_INDEX(kr), m->rec[k].x);
-                    m->rec[k].seeded = 0;
-                }
-                b = multistart(pb, task, o, m, ADAPT_BATCH, &st);
-                pool_add(cp, m, ADAPT_BATCH);
-                cost += rec_cost(m, 0, ADAPT_BATCH);
-                res->stats.random_starts += ADAPT_BATCH;
-                res->stats.starts += ADAPT_BATCH;
-                if (take_better(m, b, x, last)) {
+                if (random_batch(pb, task, o, m, &kr, &cost, x, last, res))
                     improved = 1;
-                    res->stats.J_best = last->effort;
-                }
             }
             if (!improved)
                 break;
@@ -1041,7 +1041,6 @@ static int explore_more(const swing_problem *pb, const swing_task *task, const s
             res->stats.J_best = last->effort;
         }
     }
-#undef EXT_INDEX
     return 1;
 }
 

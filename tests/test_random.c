@@ -152,6 +152,29 @@ static void default_should_deliver_when_the_best_minimum_fails_verification(void
            c->name, r.J, r.J_free, r.stats.n_fallback + 1, r.verify.tau_margin_Nm);
 }
 
+/* Cell c solved by the default at 2 threads into r and at 1 into r1 (the same bytes expected);
+ * returns 0 (a failed check) if the workspace or a solve failed. */
+static int solve_at_1_and_2_threads(const rc_cell *c, swing_opt_result *r, swing_opt_result *r1)
+{
+    swing_task t;
+    swing_opt_opts o;
+    void *w;
+    int ok;
+    rc_task(set.seed, c, &t);
+    swing_opt_defaults(&t, &o);
+    o.threads = 2;
+    w = malloc(swing_opt_memsize(&t, &o));
+    CHECK(w != 0);
+    if (!w)
+        return 0;
+    ok = swing_opt_solve(&t, &o, w, r) == SWING_STATUS_OK;
+    o.threads = 1;
+    ok = (swing_opt_solve(&t, &o, w, r1) == SWING_STATUS_OK) && ok;
+    free(w);
+    CHECK(ok);
+    return ok;
+}
+
 /* Cell 17 (r05-n8-tau+hull, n = 8): the default finds one grid minimum, whose torque between the
  * 10 points per segment is over the bound and whose refined solves fail, and no other minimum to
  * fall back to; re-solved on the 4x denser torque grid (dense_resolve) it must deliver, at the
@@ -160,24 +183,12 @@ static void default_should_deliver_when_the_best_minimum_fails_verification(void
 static void default_should_redeliver_a_failed_minimum_on_a_denser_grid(void)
 {
     const rc_cell *c;
-    swing_task t;
-    swing_opt_opts o;
     static swing_opt_result r, r1;
-    void *w;
     if (set.ncells <= DENSE_CELL)
         return;
     c = &set.c[DENSE_CELL];
-    rc_task(set.seed, c, &t);
-    swing_opt_defaults(&t, &o);
-    o.threads = 2;
-    w = malloc(swing_opt_memsize(&t, &o));
-    CHECK(w != 0);
-    if (!w)
+    if (!solve_at_1_and_2_threads(c, &r, &r1))
         return;
-    CHECK_INT(swing_opt_solve(&t, &o, w, &r), SWING_STATUS_OK);
-    o.threads = 1;
-    CHECK_INT(swing_opt_solve(&t, &o, w, &r1), SWING_STATUS_OK);
-    free(w);
     CHECK_INT(r.status, SWING_SQP_CONVERGED);
     CHECK(r.stats.n_dense >= 1);
     CHECK(r.verify.tau_margin_Nm >= 0.0);
@@ -195,24 +206,12 @@ static void default_should_redeliver_a_failed_minimum_on_a_denser_grid(void)
 static void default_should_explore_a_cheap_task_to_its_reference(void)
 {
     const rc_cell *c;
-    swing_task t;
-    swing_opt_opts o;
     static swing_opt_result r, r1;
-    void *w;
     if (set.ncells <= EXPLORE_CELL || !set.c[EXPLORE_CELL].have_ref)
         return;
     c = &set.c[EXPLORE_CELL];
-    rc_task(set.seed, c, &t);
-    swing_opt_defaults(&t, &o);
-    o.threads = 2;
-    w = malloc(swing_opt_memsize(&t, &o));
-    CHECK(w != 0);
-    if (!w)
+    if (!solve_at_1_and_2_threads(c, &r, &r1))
         return;
-    CHECK_INT(swing_opt_solve(&t, &o, w, &r), SWING_STATUS_OK);
-    o.threads = 1;
-    CHECK_INT(swing_opt_solve(&t, &o, w, &r1), SWING_STATUS_OK);
-    free(w);
     CHECK_INT(r.status, SWING_SQP_CONVERGED);
     CHECK(r.J <= c->J_ref * (1.0 + DEFAULT_REL_TOL));
     CHECK(memcmp(r.P, r1.P, sizeof(r.P)) == 0 && r.tf_s == r1.tf_s);
