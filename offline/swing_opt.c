@@ -901,6 +901,48 @@ static void pool_add(cand_pool *cp, const opt_mem *m, int nrec)
     }
 }
 
+/* The finish's grid refinement (refine_limits) of the snapped point. For a bounded task whose
+ * refinement raised J by more than REFINE_LOSS over the snapped solve: refined again from the
+ * snapped point with a soft phase before each hard solve (a start from a point the new grid
+ * points find violated can leave the basin), the lower delivered J stays (stats.n_resoft). */
+static void refine_finish(swing_problem *pb, double *x, const swing_task *task,
+                          const swing_opt_opts *o, opt_mem *m, int limited,
+                          swing_sqp_result *last, swing_opt_result *res)
+{
+    const size_t xb = sizeof(double) * SWING_PROBLEM_MAX_NX;
+    const swing_sqp_result lsnap = *last;
+    const int retry = limited && res->status == SWING_SQP_CONVERGED;
+    double xsnap[SWING_PROBLEM_MAX_NX], xk[SWING_PROBLEM_MAX_NX];
+    swing_opt_result rk;
+    swing_sqp_result lk;
+    int nres;
+    if (retry) {
+        *m->snap = *pb;
+        memcpy(xsnap, x, xb);
+    }
+    refine_limits(pb, x, task, o, m, 0, last, res);
+    if (!retry || res->status != SWING_SQP_CONVERGED || res->refine_rounds == 0
+        || !(last->effort > lsnap.effort * (1.0 + REFINE_LOSS)))
+        return;
+    /* keep the first refinement, then refine the snapped point again, soft first */
+    *m->keep = *pb;
+    memcpy(xk, x, xb);
+    rk = *res;
+    lk = *last;
+    nres = res->stats.n_resoft + 1;
+    *pb = *m->snap;
+    memcpy(x, xsnap, xb);
+    *last = lsnap;
+    refine_limits(pb, x, task, o, m, 1, last, res);
+    if (!(res->status == SWING_SQP_CONVERGED && last->effort < lk.effort)) {
+        *pb = *m->keep;
+        memcpy(x, xk, xb);
+        *last = lk;
+        *res = rk;
+    }
+    res->stats.n_resoft = nres;
+}
+
 /* One basin-hopping round around the distinct minima top[0..ntx) (best first): KICK_EACH sine
  * kicks of each of the best KICK_TOP, the NXFORM transformed copies of all, local kicks of the
  * best few; records [0, *nk) of m, run; returns the best record. salt: which round (the kicks
@@ -982,6 +1024,26 @@ static int random_batch(const swing_problem *pb, const swing_task *task, const s
     return 1;
 }
 
+/* Up to HOP_ROUNDS hop rounds (hop_round) from the pool's best distinct minima, each while the
+ * last one improved x / *last (take_better) and the work *cost is below budget (force: past it
+ * too); *salt numbers the rounds. */
+static void hop_rounds(const swing_problem *pb, const swing_task *task, const swing_opt_opts *o,
+                       opt_mem *m, double budget, int force, int *salt, double *cost, double *x,
+                       swing_sqp_result *last, swing_opt_result *res)
+{
+    int rounds, b, nk;
+    for (rounds = 0; rounds < HOP_ROUNDS && (*cost < budget || force) && !past_deadline(o);
+         rounds++) {
+        b = hop_round(pb, task, o, m, m->pool->x, m->pool->n, (*salt)++, &nk);
+        pool_add(m->pool, m, nk);
+        *cost += rec_cost(m, 0, nk);
+        res->stats.n_kicks += nk;
+        if (!take_better(m, b, x, last))
+            break;
+        res->stats.J_best = last->effort;
+    }
+}
+
 /* Exploration after the round (issue 11; the misses of the seed-1 random bench: r11-n12-free
  * stopped at 64 starts with a worse minimum re-found 6 times, the better basin took ~170 starts;
  * r07-n12-free's better minimum is one joint-2 control point 2.3 rad away from the found one;
@@ -1000,47 +1062,24 @@ static int explore_more(const swing_problem *pb, const swing_task *task, const s
                         opt_mem *m, int kr, double cost, double *x, swing_sqp_result *last,
                         swing_opt_result *res)
 {
-    cand_pool *cp = m->pool;
     const double budget = EXPLORE_COST * o->starts;
     const int limited = pb->tau_mode == SWING_TAU_HARD || pb->vel_mode == SWING_VEL_HULL;
     const int kr_max = EXPLORE_MULT * o->starts;
-    int b, nk, salt = 1, phase, improved, rescued = 0;
+    int salt = 1, improved = 0, rescued = 0;
     /* (a) a bounded task where nothing converged: more random starts before "infeasible" */
     while (limited && last->status != SWING_SQP_CONVERGED && kr < INFEAS_MULT * o->starts
-           && !past_deadline(o)) {
-        if (random_batch(pb, task, o, m, &kr, &cost, x, last, res))
-            rescued = 1;
-    }
+           && !past_deadline(o))
+        rescued |= random_batch(pb, task, o, m, &kr, &cost, x, last, res);
     if (last->status != SWING_SQP_CONVERGED)
         return 0;
-    /* (b) hop from the pool, (c) random starts, (d) hop again if (c) found a better minimum:
-     * while the solve is cheap (cost below the budget) */
-    for (phase = 0; phase < 3; phase++) {
-        int rounds = 0;
-        improved = 0;
-        if (phase == 1) {
-            while (cost < budget && kr < kr_max && !past_deadline(o)) {
-                if (random_batch(pb, task, o, m, &kr, &cost, x, last, res))
-                    improved = 1;
-            }
-            if (!improved)
-                break;
-            continue;
-        }
-        /* the first feasible point of a round where nothing else converged: hopped around even
-         * past the budget (no other start explored its neighbourhood) */
-        while ((cost < budget || (rescued && phase == 0)) && rounds < HOP_ROUNDS
-               && !past_deadline(o)) {
-            b = hop_round(pb, task, o, m, cp->x, cp->n, salt++, &nk);
-            pool_add(cp, m, nk);
-            cost += rec_cost(m, 0, nk);
-            res->stats.n_kicks += nk;
-            rounds++;
-            if (!take_better(m, b, x, last))
-                break;
-            res->stats.J_best = last->effort;
-        }
-    }
+    /* (b) hop from the pool; the first feasible point of a round where nothing else converged
+     * even past the budget (no other start explored its neighbourhood) */
+    hop_rounds(pb, task, o, m, budget, rescued, &salt, &cost, x, last, res);
+    /* (c) random starts while the solve is cheap, (d) hop again if they found a better minimum */
+    while (cost < budget && kr < kr_max && !past_deadline(o))
+        improved |= random_batch(pb, task, o, m, &kr, &cost, x, last, res);
+    if (improved)
+        hop_rounds(pb, task, o, m, budget, 0, &salt, &cost, x, last, res);
     return 1;
 }
 
@@ -1051,8 +1090,6 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
     swing_problem *pb = m->pb;
     int nrec;
     int k, best, nh = 0, cnext = 0, dense_tried = 0;
-    double xsnap[SWING_PROBLEM_MAX_NX];
-    swing_sqp_result lsnap;
     double cost;
     int kr_end = 0;
     double x[SWING_PROBLEM_MAX_NX], xbest[SWING_PROBLEM_MAX_NX], hx[HOMO_TOP][SWING_PROBLEM_MAX_NX], hf[HOMO_TOP];
@@ -1281,40 +1318,7 @@ static int solve_n(const swing_task *task, const swing_opt_opts *o, opt_mem *m,
             res->status = last.status;
         }
         /* gridded limits: verify at every tick and densely; refine the grid where violated */
-        {
-            const double J_snap = last.effort;
-            const int snap_ok = res->status == SWING_SQP_CONVERGED;
-            if (snap_ok && limited) { /* the snapped point, for a second refinement below */
-                *m->snap = *pb;
-                memcpy(xsnap, x, sizeof(xsnap));
-                lsnap = last;
-            }
-            refine_limits(pb, x, task, o, m, 0, &last, res);
-            if (snap_ok && limited && res->status == SWING_SQP_CONVERGED && res->refine_rounds > 0
-                && last.effort > J_snap * (1.0 + REFINE_LOSS)) {
-                /* the refinement cost more than REFINE_LOSS: refined again from the snapped
-                 * point with a soft phase before each hard solve; the lower delivered J stays */
-                swing_opt_result rk; /* the first refinement's result */
-                double xk[SWING_PROBLEM_MAX_NX];
-                const swing_sqp_result lk = last;
-                *m->keep = *pb;
-                memcpy(xk, x, sizeof(xk));
-                rk = *res;
-                *pb = *m->snap;
-                memcpy(x, xsnap, sizeof(xsnap));
-                last = lsnap;
-                refine_limits(pb, x, task, o, m, 1, &last, res);
-                res->stats.n_resoft++;
-                if (!(res->status == SWING_SQP_CONVERGED && last.effort < lk.effort)) {
-                    const swing_opt_stats sk = res->stats;
-                    *pb = *m->keep;
-                    memcpy(x, xk, sizeof(xk));
-                    last = lk;
-                    *res = rk;
-                    res->stats.n_resoft = sk.n_resoft;
-                }
-            }
-        }
+        refine_finish(pb, x, task, o, m, limited, &last, res);
         if (res->status == SWING_SQP_CONVERGED || !limited || past_deadline(o))
             break;
         if (cand_converged && !dense_tried) {

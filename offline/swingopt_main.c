@@ -1450,8 +1450,8 @@ int main(int argc, char **argv)
             fail = 1;
         }
         /* a stop within the limits goes into the header (format v2, SWING_PARAMS_SEC_STOP);
-         * with stop_optional and none, the least-effort stop without the torque and speed
-         * limits (it always exists; also for --force, which writes the header whatever
+         * with stop_optional and none, the least-effort stop without the torque, torque-rate
+         * and speed limits (it always exists; also for --force, which writes the header whatever
          * fails): the header never ends in motion without a stop (the runtime refuses that);
          * the closed-loop check below still decides the exit */
         if (!stop_ok && (task.stop_optional || c.force)) {
@@ -1461,8 +1461,8 @@ int main(int argc, char **argv)
                 return EXIT_INTERNAL;
             }
             if (rc != SWING_STATUS_OK || stop_res.status != SWING_SQP_CONVERGED) {
-                fprintf(stderr, "swingopt: %s: even the stop without the torque "
-                        "and speed limits was not solved (%s): no header without a stop for a "
+                fprintf(stderr, "swingopt: %s: even the stop without the torque, "
+                        "torque-rate and speed limits was not solved (%s): no header without a stop for a "
                         "motion that does not end at rest\n", task.stop_optional
                         ? "stop_optional = yes" : "--force", rc != SWING_STATUS_OK
                         ? swing_status_str(rc) : swing_sqp_status_str(stop_res.status));

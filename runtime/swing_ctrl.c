@@ -701,7 +701,8 @@ int swing_ctrl_init(swing_ctrl *ctl, const swing_params *p)
     } else {
         /* no stop: the hold at q(t_f) from t_f on (no piece after t_f), if at rest there */
         c->n_after = 0u;
-        c->tail_ticks = 1u; /* unused: the clock enters the hold at t_f */
+        c->tail_ticks = 1u; /* no piece has it (the clock enters the hold at t_f); nonzero:
+                               swing_ctrl_reference divides by it */
         c->tail_uinv = swing_uinv_make(1u);
         c->k1[1] = c->k2[1] = SWING_R_ZERO;
         if (!swing_ctrl_hold_at_tf(c))

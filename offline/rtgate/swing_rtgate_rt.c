@@ -229,14 +229,15 @@ int SWING_RTGATE_ENTRY(const swing_header_input *in, swing_rtgate_why *why)
     }
     if (st == SWING_STATUS_OK)
         return say(why, st, SWING_RTGATE_F_NONE, -1, "accepted", 0, 0);
-    if (st == SWING_STATUS_EINVAL && !(s.p.sections & SWING_PARAMS_SEC_STOP))
+    if (st == SWING_STATUS_EINVAL && !(s.p.sections & SWING_PARAMS_SEC_STOP)) {
+        /* qd(t_f) = (P[n-1] - P[n-3]) / 2h per joint, h = ticks_per_seg / tick_hz */
+        const double k = (double)in->tick_hz / (2.0 * (double)in->ticks_per_seg);
+        const int n = in->n_ctrl;
         return say(why, st, SWING_RTGATE_F_OTHER, -1, "the motion does not end at rest "
-                   "(qd(t_f) = %g, %g rad/s once stored) and the set has no planned stop: "
-                   "sure to fault, the runtime refuses it", (in->ctrl[0][in->n_ctrl - 1]
-                   - in->ctrl[0][in->n_ctrl - 3]) * (double)in->tick_hz
-                   / (2.0 * (double)in->ticks_per_seg), (in->ctrl[1][in->n_ctrl - 1]
-                   - in->ctrl[1][in->n_ctrl - 3]) * (double)in->tick_hz
-                   / (2.0 * (double)in->ticks_per_seg));
+                   "(qd(t_f) = %g, %g rad/s) and the set has no planned stop: sure to fault, "
+                   "the runtime refuses it", (in->ctrl[0][n - 1] - in->ctrl[0][n - 3]) * k,
+                   (in->ctrl[1][n - 1] - in->ctrl[1][n - 3]) * k);
+    }
     if (st != SWING_STATUS_ERANGE)
         return say(why, st, SWING_RTGATE_F_OTHER, -1, "init refused the set (status %.0f)",
                    (double)st, 0);
