@@ -13,8 +13,9 @@
 #define EST_INLINE static inline
 #endif
 
-#define SWING_EST_MAGIC 0x53574553u /* "SWES": initialised */
-#define SWING_EST_RUN 0x53574552u   /* "SWER": initialised and started */
+#define SWING_EST_MAGIC 0x53535353u /* "SSSS": initialised */
+#define SWING_EST_RUN 0x52525252u   /* "RRRR": initialised and started (a Thumb-2 immediate:
+                                       the tick's compare needs no literal load) */
 #define SWING_EST_MIN_CPT 32u       /* counts per turn: rad per count < 0.25 (q16: Q0.32 < 2^30) */
 #define SWING_EST_MAX_CPT 1048576u  /* 2^20: rad per count keeps >= 15 bits in Q0.32 */
 #define SWING_EST_MAX_GLITCH 4096u
@@ -599,7 +600,7 @@ SWING_EST_TICK uint32_t est_joint(const swing_est_const *EST_RESTRICT c,
     int32_t dc;
     swing_real dcq, sa, r, rp, w, d, dq, dqk;
     EST_DCOUNT(count - s->last, c, dc, dcq);
-    s->last = count;
+    s->last = count; /* here (only on a change, as float's, costs the M0+ +5 per tick) */
     /* s (times 2^vel_shift): the commanded acceleration and the bias in counts/tick^2 */
     sa = swing_r_add_fit(est_kmul(a, &c->kacc), EST_SHR(s->d, c->bias_rnd, c->bias_n));
     /* innovation: the new count against the prediction (offset from the old count) */
@@ -681,7 +682,6 @@ SWING_EST_TICK uint32_t est_joint(swing_est_joint *EST_RESTRICT s,
     swing_real w, dqk;
     if (!(swing_r_mag(r) <= g))
         return SWING_EST_FAULT_GLITCH; /* also NaN / inf */
-    s->last = count;
     w = (s->w + sa) + r * L[1].k;
     s->dq = r * L[0].k;
     s->w = w;
@@ -691,6 +691,7 @@ SWING_EST_TICK uint32_t est_joint(swing_est_joint *EST_RESTRICT s,
     if (dc != 0) {
         int32_t pos = (int32_t)((uint32_t)s->pos + (uint32_t)dc);
         swing_real qa = s->q0 + (swing_real)pos * rpc;
+        s->last = count; /* only here: dc = 0 is the same reading mod 2^min(bits, 16) */
         s->pos = pos;
         s->qa = qa;
         s->still_n = 0;
