@@ -131,16 +131,19 @@ int swing_est_start(swing_est *est, const uint32_t counts[2], const swing_real q
 /* One tick, before swing_ctrl_step: the raw counter readings (only the low counter_bits bits
  * are used), the acceleration the controller commanded on the previous tick (qdd_d + K e, the
  * value swing_ctrl keeps; zero on the first tick; clipped to +-16384 rad/s^2, NaN taken as 0)
- * and the previous command's flags (DONE selects the hold gains). Per joint, in counts (c =
+ * and the previous command's flags (DONE selects the hold gains: pass it only in the final
+ * hold; with a planned stop, SWING_PARAMS_SEC_STOP, swing_ctrl's DONE starts at t_f, the
+ * stop's first tick, and the stop needs the motion's gains; swing_est_tick does this from
+ * ctl). Per joint, in counts (c =
  * reading - last reading taken mod 2^min(bits, 16) as a signed number, s = acc_k * qdd_cmd +
  * d, the bias d kept times 2^bias_shift):
  *   r  = c - (dq + w + s / 2)            innovation: new count vs the prediction
  *   dq = L1 r - r ,  w += s + L2 r ,  d += L3 r
  *   q  = q0 + rad_per_count (pos + dq) ,  qd = rad_per_count * tick_hz * w
  * (the a-posteriori state of a constant-acceleration model, offset from the count position).
- * Quiet hold (flags & DONE): the gains L_hold (a slower filter, designed for the small
- * accelerations of a hold: the count toggling at rest moves the estimate, and so the torque,
- * less; docs/runtime.md has the figures).
+ * Quiet hold (flags & DONE, the final hold): the gains L_hold (a slower filter, designed for
+ * the small accelerations of a hold: the count toggling at rest moves the estimate, and so the
+ * torque, less; docs/runtime.md has the figures).
  * Writes meas; on a latched fault meas gets q = qd = a reading swing_ctrl_step refuses
  * (EFAULT, zero torque: the position is no longer known). Returns OK, EFAULT (latched:
  * est->s.faults says why) or EINVAL (NULL, not initialised / started). */
@@ -152,8 +155,9 @@ int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qd
  * clipped again) plus, when last->flags has SATURATED or SAFE (swing_ctrl_step sets one of them
  * on every clipped or zeroed command; last must be its unmodified output) and last->tau_Nm
  * differs from ctl->s.tau_law, M(q)^-1 (last->tau_Nm - ctl->s.tau_law) (M at the q2 estimate;
- * out of line), and last's flags, then the tick of swing_est_step. ctl or last NULL (the first
- * tick): a = 0, flags 0. Same returns. */
+ * out of line), and last's flags (DONE only once ctl's clock is in the final hold,
+ * ctl->s.cur.len == 0: not during a planned stop), then the tick of swing_est_step. ctl or
+ * last NULL (the first tick): a = 0, flags 0. Same returns. */
 int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *ctl,
                    const swing_cmd *last, swing_meas *meas);
 

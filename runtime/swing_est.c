@@ -809,7 +809,7 @@ int swing_est_step(swing_est *est, const uint32_t counts[2], const swing_real qd
 __attribute__((noinline))
 #endif
 static int est_tick_clipped(swing_est *est, const uint32_t counts[2], const swing_ctrl *ctl,
-                            const swing_cmd *last, swing_meas *meas)
+                            const swing_cmd *last, uint32_t flags, swing_meas *meas)
 {
     swing_real a[2], s2, c2, m11, m12, det, q2, d0, d1;
     const swing_est_joint *j2 = &est->s.j[1];
@@ -820,7 +820,7 @@ static int est_tick_clipped(swing_est *est, const uint32_t counts[2], const swin
     if (est->s.magic != SWING_EST_RUN ||
         (swing_r_same(last->tau_Nm[0], ctl->s.tau_law[0]) &&
          swing_r_same(last->tau_Nm[1], ctl->s.tau_law[1])))
-        return swing_est_step(est, counts, a, last->flags, meas);
+        return swing_est_step(est, counts, a, flags, meas);
     /* the controller's model of the tick that made last (the one after t_f past it, format
      * v2); its own parameter set's if ctl was never initialised. The clock has moved on since:
      * at the first piece after t_f with r = 0, last was the motion's. */
@@ -849,7 +849,7 @@ static int est_tick_clipped(swing_est *est, const uint32_t counts[2], const swin
                                              det, &ov),
                            &ov);
     }
-    return swing_est_step(est, counts, a, last->flags, meas);
+    return swing_est_step(est, counts, a, flags, meas);
 }
 
 static const swing_real est_zero2[2] = {SWING_R_ZERO, SWING_R_ZERO};
@@ -857,15 +857,21 @@ static const swing_real est_zero2[2] = {SWING_R_ZERO, SWING_R_ZERO};
 int swing_est_tick(swing_est *est, const uint32_t counts[2], const swing_ctrl *ctl,
                    const swing_cmd *last, swing_meas *meas)
 {
+    uint32_t flags;
     if (!ctl || !last)
         return est_core(est, counts, est_zero2, 0u, meas);
+    /* the hold gains in the final hold only: DONE starts at t_f, which with a planned stop
+     * (format v2) is the stop's first tick, a motion like any other (the slow hold filter lags
+     * it when the plant is not the model: the 34 mismatch draws of rt_sil_enc faulted in the
+     * throw's stop with it). ctl's clock is at this tick's piece; len 0 is the final hold. */
+    flags = ctl->s.cur.len ? last->flags & ~SWING_CTRL_FLAG_DONE : last->flags;
     /* only a clipped or zeroed command differs from the law's (swing_ctrl_step sets SATURATED
      * on a clip, SAFE on every zeroed command) */
-    if (last->flags & (SWING_CTRL_FLAG_SATURATED | SWING_CTRL_FLAG_SAFE))
-        return est_tick_clipped(est, counts, ctl, last, meas);
+    if (flags & (SWING_CTRL_FLAG_SATURATED | SWING_CTRL_FLAG_SAFE))
+        return est_tick_clipped(est, counts, ctl, last, flags, meas);
 #if SWING_R_FIXED
-    return est_core(est, counts, ctl->s.qdd_cmd, last->flags, meas);
+    return est_core(est, counts, ctl->s.qdd_cmd, flags, meas);
 #else
-    return est_run(est, counts, ctl->s.qdd_cmd, last->flags, meas); /* inline: the usual tick */
+    return est_run(est, counts, ctl->s.qdd_cmd, flags, meas); /* inline: the usual tick */
 #endif
 }

@@ -439,6 +439,61 @@ static void est_tick_should_use_the_last_commands_model_at_t_f(void)
     }
 }
 
+/* swing_est_tick takes the hold gains only in the final hold: DONE in last's flags with ctl's
+ * clock in a planned stop's piece (cur.len > 0) runs the motion's gains, the same state as
+ * swing_est_step without DONE; with cur.len = 0 (the final hold) the hold's, as step with DONE.
+ * The two gain sets differ measurably after a few ticks with the count moving. */
+static void est_tick_should_take_the_hold_gains_only_in_the_final_hold(void)
+{
+    static swing_est et, es;
+    static swing_ctrl ctl;
+    uint32_t c[2] = {1000, 2000}, k;
+    swing_real q0[2] = {SWING_R_ZERO, SWING_R_ZERO};
+    swing_cmd last;
+    swing_meas mt, ms;
+    double gap = 0;
+    int hold, j;
+    setup(4096, 16, 1000);
+    memset(&ctl, 0, sizeof(ctl));
+    ctl.s.qdd_cmd[0] = SWING_R_FROM_DOUBLE(2.0);
+    ctl.s.qdd_cmd[1] = SWING_R_FROM_DOUBLE(-3.0);
+    memset(&last, 0, sizeof(last));
+    last.flags = SWING_CTRL_FLAG_DONE;
+    last.status = SWING_STATUS_DONE;
+    for (hold = 0; hold < 2; hold++) {
+        ctl.s.cur.len = hold ? 0u : 128u; /* a stop's piece, or the final hold */
+        CHECK_INT(swing_est_init(&et, &P), SWING_STATUS_OK);
+        CHECK_INT(swing_est_init(&es, &P), SWING_STATUS_OK);
+        CHECK_INT(swing_est_start(&et, c, q0), SWING_STATUS_OK);
+        CHECK_INT(swing_est_start(&es, c, q0), SWING_STATUS_OK);
+        for (k = 1; k <= 20; k++) {
+            uint32_t cc[2] = {c[0] + k, c[1] - 2u * k}; /* moving: the innovation is not 0 */
+            CHECK_INT(swing_est_tick(&et, cc, &ctl, &last, &mt), SWING_STATUS_OK);
+            CHECK_INT(swing_est_step(&es, cc, ctl.s.qdd_cmd, hold ? SWING_CTRL_FLAG_DONE : 0u,
+                                     &ms), SWING_STATUS_OK);
+            for (j = 0; j < 2; j++) {
+                CHECK(swing_r_same(mt.q_rad[j], ms.q_rad[j]));
+                CHECK(swing_r_same(mt.qd_rad_s[j], ms.qd_rad_s[j]));
+            }
+        }
+        /* the other gain set gives another estimate (so the checks above can fail) */
+        CHECK_INT(swing_est_start(&es, c, q0), SWING_STATUS_OK);
+        for (k = 1; k <= 20; k++) {
+            uint32_t cc[2] = {c[0] + k, c[1] - 2u * k};
+            CHECK_INT(swing_est_step(&es, cc, ctl.s.qdd_cmd, hold ? 0u : SWING_CTRL_FLAG_DONE,
+                                     &ms), SWING_STATUS_OK);
+        }
+        for (j = 0; j < 2; j++)
+            gap = fmax(gap, fabs(SWING_R_TO_DOUBLE(mt.qd_rad_s[j]) -
+                                 SWING_R_TO_DOUBLE(ms.qd_rad_s[j])));
+        printf("  %s: qd %.4f %.4f, the other gains' %.4f %.4f rad/s\n",
+               hold ? "final hold (hold gains)" : "stop piece (motion gains)",
+               SWING_R_TO_DOUBLE(mt.qd_rad_s[0]), SWING_R_TO_DOUBLE(mt.qd_rad_s[1]),
+               SWING_R_TO_DOUBLE(ms.qd_rad_s[0]), SWING_R_TO_DOUBLE(ms.qd_rad_s[1]));
+        CHECK(gap > 0.01);
+    }
+}
+
 /* Only the low counter_bits bits count, for every width 8..32: across the wrap 2^bits - 1 -> 0,
  * with the unused high bits of the reading changing, each tick is one count forward or back. */
 static void est_wrap_should_count_one_per_step_for_every_counter_width(void)
@@ -520,6 +575,7 @@ int main(void)
     RUN(est_frozen_count_should_trip_the_stale_rule);
     RUN(est_tick_should_add_the_clip_acceleration);
     RUN(est_tick_should_use_the_last_commands_model_at_t_f);
+    RUN(est_tick_should_take_the_hold_gains_only_in_the_final_hold);
     RUN(est_step_should_clip_the_acceleration);
     return TEST_SUMMARY();
 }

@@ -459,15 +459,18 @@ static void enc_throw_hold_should_be_quiet(void)
 }
 
 /* The 34 mismatch draws of rt_sil (seed 20240605: +-20 % masses and inertias, +-10 % centre
- * offsets, 0.05 N m s/rad viscous and 0.05 N m Coulomb friction) with the 12-bit encoder: no
- * fault, final posture within 0.05 rad at t_f. */
+ * offsets, 0.05 N m s/rad viscous and 0.05 N m Coulomb friction) with the 12-bit encoder, each
+ * through t_f and a 3 s hold after it: the shoulder from the case's set, the throw from its
+ * generated header (through its planned stop, then the hold; as enc_throw_hold_should_be_quiet).
+ * No fault, DONE at the end, final posture within 0.05 rad at t_f and at the end of the hold,
+ * no saturated tick in the hold. Reported: the worst of each, the hold's torque RMS. */
 static void enc_mismatch_should_stay_within_target(void)
 {
     int t, d, j;
     for (t = 0; t < 2; t++) {
         const sil_case *c = &cases[t];
-        double worst = 0, worst_eff = -1;
-        unsigned worst_sat = 0;
+        double worst = 0, worst_end = 0, worst_eff = -1, rms_min = 1e9, rms_max = 0, cmax = 0;
+        unsigned worst_sat = 0, worst_stop = 0, worst_hold = 0;
         sil_rng rng;
         rng.s = 20240605u;
         for (d = 0; d < N_DRAWS; d++) {
@@ -488,26 +491,43 @@ static void enc_mismatch_should_stay_within_target(void)
             }
             s.b_Nms = 0.05;
             s.tau_c_Nm = 0.05;
+            s.hold_s = HOLD_S;
+            if (t == 1)
+                s.hdr = &swing_gen_throw; /* its planned stop, then the hold */
             enc_run(c, &s, &o);
             if (d < 2)
                 enc_print(c, &s, &o);
             check_clean(&o);
+            CHECK_INT(o.first_err, 0);
+            CHECK_INT(o.last_st, SWING_STATUS_DONE);
+            CHECK_INT(o.sat_hold, 0);
             for (j = 0; j < 2; j++) {
                 CHECK(fabs(o.e_tf[j]) <= TGT_MISMATCH_RAD);
+                CHECK(fabs(o.e_end[j]) <= TGT_MISMATCH_RAD);
                 worst = fmax(worst, fabs(o.e_tf[j]));
+                worst_end = fmax(worst_end, fabs(o.e_end[j]));
             }
             worst_eff = fmax(worst_eff, o.effort_rel);
             if (o.sat_motion > worst_sat)
                 worst_sat = o.sat_motion;
+            if (o.sat_stop > worst_stop)
+                worst_stop = o.sat_stop;
+            if (o.sat_hold > worst_hold)
+                worst_hold = o.sat_hold;
+            rms_min = fmin(rms_min, o.tau_rms_hold);
+            rms_max = fmax(rms_max, o.tau_rms_hold);
+            cmax = fmax(cmax, o.hold_err_max);
             if (swing_test_failures != before)
                 printf("  ^ FAILED: draw %d (m %.3f %.3f, I %.3f %.3f, r %.3f %.3f)\n", d,
                        s.m_scale[0], s.m_scale[1], s.I_scale[0], s.I_scale[1], s.r_scale[0],
                        s.r_scale[1]);
         }
         printf("  %-16s %-8s %-6s  %d draws (seed 20240605), 4096 counts/turn: worst |e_q(t_f)| "
-               "%.4f rad, effort up to %+.1f %%, up to %u saturated ticks\n",
+               "%.4f rad, effort up to %+.1f %%, up to %u saturated ticks; after t_f "
+               "(stop, 3 s hold): up to %u / %u saturated ticks, worst |e_q| at the end %.4f rad, "
+               "largest over the last 1 s %.2f counts, hold torque RMS %.3f-%.3f N m\n",
                "mismatch", c->task.name, SWING_SCALAR_NAME, N_DRAWS, worst, 100 * worst_eff,
-               worst_sat);
+               worst_sat, worst_stop, worst_hold, worst_end, cmax, rms_min, rms_max);
     }
 }
 
