@@ -1,5 +1,5 @@
 /* swing_loop.c - how a firmware control loop drives the swingopt runtime: a timer interrupt at
- * tick_hz, raw encoder counts read, swing_est_step (counts -> q, qd), swing_ctrl_step, torque
+ * tick_hz, raw encoder counts read, swing_est_tick (counts -> q, qd), swing_ctrl_step, torque
  * commands written, every status handled. On the host the board is simulated (timer, the
  * encoders and hardware counters the header's estimator section describes - tasks/shoulder.task:
  * 4096 counts/turn on 16-bit counters that wrap - motor drivers, the arm itself as swing_plant
@@ -144,11 +144,13 @@ typedef struct run_log {
     double err_peak_rad;
 } run_log;
 
-/* The control loop: one swing_est_step and one swing_ctrl_step per tick until the motion is
+/* The control loop: one swing_est_tick and one swing_ctrl_step per tick until the motion is
  * done (and held a while), a fault has been latched and handled, or a hard stop. */
 static void control_loop(swing_ctrl *ctl, swing_est *est, run_log *log, uint32_t max_ticks)
 {
-    uint32_t done_ticks = 0, fault_ticks = 0, flags = 0, counts[2];
+    uint32_t done_ticks = 0, fault_ticks = 0, counts[2];
+    swing_cmd last;
+    int have_last = 0;
     memset(log, 0, sizeof(*log));
     while (log->ticks < max_ticks) {
         swing_meas meas;
@@ -158,11 +160,15 @@ static void control_loop(swing_ctrl *ctl, swing_est *est, run_log *log, uint32_t
         board_wait_for_tick();
         board_read_counts(counts);
         /* counts -> q, qd; the prediction uses the acceleration the controller commanded last
-         * tick (ctl->s.qdd_cmd) and its flags (DONE: the quiet hold's gains). On an estimator
-         * fault meas is a reading the controller refuses: it latches EFAULT, zero torque. */
-        (void)swing_est_step(est, counts, ctl->s.qdd_cmd, flags, &meas);
+         * tick (ctl->s.qdd_cmd, and on a clipped tick what the clip took off) and its flags
+         * (DONE once the clock is in the final hold: the quiet hold's gains; not in a planned
+         * stop). On an estimator fault meas is a reading the controller refuses: it latches
+         * EFAULT, zero torque. The first tick has no command yet (NULL: a = 0). */
+        (void)swing_est_tick(est, counts, have_last ? ctl : NULL, have_last ? &last : NULL,
+                             &meas);
         st = swing_ctrl_step(ctl, &meas, &cmd);
-        flags = cmd.flags;
+        last = cmd; /* unmodified: swing_est_tick reads its flags and torques */
+        have_last = 1;
         log->ticks++;
         log->last_status = st;
         switch (st) {
