@@ -304,6 +304,7 @@ static size_t sqp_bytes_max(const swing_task *task)
 }
 
 #define NSEEDS (SWING_SPLINE_MAX_CTRL - SWING_SPLINE_MIN_CTRL) /* one per smaller n_ctrl */
+#define CONT_TOP 3 /* a continuation level's distinct minima passed on as seeds (swing_opt_solve) */
 
 size_t swing_opt_memsize(const swing_task *task, const swing_opt_opts *opts)
 {
@@ -1408,11 +1409,20 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
     have_l = solve_torque_only(task, opts, work, &lres);
     carve(task, opts, work, &m);
     memset(res, 0, sizeof(*res));
-    /* continuation: every smaller spline first (k = 5 .. n-1, a quarter of the starts each,
-     * seeded from all smaller ones), and their optima, refitted to n points, join the starts.
+    /* continuation: every smaller spline first (k = 5 .. n-1, opts->starts each, seeded from
+     * all smaller ones), and their optima, refitted to n points, join the starts.
      * The refit is exact when (k-3) divides (n-3) (knot refinement), so J(n) <= J(k) whenever the
      * splines nest; otherwise it is a least-squares fit, still a good start: without it J(n) was
-     * not even monotone in n (throw: J(12) = 1.65 > J(9) = 0.49). */
+     * not even monotone in n (throw: J(12) = 1.65 > J(9) = 0.49). A smaller spline is a cheaper
+     * round with fewer basins, and a basin found there reaches n through its seeds: each level
+     * passes on its CONT_TOP lowest distinct minima (the delivered one and the next of its pool),
+     * not only its best. Before 2026-12-24 a level had a quarter of the starts and passed one
+     * minimum: on the random bench (make bench-random*) seed 3 then had 57 of 60 cells within
+     * 1.001x of the reference, seed 4 (held out) 49; with opts->starts per level and
+     * CONT_TOP = 3, 59 and 52 (CONT_TOP alone: 57 / 50; half the starts: 57 / 52), and the
+     * continuation's minimum passed on also keeps tasks/throw_target.task at J 1.1483, where
+     * opts->starts per level with one seed gave 1.2872. Price: CPU per cell +23 % (median,
+     * seed 4), the worst cell's (an n = 12 torque + speed bound) about +80 %. */
     if (opts->continuation)
         for (k = SWING_SPLINE_MIN_CTRL; k < n && nb < NSEEDS && !past_deadline(opts); k++) {
             swing_opt_result sub;
@@ -1421,7 +1431,7 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
             tk.n_ctrl = k;
             o2.snap_tf = 0;
             o2.progress = 0;
-            o2.starts = opts->starts / 4 > 8 ? opts->starts / 4 : (opts->starts < 8 ? opts->starts : 8);
+            o2.starts = opts->starts;
             if (swing_problem_init(m.pb, &tk, k) != SWING_STATUS_OK)
                 continue; /* too few points for the fixed end quantities (smooth ends) */
             ns = 0;
@@ -1441,6 +1451,13 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
                 besttf[nb] = sub.tf_s;
                 bestn[nb] = k;
                 nb++;
+                /* the level's next distinct minima too (its pool, lowest f first; entry 0 is
+                 * the delivered one), while the later levels keep a seed each */
+                for (i = 1; i < m.pool->n && i < CONT_TOP && nb + (n - 1 - k) < NSEEDS; i++) {
+                    besttf[nb] = swing_problem_expand(m.pb, m.pool->x[i], bestP[nb]);
+                    bestn[nb] = k;
+                    nb++;
+                }
             }
         }
     if (swing_problem_init(m.pb, task, n) != SWING_STATUS_OK)
