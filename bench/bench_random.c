@@ -34,6 +34,7 @@
 #include "swing_ipopt.h"
 #endif
 
+#define LOW_CONV_DIV 50 /* "few starts converged": at most 1 in this many (the table's column) */
 #define Q_TIGHT 1.001   /* issue 11 targets: >= 95 % of cells within this ... */
 #define Q_LOOSE 1.01    /* ... and all within this */
 #define IMPROVE_REL 1e-9 /* a run's J replaces the reference when lower by more than this */
@@ -79,6 +80,7 @@ typedef struct run_out {
     int status, fallback;
     double J, J_free, time_s, cpu_s, x[SWING_PROBLEM_MAX_NX], x_free[SWING_PROBLEM_MAX_NX];
     int nx, starts;
+    int round_starts, converged; /* the final n's round: its starts, how many converged */
 } run_out;
 
 /* The delivered motion of r (control points, snapped t_f) as a free-t_f decision vector of the
@@ -103,6 +105,8 @@ static void fill_out(const swing_task *t, swing_opt_result *r, double c0, run_ou
     ro->J_free = r->J_free;
     ro->time_s = r->time_s;
     ro->starts = r->stats.starts + r->stats.n_kicks + r->stats.n_regularised;
+    ro->round_starts = r->stats.starts;
+    ro->converged = r->stats.n_converged;
     memcpy(ro->x_free, r->x_free, sizeof(ro->x_free));
     ro->nx = ro->ok ? pack_delivered(t, r, ro->x) : 0;
     ro->ok = ro->ok && ro->nx > 0;
@@ -475,6 +479,7 @@ int main(int argc, char **argv)
     int ncells = 60, deep = 16, threads = 2, starts = 0, update = 0, i, rc, any_only = 0;
     int rfrom = 0, rto = RC_MAX_CELLS;
     int n_run = 0, n_t = 0, n_l = 0, n_false_inf = 0, n_improved = 0, n_noref = 0, n_both_inf = 0;
+    int n_lowconv = 0, n_lowconv_miss = 0;
     int n_dropped = 0, n_fb = 0, warm_looser = 0;
     double times[RC_MAX_CELLS], cpus[RC_MAX_CELLS], ratio[RC_MAX_CELLS], t_begin = now_s();
     double c_begin = cpu_s();
@@ -650,8 +655,8 @@ int main(int argc, char **argv)
         "default's best free-t_f grid minimum before delivery.\n\n",
         set.ncells, set.seed, ref, set.command, starts > 0 ? "forced" : "task default", threads);
     out("| cell | tau_max [N m] | qd_max [rad/s] | J_ref | J_default | J_free | ratio | "
-        "time [s] | CPU [s] | starts | fallback | ref by |\n");
-    out("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "time [s] | CPU [s] | starts | converged | fallback | ref by |\n");
+    out("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (i = 0; i < set.ncells; i++) {
         const rc_cell *c = &set.c[i];
         char tb[48] = "-", qb[48] = "-", jr[32] = "none", jd[32], jf[32] = "-", ra[32] = "-";
@@ -690,9 +695,14 @@ int main(int argc, char **argv)
             n_t++;
         if (ratio[i] <= Q_LOOSE)
             n_l++;
-        out("| %s | %s | %s | %s | %s | %s | %s | %.3f | %.3f | %d | %d | %s%s%s |\n", c->name,
-            tb, qb, jr, jd, jf, ra, ro[i].time_s, ro[i].cpu_s, ro[i].starts, ro[i].fallback,
-            c->how, dropped[i][0] ? "; stored one dropped: " : "", dropped[i]);
+        if (ro[i].converged * LOW_CONV_DIV <= ro[i].round_starts) {
+            n_lowconv++;
+            n_lowconv_miss += !(ratio[i] <= Q_TIGHT);
+        }
+        out("| %s | %s | %s | %s | %s | %s | %s | %.3f | %.3f | %d | %d of %d | %d | %s%s%s |\n",
+            c->name, tb, qb, jr, jd, jf, ra, ro[i].time_s, ro[i].cpu_s, ro[i].starts,
+            ro[i].converged, ro[i].round_starts, ro[i].fallback, c->how,
+            dropped[i][0] ? "; stored one dropped: " : "", dropped[i]);
         n_run++;
     }
     if (n_run == 0) {
@@ -726,6 +736,9 @@ int main(int argc, char **argv)
     out("| solve time median / worst, CPU of all threads [s] | %.3f / %.3f | - |\n",
         cpus[n_run / 2], cpus[n_run - 1]);
     out("| reference improved by this run | %d | - |\n", n_improved);
+    out("| cells where at most 1 in %d of the final round's starts converged: all / missing "
+        "%.3fx | %d / %d of %d | - |\n", LOW_CONV_DIV, Q_TIGHT, n_lowconv, n_lowconv_miss,
+        n_run - n_t);
     out("\nWorst cells: ");
     for (i = 0; i < n_run && i < 8; i++) {
         const int k = order[i];

@@ -26,13 +26,19 @@ bench-random-ref: $(BENCH_RND)
 
 BENCH_EXTRA += bench-random
 
-# "make bench-random-holdout": the same bench on seed 3, a held-out set nobody tuned on (made
-# after 306720d's budget constant was chosen on seed 1): references by 4x the default's starts
-# with every seeding and Ipopt's polish, cells and bounds in bench/random_ref_seed3.txt (its
-# header names the command and commit)
+# "make bench-random-holdout": the same bench on three more seeds, each made before the optimiser
+# change it was then used to judge (cells and bounds in bench/random_ref_seed<S>.txt, its header
+# names the command and commit): seed 3 (4x references, made after 306720d's budget was chosen
+# on seed 1; seen since 2026-12-24), seed 4 (8x, made on 0370e5b; seen while choosing between
+# the continuation variants of ef1bb2c), seed 5 (8x, made on 27c14b4, offline code as 0370e5b;
+# used only to measure ef1bb2c). A new set for the next change: bench_random --make-ref
+# bench/random_ref_seed6.txt --seed 6 --cells 60 --deep 8 --threads 2 (4 to 8 minutes here), before it.
+HOLDOUT_SEEDS ?= 3 4 5
 .PHONY: bench-random-holdout
 bench-random-holdout: $(BENCH_RND)
-	./$(BENCH_RND) --ref bench/random_ref_seed3.txt -o $(B)/bench_random_seed3.md $(RANDOM_ARGS)
+	@for s in $(HOLDOUT_SEEDS); do \
+	  ./$(BENCH_RND) --ref bench/random_ref_seed$$s.txt -o $(B)/bench_random_seed$$s.md $(RANDOM_ARGS) || exit 1; \
+	done
 BENCH_EXTRA += bench-random-holdout
 
 # "make bench-sweep": J(n) for the shoulder task at n_ctrl 6..32 next to a fine reference
