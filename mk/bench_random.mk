@@ -26,14 +26,17 @@ bench-random-ref: $(BENCH_RND)
 
 BENCH_EXTRA += bench-random
 
-# "make bench-random-holdout": the same bench on three more seeds, each made before the optimiser
+# "make bench-random-holdout": the same bench on more seeds, each made before the optimiser
 # change it was then used to judge (cells and bounds in bench/random_ref_seed<S>.txt, its header
 # names the command and commit): seed 3 (4x references, made after 306720d's budget was chosen
 # on seed 1; seen since 2026-12-24), seed 4 (8x, made on 0370e5b; seen while choosing between
 # the continuation variants of ef1bb2c), seed 5 (8x, made on 27c14b4, offline code as 0370e5b;
-# used only to measure ef1bb2c). A new set for the next change: bench_random --make-ref
-# bench/random_ref_seed6.txt --seed 6 --cells 60 --deep 8 --threads 2 (4 to 8 minutes here), before it.
-HOLDOUT_SEEDS ?= 3 4 5
+# measured ef1bb2c, then seen in diagnosis runs), seed 6 (8x, made on 41cd826: measured once,
+# old against new, not used for any choice). Seeds 4 and 5 were also used on 2026-12-24 to try
+# soft-phase weights 1e4 .. 1e6 (not taken: cells traded places across seeds 1, 3, 4, 5).
+# A new set for the next change, made before it: bench_random --make-ref
+# bench/random_ref_seed7.txt --seed 7 --cells 60 --deep 8 --threads 2 (4 to 8 minutes here).
+HOLDOUT_SEEDS ?= 3 4 5 6
 .PHONY: bench-random-holdout
 bench-random-holdout: $(BENCH_RND)
 	@for s in $(HOLDOUT_SEEDS); do \
