@@ -1435,6 +1435,13 @@ int main(int argc, char **argv)
     if (!ok) {
         fprintf(stderr, "swingopt: the solver did not meet the task (%s, max violation %.3g)\n",
                 swing_sqp_status_str(res.status), res.viol);
+        if (res.stats.n_converged == 0)
+            /* a local method from finitely many starts: no proof (the random bench has tasks
+             * that need 8x the default's starts to find their feasible point) */
+            fprintf(stderr, "swingopt: none of its %d starts reached the limits; that does not "
+                    "prove the task infeasible: more starts (--starts %d) may find a point, "
+                    "looser limits or a longer t_f range make one likelier\n",
+                    res.stats.starts, 4 * opts.starts);
         fail = 1;
     }
     if (ok && swing_task_needs_stop(&task)) {

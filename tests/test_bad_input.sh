@@ -237,7 +237,7 @@ if [ $STANDIN -eq 0 ]; then
     tiny=$tmp/tiny_torque.task
     printf 'q0 = 0 0 0 0\nqf = pi/2 0 0 0\nn_ctrl = 6\ntau_max = 0.01 0.01\nstarts = 2\n' >"$tiny"
     # 0.01 N m cannot even hold the arm against gravity: infeasible, status 4, nothing written
-    check torque_bound_unmeetable "$tiny" 4 ""
+    check torque_bound_unmeetable "$tiny" 4 "none of its"
     # a throw whose stop after t_f cannot be done in 0.3 s with 3.5 N m: exit 4, then allowed
     stp=$tmp/stop_unmeetable.task
     printf 'q0 = 3*pi/4 0 0 0\nqf = 3*pi/8 -pi/8 -3 -6\nn_ctrl = 7\ntau_max = 3.5 3.5\nstarts = 4\nstop_tf_max = 0.3\n' >"$stp"
