@@ -1451,12 +1451,18 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
                 besttf[nb] = sub.tf_s;
                 bestn[nb] = k;
                 nb++;
-                /* the level's next distinct minima too (its pool, lowest f first; entry 0 is
-                 * the delivered one), while the later levels keep a seed each */
-                for (i = 1; i < m.pool->n && i < CONT_TOP && nb + (n - 1 - k) < NSEEDS; i++) {
+                /* the level's next distinct minima too (its pool, lowest f first, without the
+                 * entry delivered: 0, or the fallback taken), while the later levels keep a
+                 * seed each */
+                int extra = 0;
+                for (i = 0; i < m.pool->n && extra < CONT_TOP - 1 && nb + (n - 1 - k) < NSEEDS;
+                     i++) {
+                    if (i == sub.stats.n_fallback)
+                        continue;
                     besttf[nb] = swing_problem_expand(m.pb, m.pool->x[i], bestP[nb]);
                     bestn[nb] = k;
                     nb++;
+                    extra++;
                 }
             }
         }
