@@ -25,6 +25,7 @@
 #define ADAPT_BATCH 16 /* ... then batches of this many ... */
 #define ADAPT_K 6      /* ... until the best has been found this many times (or the cap) */
 #define ADAPT_REL 1e-7 /* "the same minimum": f within this, relative */
+#define WIDE_AMP 3.0   /* random starts' wide layer: sine modes of up to 3 or 6 rad (below) */
 
 int swing_opt_have_ipopt(void)
 {
@@ -181,13 +182,32 @@ void swing_opt_start_point(const swing_problem *pb, const swing_task *task, unsi
                     P[j][f] += a * sin(mo * 3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
             }
     }
+    if (k > 0) {
+        /* every start then gets a wide layer: per joint one to three more low sine modes of up
+         * to WIDE_AMP or 2 WIDE_AMP rad (alternately for 4 starts each). Without it no start
+         * left +-3 rad of the cubic, and the best points of the random bench's misses swing a
+         * joint 6-11 rad. Held-out random cells called infeasible (seeds 4, 5), starts 0..199
+         * each through the soft phase and the hard solve: r03-n12-tau 0 feasible, 3 with the
+         * layer (best J 22.18; the 8x reference of the old starts: 41.46), r03-n12-tau+hull 0
+         * and 2, r05-n8-tau+hull 0 and 3, r08-n6-tau+hull 0 and 1 */
+        const double aw = WIDE_AMP * (double)(1 + (k / 4) % 2);
+        for (j = 0; j < 2; j++) {
+            const int nm = 1 + (int)(uniform01(&s) * 3.0);
+            int mo;
+            for (mo = 1; mo <= nm; mo++) {
+                const double a = aw * (2.0 * uniform01(&s) - 1.0);
+                for (f = 0; f < pb->n_ctrl; f++)
+                    P[j][f] += a * sin(mo * 3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
+            }
+        }
+    }
     swing_problem_pack(pb, P, tf, x);
 }
 
 /* Topology start number k (0..NTOPO-1): the cubic fit at a log-uniform t_f in [tf_guess,
  * 3 tf_guess] plus one half-sine of amplitude 2 pi on joint 1, joint 2 or both (same or opposite
  * ways), each way round: the joint swings once around instead of back and forth. The random
- * starts stay within +-3 rad of the cubic, so they rarely reach such minima. */
+ * starts reach such minima only through their wide layer, and rarely. */
 static void topo_start(const swing_problem *pb, const swing_task *task, unsigned long seed, int k,
                        double *x)
 {
