@@ -8,7 +8,9 @@
  *   bench_random [--ref FILE] [--update] [-o MD] [--starts N] [--threads T] [--only I,J,..]
  *       runs the default on every cell of FILE, prints the distribution of J_default / J_ref
  *       (delivered efforts); any lower J passing the delivery checks replaces the reference in
- *       build/random_ref.txt (--update: in FILE itself).
+ *       build/random_ref.txt (--update: in FILE itself). --start-seed X adds X to every cell
+ *       task's seed: the same cells, another draw of the default's starts (bench/pool_random.py
+ *       compares such runs against the lowest J any of them found).
  *   bench_random --make-ref OUT --from IN [--deep K] [--threads T] [--range A-B]
  *       the cells (bounds) of IN kept; per cell the lowest J passing the delivery checks among:
  *       IN's point as stored, IN's point through the default's delivery path
@@ -459,6 +461,7 @@ static int merge_refs(const char *outp, int nin, char **in)
 static int usage(void)
 {
     printf("usage: bench_random [--ref FILE] [--update] [-o MD] [--starts N] [--threads T]\n"
+           "                    [--start-seed X]  (X added to each task's seed: other starts)\n"
            "                    [--only I,J,...] [--warm-looser | --warm-stretch]\n"
            "                    [--tau-points N] [--redeliver-dense N] [--hull-homotopy K]\n"
            "                    (experiments: README)\n"
@@ -477,6 +480,7 @@ int main(int argc, char **argv)
     const char *ref = "bench/random_ref.txt", *mkref = 0, *mdpath = 0, *from = 0;
     unsigned long seed = 1;
     int ncells = 60, deep = 16, threads = 2, starts = 0, update = 0, i, rc, any_only = 0;
+    unsigned long start_seed = 0; /* added to every cell task's seed: another draw of the starts */
     int rfrom = 0, rto = RC_MAX_CELLS;
     int n_run = 0, n_t = 0, n_l = 0, n_false_inf = 0, n_improved = 0, n_noref = 0, n_both_inf = 0;
     int n_lowconv = 0, n_lowconv_miss = 0;
@@ -504,6 +508,8 @@ int main(int argc, char **argv)
             threads = atoi(argv[++i]);
         else if (!strcmp(a, "--starts") && v)
             starts = atoi(argv[++i]);
+        else if (!strcmp(a, "--start-seed") && v)
+            start_seed = strtoul(argv[++i], 0, 10);
         else if (!strcmp(a, "--range") && v) {
             if (sscanf(argv[++i], "%d-%d", &rfrom, &rto) != 2 || rfrom < 0 || rfrom % 3
                 || rto <= rfrom)
@@ -569,6 +575,7 @@ int main(int argc, char **argv)
             n_dropped++;
         }
         rc_task(set.seed, c, &t);
+        t.seed += start_seed;
         fprintf(stderr, "bench-random: %s ...\n", c->name);
         if (warm_looser && c->lim != RC_FREE) {
             /* experiment (--warm-looser): the same task with the next looser limit set solved
@@ -648,12 +655,13 @@ int main(int argc, char **argv)
 
     out("## Randomised task bench (`make bench-random`)\n\n");
     out("%d cells, seed %lu (bench/random_cells.h), reference file %s, made by `%s`. "
-        "Default multi-start (%s starts, %d threads). Both J are delivered efforts: t_f snapped "
+        "Default multi-start (%s starts, %d threads, start seed: task seed + %lu). Both J are delivered efforts: t_f snapped "
         "to whole ticks per segment, the bounds held at every runtime tick and 64 points per "
         "segment (the default's delivery checks; a stored reference failing them is dropped). "
         "J_ref = the lowest such J known (reference file or any run since); J_free = the "
         "default's best free-t_f grid minimum before delivery.\n\n",
-        set.ncells, set.seed, ref, set.command, starts > 0 ? "forced" : "task default", threads);
+        set.ncells, set.seed, ref, set.command, starts > 0 ? "forced" : "task default", threads,
+        start_seed);
     out("| cell | tau_max [N m] | qd_max [rad/s] | J_ref | J_default | J_free | ratio | "
         "time [s] | CPU [s] | starts | converged | fallback | ref by |\n");
     out("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
