@@ -142,6 +142,15 @@ static double uniform01(uint64_t *s)
     return (double)(splitmix64(s) >> 11) * (1.0 / 9007199254740992.0);
 }
 
+/* Add a sin(mo pi (f - 1) / (n_ctrl - 3)) to control point f of one joint: sine mode mo over
+ * the motion, zero at the spline's ends (f = 1 and f = n_ctrl - 2 are the end knots). */
+static void add_mode(const swing_problem *pb, double *Pj, int mo, double a)
+{
+    int f;
+    for (f = 0; f < pb->n_ctrl; f++)
+        Pj[f] += a * sin(mo * 3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
+}
+
 void swing_opt_start_point(const swing_problem *pb, const swing_task *task, unsigned long seed,
                            int k, double *x)
 {
@@ -176,29 +185,21 @@ void swing_opt_start_point(const swing_problem *pb, const swing_task *task, unsi
         const double amax = 1.0 + (double)(k % 3);
         int mo;
         for (j = 0; j < 2; j++)
-            for (mo = 1; mo <= nm; mo++) {
-                const double a = amax * (2.0 * uniform01(&s) - 1.0);
-                for (f = 0; f < pb->n_ctrl; f++)
-                    P[j][f] += a * sin(mo * 3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
-            }
+            for (mo = 1; mo <= nm; mo++)
+                add_mode(pb, P[j], mo, amax * (2.0 * uniform01(&s) - 1.0));
     }
     if (k > 0) {
         /* every start then gets a wide layer: per joint one to three more low sine modes of up
          * to WIDE_AMP or 2 WIDE_AMP rad (alternately for 4 starts each). Without it no start
          * left +-3 rad of the cubic, and the best points of the random bench's misses swing a
-         * joint 6-11 rad. Held-out random cells called infeasible (seeds 4, 5), starts 0..199
-         * each through the soft phase and the hard solve: r03-n12-tau 0 feasible, 3 with the
-         * layer (best J 22.18; the 8x reference of the old starts: 41.46), r03-n12-tau+hull 0
-         * and 2, r05-n8-tau+hull 0 and 3, r08-n6-tau+hull 0 and 1 */
+         * joint 6-11 rad: cells called infeasible had no feasible start among 200 (figures and
+         * the variants measured: docs/history.md, "the wide start layer") */
         const double aw = WIDE_AMP * (double)(1 + (k / 4) % 2);
         for (j = 0; j < 2; j++) {
             const int nm = 1 + (int)(uniform01(&s) * 3.0);
             int mo;
-            for (mo = 1; mo <= nm; mo++) {
-                const double a = aw * (2.0 * uniform01(&s) - 1.0);
-                for (f = 0; f < pb->n_ctrl; f++)
-                    P[j][f] += a * sin(mo * 3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
-            }
+            for (mo = 1; mo <= nm; mo++)
+                add_mode(pb, P[j], mo, aw * (2.0 * uniform01(&s) - 1.0));
         }
     }
     swing_problem_pack(pb, P, tf, x);
@@ -215,7 +216,7 @@ static void topo_start(const swing_problem *pb, const swing_task *task, unsigned
                                          {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
     double P[2][SWING_SPLINE_MAX_CTRL], tf;
     uint64_t s = (uint64_t)seed * 0x94D049BB133111EBull + 0x70707070ull + (uint64_t)(unsigned)k;
-    int j, f;
+    int j;
     if (!pb->tf_free)
         tf = pb->tf_fixed_s;
     else {
@@ -230,9 +231,7 @@ static void topo_start(const swing_problem *pb, const swing_task *task, unsigned
     }
     for (j = 0; j < 2; j++) {
         swing_spline_fit_cubic(pb->n_ctrl, tf, pb->bc[j], P[j]);
-        for (f = 0; f < pb->n_ctrl; f++)
-            P[j][f] += amp[k % NTOPO][j] * 2.0 * 3.14159265358979323846
-                       * sin(3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
+        add_mode(pb, P[j], 1, amp[k % NTOPO][j] * 2.0 * 3.14159265358979323846);
     }
     swing_problem_pack(pb, P, tf, x);
 }
@@ -684,7 +683,7 @@ static void kick_point(const swing_problem *pb, const swing_task *task, const do
     double P[2][SWING_SPLINE_MAX_CTRL], tf;
     uint64_t s = (uint64_t)seed * 0x9E3779B97F4A7C15ull + 0x51ED2701ull + (uint64_t)(unsigned)k;
     const int nm = 1 + (int)(uniform01(&s) * 2.0);
-    int j, f, mo;
+    int j, mo;
     tf = swing_problem_expand(pb, xb, P);
     tf *= exp(0.18 * (2.0 * uniform01(&s) - 1.0));
     if (tf < task->tf_min_s)
@@ -692,11 +691,8 @@ static void kick_point(const swing_problem *pb, const swing_task *task, const do
     if (tf > task->tf_max_s)
         tf = task->tf_max_s;
     for (j = 0; j < 2; j++)
-        for (mo = 1; mo <= nm; mo++) {
-            const double a = 0.6 * (2.0 * uniform01(&s) - 1.0);
-            for (f = 0; f < pb->n_ctrl; f++)
-                P[j][f] += a * sin(mo * 3.14159265358979323846 * (f - 1) / (pb->n_ctrl - 3));
-        }
+        for (mo = 1; mo <= nm; mo++)
+            add_mode(pb, P[j], mo, 0.6 * (2.0 * uniform01(&s) - 1.0));
     swing_problem_pack(pb, P, tf, x);
 }
 
@@ -1436,13 +1432,8 @@ int swing_opt_solve(const swing_task *task, const swing_opt_opts *opts, void *wo
      * not even monotone in n (throw: J(12) = 1.65 > J(9) = 0.49). A smaller spline is a cheaper
      * round with fewer basins, and a basin found there reaches n through its seeds: each level
      * passes on its CONT_TOP lowest distinct minima (the delivered one and the next of its pool),
-     * not only its best. Before 2026-12-24 a level had a quarter of the starts and passed one
-     * minimum: on the random bench (make bench-random*) seed 3 then had 57 of 60 cells within
-     * 1.001x of the reference, seed 4 (held out) 49; with opts->starts per level and
-     * CONT_TOP = 3, 59 and 52 (CONT_TOP alone: 57 / 50; half the starts: 57 / 52), and the
-     * continuation's minimum passed on also keeps tasks/throw_target.task at J 1.1483, where
-     * opts->starts per level with one seed gave 1.2872. Price: CPU per cell +23 % (median,
-     * seed 4), the worst cell's (an n = 12 torque + speed bound) about +80 %. */
+     * not only its best (one seed made tasks/throw_target.task J 1.1483 -> 1.2872; the variants
+     * and their random-bench figures: docs/history.md, "the continuation levels"). */
     if (opts->continuation)
         for (k = SWING_SPLINE_MIN_CTRL; k < n && nb < NSEEDS && !past_deadline(opts); k++) {
             swing_opt_result sub;
